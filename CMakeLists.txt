@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(fracsph VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FRACSPH_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(FRACSPH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(FRACSPH_BUILD_TESTS "Build the GoogleTest suites" ON)
+
+# Warnings as errors on the project's own code only (third-party headers are SYSTEM).
+add_library(fracsph_warnings INTERFACE)
+target_compile_options(fracsph_warnings INTERFACE -Wall -Wextra -Werror)
+# GCC 12 at -O2/-O3 reports a false -Wrestrict inside libstdc++ for "literal" + std::string
+# (GCC bug 105329, fixed in GCC 13); it says nothing about our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(fracsph_warnings INTERFACE -Wno-restrict)
+endif()
+if(FRACSPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(SQLite3 REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)
+
+# The physics version: raised by hand whenever a change alters simulated numbers.
+# It is part of every job identity (campaigns rerun only when the physics changes);
+# the git commit is stored beside it as provenance.
+set(FRACSPH_PHYSICS_VERSION 1)
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+  OUTPUT_VARIABLE FRACSPH_GIT_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT FRACSPH_GIT_VERSION)
+  set(FRACSPH_GIT_VERSION "unknown")
+endif()
+configure_file(solver/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/version.hpp @ONLY)
+
+add_subdirectory(solver)
+add_subdirectory(campaign)
+
+if(FRACSPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FRACSPH_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

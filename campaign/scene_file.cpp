@@ -1,0 +1,219 @@
+#include "campaign/scene_file.hpp"
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <set>
+
+namespace fracsph::campaign {
+
+namespace {
+
+// Messages are sentences: end them with a full stop unless they already end in punctuation.
+std::string sentence(std::string s) {
+  if (s.empty() || (s.back() != '.' && s.back() != '?' && s.back() != '!')) s += '.';
+  return s;
+}
+
+std::string join(const std::vector<std::string>& items, const std::string& sep) {
+  std::string s;
+  for (std::size_t i = 0; i < items.size(); ++i) s += (i ? sep : "") + items[i];
+  return s;
+}
+
+std::string known_scenes() {
+  const auto names = solver::scene_names();
+  return names.empty() ? "(none registered)" : join(names, ", ");
+}
+
+// Problems found in a file, each remembered with its line so that they can be reported in
+// the order of the file rather than the order of the checks.
+class Problems {
+ public:
+  explicit Problems(const Document& doc) : doc_(doc) {}
+
+  // TEXT follows the location of POINTER: "scene.yaml:4: <text>."
+  void add(const std::string& pointer, const std::string& text) {
+    items_.push_back({doc_.line(pointer), sentence(doc_.where(pointer) + ": " + text)});
+  }
+  [[nodiscard]] bool empty() const { return items_.empty(); }
+
+  [[nodiscard]] std::vector<std::string> in_file_order() const {
+    auto sorted = items_;
+    std::stable_sort(sorted.begin(), sorted.end(),
+                     [](const Item& a, const Item& b) { return a.line < b.line; });
+    std::vector<std::string> out;
+    for (auto& item : sorted) out.push_back(std::move(item.text));
+    return out;
+  }
+
+ private:
+  struct Item {
+    int line;  // 0 for JSON: keeps the order of the checks
+    std::string text;
+  };
+  const Document& doc_;
+  std::vector<Item> items_;
+};
+
+// The file's keys as the solver sees them: dotted keys with single values, plus where each
+// one was written (so that errors point at the key even when it was written "fluid.s_ff: 1").
+struct Flattened {
+  std::map<std::string, solver::ParamValue> values;
+  std::map<std::string, std::string> pointer_of;
+  std::set<std::string> bad_keys;  // reported here already; the solver need not repeat them
+};
+
+class Flattener {
+ public:
+  Flattener(const Document& doc, Flattened& out, Problems& problems)
+      : doc_(doc), out_(out), problems_(problems) {}
+
+  void add(const nlohmann::json& v, const std::string& key, const std::string& pointer) {
+    if (v.is_object()) {
+      for (const auto& [name, child] : v.items())
+        add(child, key + "." + name, json_pointer_append(pointer, name));
+      return;
+    }
+    if (v.is_array() || v.is_null() || v.is_binary() || v.is_discarded()) {
+      fail(key, pointer,
+           std::string("expected a single value (a number, true/false or a text), got ") +
+               (v.is_array() ? "a list" : "nothing (null)"));
+      return;
+    }
+    if (auto it = out_.pointer_of.find(key); it != out_.pointer_of.end()) {
+      fail(key, pointer, "given twice (also at " + doc_.where(it->second) + ")");
+      return;
+    }
+    out_.pointer_of[key] = pointer;
+    out_.values[key] = leaf_value(v);
+  }
+
+ private:
+  static solver::ParamValue leaf_value(const nlohmann::json& v) {
+    if (v.is_boolean()) return v.get<bool>();
+    if (v.is_string()) return v.get<std::string>();
+    return v.get<double>();  // integers too: the solver checks integrality itself
+  }
+
+  void fail(const std::string& key, const std::string& pointer, const std::string& what) {
+    out_.bad_keys.insert(key);
+    problems_.add(pointer, "key '" + key + "': " + what);
+  }
+
+  const Document& doc_;
+  Flattened& out_;
+  Problems& problems_;
+};
+
+// The scene name, or "" after recording why there is none.
+std::string scene_name(const Document& doc, Problems& problems) {
+  const auto it = doc.root.find("scene");
+  if (it == doc.root.end()) {
+    problems.add("", "missing required key 'scene' (one of " + known_scenes() + ")");
+    return {};
+  }
+  if (!it->is_string() || it->get<std::string>().empty()) {
+    problems.add("/scene", "key 'scene': expected the name of a scene (one of " + known_scenes() + ")");
+    return {};
+  }
+  return it->get<std::string>();
+}
+
+// The scene's declarations, or nullopt after recording that the scene is unknown.
+std::optional<std::vector<solver::ParamDecl>> declarations(const std::string& scene,
+                                                           Problems& problems) {
+  try {
+    return solver::scene_parameters(scene);
+  } catch (const solver::InvalidParameters&) {
+    problems.add("/scene", "key 'scene': unknown scene '" + scene + "'; known scenes: " + known_scenes());
+    return std::nullopt;
+  }
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// For a misspelt key, the declared key it most likely meant ("" if none is close).
+std::string closest_key(const std::vector<solver::ParamDecl>& decls, const std::string& key) {
+  const std::size_t tolerance = std::max<std::size_t>(2, key.size() / 5);
+  std::string best;
+  std::size_t best_distance = tolerance + 1;
+  for (const auto& d : decls) {
+    const std::size_t dist = edit_distance(d.key, key);
+    if (dist < best_distance) {
+      best = d.key;
+      best_distance = dist;
+    }
+  }
+  return best;
+}
+
+void validate(const std::vector<solver::ParamDecl>& decls,
+              const Flattened& flat, Problems& problems) {
+  solver::Params resolved;
+  for (const auto& e : solver::resolve_params(decls, flat.values, resolved)) {
+    if (flat.bad_keys.count(e.key)) continue;  // e.g. "missing" for a key given as a list
+    const auto it = flat.pointer_of.find(e.key);
+    const std::string pointer = it != flat.pointer_of.end() ? it->second : json_pointer_of_key(e.key);
+    std::string msg = "key '" + e.key + "': " + e.message;
+    if (flat.values.count(e.key) && !solver::find_decl(decls, e.key)) {
+      if (const std::string guess = closest_key(decls, e.key); !guess.empty())
+        msg += " (did you mean '" + guess + "'?)";
+    }
+    problems.add(pointer, msg);
+  }
+}
+
+}  // namespace
+
+std::string json_pointer_of_key(const std::string& dotted_key) {
+  std::string pointer;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = dotted_key.find('.', start);
+    pointer = json_pointer_append(pointer, dotted_key.substr(start, dot - start));
+    if (dot == std::string::npos) return pointer;
+    start = dot + 1;
+  }
+}
+
+solver::SceneSpec scene_spec_from_document(const Document& doc,
+                                           const std::vector<std::string>& ignore_top_level) {
+  if (!doc.root.is_object())
+    throw InputError(doc.where("") + ": the top level must be a mapping of keys to values.");
+  Problems problems(doc);
+  const std::string scene = scene_name(doc, problems);
+
+  Flattened flat;
+  Flattener flattener(doc, flat, problems);
+  for (const auto& [name, value] : doc.root.items()) {
+    if (name == "scene") continue;
+    if (std::find(ignore_top_level.begin(), ignore_top_level.end(), name) != ignore_top_level.end())
+      continue;
+    flattener.add(value, name, json_pointer_append("", name));
+  }
+  if (!scene.empty()) {
+    if (const auto decls = declarations(scene, problems)) validate(*decls, flat, problems);
+  }
+  if (!problems.empty()) throw InputError(problems.in_file_order());
+  return solver::SceneSpec{scene, flat.values};
+}
+
+solver::SceneSpec load_scene_file(const std::string& path) {
+  return scene_spec_from_document(load_document(path));
+}
+
+}  // namespace fracsph::campaign

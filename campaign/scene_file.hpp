@@ -1,0 +1,32 @@
+#pragma once
+// Scene files: a document (YAML or JSON) turned into a validated solver::SceneSpec.
+//
+//   scene: zero_gravity_droplet      # required, a registered scene
+//   droplet_radius_h: 6
+//   fluid: {s_ff: 0.05}              # nested mappings flatten into dotted keys: "fluid.s_ff"
+//
+// Every key is checked against the scene's declarations (solver::scene_parameters), and all
+// problems of a file are reported at once, each pointing at the line (YAML) or JSON Pointer
+// of the offending key.
+#include <string>
+#include <vector>
+
+#include "campaign/document.hpp"
+#include "solver/simulation.hpp"
+
+namespace fracsph::campaign {
+
+// Validates DOC as a scene file and returns the scene with the values given in the file
+// (not the defaults: those belong to the solver and may change with it). Top-level keys in
+// IGNORE_TOP_LEVEL belong to another layer (a study's "study", "grid", "fit") and are skipped.
+// Throws InputError with one message per problem.
+solver::SceneSpec scene_spec_from_document(const Document& doc,
+                                           const std::vector<std::string>& ignore_top_level = {});
+
+// load_document(path) followed by scene_spec_from_document.
+solver::SceneSpec load_scene_file(const std::string& path);
+
+// "fluid.s_ff" -> "/fluid/s_ff": where a dotted key lives when written as nested mappings.
+std::string json_pointer_of_key(const std::string& dotted_key);
+
+}  // namespace fracsph::campaign

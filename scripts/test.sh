@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# The README's test command: installs what is missing, builds, and runs the whole test suite —
+# every test (unit and physics) in the Release build, then the fast unit tests again under
+# AddressSanitizer + UndefinedBehaviorSanitizer.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+jobs=$(nproc)
+
+echo "== Release build"
+scripts/build.sh build
+echo "== Tests (Release: unit + physics)"
+ctest --test-dir build --output-on-failure -j"$jobs" --timeout 1500
+
+echo "== Sanitizer build (ASan + UBSan), unit tests"
+scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFRACSPH_SANITIZE=ON -DFRACSPH_BUILD_BENCH=OFF
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -L unit --timeout 900
+echo "== All tests passed"

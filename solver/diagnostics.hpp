@@ -1,0 +1,36 @@
+#pragma once
+// Measurements on the particle state: virial pressure (eq. 7), Young–Laplace surface tension
+// (eq. 6), drop radius and interior density, density range, Mach number.
+#include <array>
+
+#include "solver/forces.hpp"
+#include "solver/neighbors.hpp"
+#include "solver/particles.hpp"
+
+namespace fracsph::solver {
+
+std::array<double, 3> fluid_centre_of_mass(const Particles& p);
+
+struct DropSize {
+  double radius = 0.0;            // R = (3N/(4π ρ̄))^(1/3)
+  double interior_density = 0.0;  // ρ̄: mean density of fluid particles deeper than 1 h
+  double gyration_radius = 0.0;   // R_g (a sphere has R = √(5/3) R_g)
+  std::size_t interior_count = 0;
+};
+
+// R from the drop's volume N/ρ̄, with ρ̄ the density of the interior (r < R − h), found by
+// fixed-point iteration starting from the radius of gyration.
+DropSize drop_size(const Particles& p, const std::array<double, 3>& centre);
+
+// Eq. (7), corrected (physics.md): P₀ = 1/(3V) Σ_{pairs i<j, midpoint within r_virial} r_ij·f_ij
+// with f_ij the pressure and pairwise pair forces (viscous forces vanish at equilibrium) and
+// V = (4/3)π r_virial³. Fluid–fluid pairs only.
+double virial_pressure(const Particles& p, const NeighborList& nl, const ForceModel& model,
+                       const std::array<double, 3>& centre, double r_virial);
+
+struct DensityRange {
+  double min = 0.0, max = 0.0;
+};
+DensityRange fluid_density_range(const Particles& p);
+
+}  // namespace fracsph::solver

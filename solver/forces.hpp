@@ -1,0 +1,27 @@
+#pragma once
+// The two passes of a step: density (eq. 4) with pressure (eq. 5), then the momentum
+// equation (eq. 1): pressure, Morris viscosity (eq. 2) and the pairwise force (eq. 3).
+#include "solver/eos.hpp"
+#include "solver/neighbors.hpp"
+#include "solver/particles.hpp"
+
+namespace fracsph::solver {
+
+struct ForceModel {
+  EquationOfState eos;
+  double viscosity = 0.03;    // dynamic viscosity μ
+  double visc_eps2 = 1.0e-3;  // ε² of Morris's term (keeps 1/(r² + ε²) finite)
+  double s_ff = 0.05;         // fluid–fluid strength of eq. (3)
+  double s_fs = 0.0;          // fluid–solid strength of eq. (3)
+  double gravity[3] = {0.0, 0.0, 0.0};
+};
+
+// Density pass: ρ_i = Σ_j m_j W(r_ij) including i itself (eq. 4). Fluid sums fluid and wall
+// neighbours; walls add the current fluid part to their fixed wall–wall part. Then P = P(ρ).
+void compute_density(Particles& p, const NeighborList& nl, const EquationOfState& eos, int threads);
+
+// Force pass for fluid particles (walls are never integrated). Uses the predicted velocities
+// vsx/vsy/vsz (set by the integrator) in the viscous term. Writes ax/ay/az.
+void compute_accelerations(Particles& p, const NeighborList& nl, const ForceModel& model, int threads);
+
+}  // namespace fracsph::solver

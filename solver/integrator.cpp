@@ -1,0 +1,93 @@
+#include "solver/integrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fracsph::solver {
+
+TimeStepChoice choose_time_step(const SimulationState& s) {
+  const Particles& p = s.particles;
+  const TimeStepControl& c = s.time_step;
+  double c2max = 0.0, v2max = 0.0, a2max = 0.0;
+  for (std::size_t i = 0; i < p.n_fluid(); ++i) {
+    c2max = std::max(c2max, s.model.eos.sound_speed2(p.rho[i]));
+    v2max = std::max(v2max, p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
+    a2max = std::max(a2max, p.ax[i] * p.ax[i] + p.ay[i] * p.ay[i] + p.az[i] * p.az[i]);
+  }
+  TimeStepChoice out;
+  out.c_max = std::sqrt(c2max);
+  out.v_max = std::sqrt(v2max);
+  if (c.fixed_dt > 0.0) {
+    out.dt = c.fixed_dt;
+    out.limit = "fixed";
+    return out;
+  }
+  const double d = c.spacing;
+  const double sound = d / (out.c_max + out.v_max);
+  const double viscous = s.model.viscosity > 0.0 ? 0.5 * s.model.eos.rho0 * d * d / s.model.viscosity
+                                                 : std::numeric_limits<double>::infinity();
+  const double accel = a2max > 0.0 ? std::sqrt(d / std::sqrt(a2max)) : std::numeric_limits<double>::infinity();
+  out.dt = sound;
+  out.limit = "sound_speed";
+  if (viscous < out.dt) {
+    out.dt = viscous;
+    out.limit = "viscous";
+  }
+  if (accel < out.dt) {
+    out.dt = accel;
+    out.limit = "acceleration";
+  }
+  out.dt *= c.cfl;
+  return out;
+}
+
+void evaluate_forces(SimulationState& s, double dt_pred) {
+  Particles& p = s.particles;
+  if (neighbor_list_stale(p, s.neighbors)) rebuild_neighbor_list(p, s.neighbors, s.threads);
+  compute_density(p, s.neighbors, s.model.eos, s.threads);
+  const double h = 0.5 * dt_pred;
+  const std::size_t n = p.size(), nf = p.n_fluid();
+  for (std::size_t i = 0; i < nf; ++i) {
+    p.vsx[i] = p.vx[i] + h * p.ax[i];
+    p.vsy[i] = p.vy[i] + h * p.ay[i];
+    p.vsz[i] = p.vz[i] + h * p.az[i];
+  }
+  for (std::size_t i = nf; i < n; ++i) {  // walls: their (model) velocity, never integrated
+    p.vsx[i] = p.vx[i];
+    p.vsy[i] = p.vy[i];
+    p.vsz[i] = p.vz[i];
+  }
+  compute_accelerations(p, s.neighbors, s.model, s.threads);
+}
+
+void advance(SimulationState& s) {
+  Particles& p = s.particles;
+  const double dt = s.dt, h = 0.5 * dt;
+  const std::size_t nf = p.n_fluid();
+  for (std::size_t i = 0; i < nf; ++i) {  // kick ½dt, drift dt
+    p.vx[i] += h * p.ax[i];
+    p.vy[i] += h * p.ay[i];
+    p.vz[i] += h * p.az[i];
+    p.x[i] += dt * p.vx[i];
+    p.y[i] += dt * p.vy[i];
+    p.z[i] += dt * p.vz[i];
+  }
+  evaluate_forces(s, dt);
+  const double keep = s.damping > 0.0 ? 1.0 - s.damping * dt : 1.0;
+  for (std::size_t i = 0; i < nf; ++i) {  // kick ½dt (+ set-up damping)
+    p.vx[i] = (p.vx[i] + h * p.ax[i]) * keep;
+    p.vy[i] = (p.vy[i] + h * p.ay[i]) * keep;
+    p.vz[i] = (p.vz[i] + h * p.az[i]) * keep;
+  }
+  s.step += 1;
+  s.time += dt;
+}
+
+double kinetic_energy(const Particles& p) {
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.n_fluid(); ++i) e += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
+  return 0.5 * e;
+}
+
+}  // namespace fracsph::solver

@@ -1,0 +1,74 @@
+#include "solver/scene.hpp"
+
+#include <cmath>
+
+namespace fracsph::solver {
+
+std::vector<ParamDecl> common_parameters() {
+  using D = ParamDecl;
+  return {
+      D::integer("threads", 1, 1, 256, "threads inside the run; results are bit-identical for any count"),
+      D::real("cfl", 0.25, 0.01, 2.0, "factor C of the time step (physics.md: Time step)"),
+      D::real("time_step.fixed", 0.0, 0.0, 100.0, "fixed time step; 0 = adaptive"),
+      D::real("time_step.floor", 1e-5, 1e-12, 1.0, "a time step below this is a collapse: unstable"),
+      D::real("fluid.s_ff", 0.05, 0.0, 1.0, "fluid-fluid strength s_ff of the pairwise force, eq. (3)"),
+      D::real("fluid.viscosity", 0.03, 1e-6, 1e4, "dynamic viscosity mu, eq. (2)"),
+      D::real("fluid.viscosity_epsilon2", 1e-3, 1e-8, 1.0, "epsilon^2 of the Morris viscous term"),
+      D::real("fluid.density", 39.2, 10.0, 49.0,
+              "liquid number density: sets the lattice spacing and the zero-pressure density rho0"),
+      D::choice("fluid.eos", "van_der_waals", {"van_der_waals", "linear", "van_der_waals_printed"},
+                "equation of state, eq. (5): calibrated vdW, linear, or exactly as printed (singular)"),
+      D::real("fluid.sound_speed", 1.0, 0.01, 100.0, "c0 of the linear equation of state"),
+      D::real("neighbors.skin", 0.2, 0.02, 1.0, "Verlet skin added to the support h"),
+      D::real("stop.end_time", 400.0, 0.0, 1e8, "simulated time at which the run stops"),
+      D::integer("stop.max_steps", 1e9, 1, 1e12, "step count at which the run stops"),
+      D::real("relax.time", 100.0, 0.0, 1e8, "set-up phase with velocity damping"),
+      D::real("relax.damping", 0.1, 0.0, 10.0, "damping rate lambda_d during set-up: v <- v(1 - lambda_d dt)"),
+      D::integer("output.sample_every", 20, 1, 1e9, "steps between time-series samples"),
+      D::integer("snapshots.every", 0, 0, 1e9, "steps between ParaView snapshots; 0 = none"),
+  };
+}
+
+const Scene* find_scene(const std::string& name) {
+  for (const Scene* s : scene_registry())
+    if (s->name() == name) return s;
+  return nullptr;
+}
+
+void add_lattice_sphere(Particles& p, double radius, double spacing, const double c[3]) {
+  const long n = static_cast<long>(std::ceil(radius / spacing)) + 1;
+  for (long i = -n; i <= n; ++i)
+    for (long j = -n; j <= n; ++j)
+      for (long k = -n; k <= n; ++k) {
+        const double x = i * spacing, y = j * spacing, z = k * spacing;
+        if (x * x + y * y + z * z <= radius * radius) p.add(ParticleKind::Fluid, c[0] + x, c[1] + y, c[2] + z);
+      }
+}
+
+WindowStats window_stats(const TimeSeries& series, const std::string& col, double t_from) {
+  WindowStats w;
+  const int c = series.column(col), t = series.column("time");
+  if (c < 0 || t < 0) return w;
+  std::vector<double> v;
+  for (const auto& row : series.rows)
+    if (row[static_cast<std::size_t>(t)] >= t_from) v.push_back(row[static_cast<std::size_t>(c)]);
+  w.count = v.size();
+  if (v.empty()) return w;
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  w.mean = sum / static_cast<double>(v.size());
+  const std::size_t blocks = 5;
+  if (v.size() < 2 * blocks) return w;
+  const std::size_t per = v.size() / blocks;
+  double ss = 0.0;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    double m = 0.0;
+    for (std::size_t k = 0; k < per; ++k) m += v[b * per + k];
+    m /= static_cast<double>(per);
+    ss += (m - w.mean) * (m - w.mean);
+  }
+  w.stderr_ = std::sqrt(ss / static_cast<double>(blocks - 1) / static_cast<double>(blocks));
+  return w;
+}
+
+}  // namespace fracsph::solver

@@ -1,0 +1,56 @@
+#pragma once
+// A scene builds only what it needs (particles, walls if any, gravity if any, schedules, stop
+// rule) and declares its parameters once. Scenes are registered in scenes/registry.cpp.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "solver/params.hpp"
+#include "solver/simulation.hpp"
+#include "solver/state.hpp"
+
+namespace fracsph::solver {
+
+class Scene {
+ public:
+  virtual ~Scene() = default;
+  [[nodiscard]] virtual std::string name() const = 0;
+  [[nodiscard]] virtual std::string summary() const = 0;
+  // The scene's own keys; a key that is also a common key (common_parameters()) overrides
+  // the common declaration, e.g. with another default end time.
+  [[nodiscard]] virtual std::vector<ParamDecl> parameters() const = 0;
+  // Creates particles and the domain, sets scene-specific model constants.
+  virtual void build(const Params& prm, SimulationState& s) const = 0;
+  // Called before every step: set-up damping, ramps of gravity and s_fs. Must depend only on
+  // the state (time, scene_state), so that a restarted run does exactly what a continuous one does.
+  virtual void update_schedules(const Params& prm, SimulationState& s) const = 0;
+  [[nodiscard]] virtual std::vector<std::string> sample_columns() const = 0;
+  // Appends the scene's quantities (in sample_columns() order) to a series row.
+  virtual void sample(const Params& prm, const SimulationState& s, std::vector<double>& row) const = 0;
+  // The scene's own stop rule (e.g. equilibrium reached): a reason, or nothing to go on.
+  [[nodiscard]] virtual std::optional<std::string> stop_reason(const Params&, const SimulationState&) const {
+    return std::nullopt;
+  }
+  // Final measurements into the result.
+  virtual void finish(const Params& prm, const SimulationState& s, RunResult& out) const = 0;
+};
+
+// Keys every scene accepts: threads, cfl, fluid.*, stop.*, relax.*, output.*, snapshots.*.
+std::vector<ParamDecl> common_parameters();
+
+// The registry: every scene, in one place.
+const std::vector<const Scene*>& scene_registry();
+const Scene* find_scene(const std::string& name);
+
+// Fills the simple-cubic lattice sites of spacing Δ inside a sphere of radius R around c.
+void add_lattice_sphere(Particles& p, double radius, double spacing, const double centre[3]);
+
+// Mean and standard error of column `col` over rows with time ≥ t_from, the error from
+// block averages (5 blocks) because consecutive samples are correlated.
+struct WindowStats {
+  double mean = 0.0, stderr_ = 0.0;
+  std::size_t count = 0;
+};
+WindowStats window_stats(const TimeSeries& series, const std::string& col, double t_from);
+
+}  // namespace fracsph::solver

@@ -1,0 +1,291 @@
+// The run loop behind run_scene(): validate, build (or restore), step, guard, sample, stop.
+#include "solver/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "solver/diagnostics.hpp"
+#include "solver/integrator.hpp"
+#include "solver/io_hdf5.hpp"
+#include "solver/scene.hpp"
+#include "solver/stability.hpp"
+#include "solver/version.hpp"
+
+namespace fracsph::solver {
+
+namespace {
+std::string join_errors(const std::vector<ParamError>& errors) {
+  std::string s;
+  for (const auto& e : errors) s += (s.empty() ? "" : "\n") + e.message;
+  return s;
+}
+
+const Scene& scene_or_throw(const std::string& name) {
+  if (const Scene* s = find_scene(name)) return *s;
+  std::string known;
+  for (const auto& n : scene_names()) known += (known.empty() ? "" : ", ") + n;
+  throw InvalidParameters({{"scene", "unknown scene '" + name + "' (known scenes: " + known + ")"}});
+}
+
+// Common columns of every series row, before the scene's own.
+const std::vector<std::string> kCommonColumns = {"time", "step", "dt", "kinetic_energy", "density_min",
+                                                 "density_max", "mach"};
+const std::vector<std::string> kTimeStepLimits = {"sound_speed", "viscous", "acceleration", "fixed"};
+
+void configure(const Params& prm, SimulationState& s) {
+  s.threads = static_cast<int>(prm.integer("threads"));
+  s.model.viscosity = prm.real("fluid.viscosity");
+  s.model.visc_eps2 = prm.real("fluid.viscosity_epsilon2");
+  s.model.s_ff = prm.real("fluid.s_ff");
+  s.model.eos.kind = parse_eos_kind(prm.choice("fluid.eos"));
+  s.model.eos.rho0 = prm.real("fluid.density");
+  s.model.eos.c0 = prm.real("fluid.sound_speed");
+  s.time_step.cfl = prm.real("cfl");
+  s.time_step.fixed_dt = prm.real("time_step.fixed");
+  s.time_step.dt_floor = prm.real("time_step.floor");
+  s.time_step.spacing = std::cbrt(1.0 / prm.real("fluid.density"));
+  s.neighbors.skin = prm.real("neighbors.skin");
+}
+
+void set_time_step(SimulationState& s) {
+  const TimeStepChoice c = choose_time_step(s);
+  s.dt = c.dt;
+  s.dt_limit = c.limit;
+}
+
+void sample(const Scene& scene, const Params& prm, SimulationState& s) {
+  const TimeStepChoice c = choose_time_step(s);
+  const DensityRange dr = fluid_density_range(s.particles);
+  std::vector<double> row = {s.time,
+                             static_cast<double>(s.step),
+                             s.dt,
+                             kinetic_energy(s.particles),
+                             dr.min,
+                             dr.max,
+                             c.c_max > 0.0 ? c.v_max / c.c_max : 0.0};
+  scene.sample(prm, s, row);
+  s.series.rows.push_back(std::move(row));
+}
+
+CheckpointMeta save_meta(const SimulationState& s, const std::string& scene, const Params& prm) {
+  CheckpointMeta m;
+  m.scalars = s.scene_state;
+  m.scalars["run.step"] = static_cast<double>(s.step);
+  m.scalars["run.time"] = s.time;
+  m.scalars["run.dt"] = s.dt;
+  m.scalars["run.damping"] = s.damping;
+  m.scalars["run.neighbor_builds"] = static_cast<double>(s.neighbors.builds);
+  m.texts["scene"] = scene;
+  m.texts["parameters"] = prm.canonical();
+  m.texts["dt_limit"] = s.dt_limit;
+  m.texts["physics_version"] = std::to_string(physics_version);
+  m.series = s.series;
+  return m;
+}
+
+void restore(const std::string& path, const std::string& scene, const Params& prm, SimulationState& s) {
+  CheckpointMeta m;
+  read_checkpoint(path, s.particles, m);
+  if (m.texts["scene"] != scene || m.texts["parameters"] != prm.canonical())
+    throw std::runtime_error("checkpoint " + path + " belongs to another scene or other parameters");
+  if (m.texts["physics_version"] != std::to_string(physics_version))
+    throw std::runtime_error("checkpoint " + path + " was written by another physics version");
+  auto take = [&](const std::string& k) {
+    auto it = m.scalars.find(k);
+    if (it == m.scalars.end()) throw std::runtime_error("checkpoint " + path + " lacks " + k);
+    const double v = it->second;
+    m.scalars.erase(it);
+    return v;
+  };
+  s.step = static_cast<long>(take("run.step"));
+  s.time = take("run.time");
+  s.dt = take("run.dt");
+  s.damping = take("run.damping");
+  s.neighbors.builds = static_cast<std::uint64_t>(take("run.neighbor_builds"));
+  s.dt_limit = m.texts["dt_limit"];
+  s.scene_state = std::move(m.scalars);
+  s.series = std::move(m.series);
+  // The lists of the run that wrote the checkpoint, rebuilt from its reference positions.
+  build_lists_from_reference(s.particles, s.neighbors, s.threads);
+}
+
+void finish_common(const SimulationState& s, double wall_seconds, RunResult& r) {
+  r.scalars["n_particles"] = static_cast<double>(s.particles.n_fluid());
+  r.scalars["n_wall_particles"] = static_cast<double>(s.particles.n_wall());
+  r.scalars["steps"] = static_cast<double>(s.step);
+  r.scalars["simulated_time"] = s.time;
+  r.scalars["wall_seconds"] = wall_seconds;
+  r.scalars["dt_last"] = s.dt;
+  r.scalars["neighbor_builds"] = static_cast<double>(s.neighbors.builds);
+  r.scalars["physics_version"] = physics_version;
+  // Which limit governed dt: the one that set it for the most steps (all counts reported).
+  std::string governing;
+  double most = -1.0;
+  for (const auto& lim : kTimeStepLimits) {
+    auto it = s.scene_state.find("dt_steps." + lim);
+    const double n = it == s.scene_state.end() ? 0.0 : it->second;
+    r.scalars["dt_steps_" + lim] = n;
+    if (n > most) {
+      most = n;
+      governing = lim;
+    }
+  }
+  r.texts["dt_limit"] = governing;
+  r.texts["code_version"] = code_version;
+  r.texts["build_type"] = build_type;
+  const int cdmin = s.series.column("density_min"), cdmax = s.series.column("density_max"),
+            cm = s.series.column("mach"), cdt = s.series.column("dt");
+  if (!s.series.rows.empty()) {
+    double dmin = 1e300, dmax = -1e300, mach = 0.0, dtmin = 1e300, dtmax = 0.0;
+    for (const auto& row : s.series.rows) {
+      dmin = std::min(dmin, row[static_cast<std::size_t>(cdmin)]);
+      dmax = std::max(dmax, row[static_cast<std::size_t>(cdmax)]);
+      mach = std::max(mach, row[static_cast<std::size_t>(cm)]);
+      dtmin = std::min(dtmin, row[static_cast<std::size_t>(cdt)]);
+      dtmax = std::max(dtmax, row[static_cast<std::size_t>(cdt)]);
+    }
+    r.scalars["density_min"] = dmin;
+    r.scalars["density_max"] = dmax;
+    r.scalars["mach_max"] = mach;
+    r.scalars["dt_min"] = dtmin;
+    r.scalars["dt_max"] = dtmax;
+  }
+}
+}  // namespace
+
+InvalidParameters::InvalidParameters(std::vector<ParamError> errors)
+    : std::runtime_error(join_errors(errors)), errors_(std::move(errors)) {}
+
+std::vector<std::string> scene_names() {
+  std::vector<std::string> names;
+  for (const Scene* s : scene_registry()) names.push_back(s->name());
+  return names;
+}
+
+std::vector<ParamDecl> scene_parameters(const std::string& name) {
+  const Scene& scene = scene_or_throw(name);
+  std::vector<ParamDecl> decls = common_parameters();
+  for (auto& own : scene.parameters()) {
+    auto it = std::find_if(decls.begin(), decls.end(), [&](const ParamDecl& d) { return d.key == own.key; });
+    if (it != decls.end()) *it = own;
+    else decls.push_back(own);
+  }
+  return decls;
+}
+
+RunResult run_scene(const SceneSpec& spec, const RunOptions& opt) {
+  const Scene& scene = scene_or_throw(spec.scene);
+  Params prm;
+  if (auto errors = resolve_params(scene_parameters(spec.scene), spec.values, prm); !errors.empty())
+    throw InvalidParameters(std::move(errors));
+
+  const auto t0 = std::chrono::steady_clock::now();
+  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  RunResult result;
+  SimulationState s;
+  configure(prm, s);
+  try {
+    if (!opt.restart_from.empty()) {
+      restore(opt.restart_from, spec.scene, prm, s);
+    } else {
+      scene.build(prm, s);
+      s.series.columns = kCommonColumns;
+      for (const auto& c : scene.sample_columns()) s.series.columns.push_back(c);
+      rebuild_neighbor_list(s.particles, s.neighbors, s.threads);
+      scene.update_schedules(prm, s);
+      evaluate_forces(s, 0.0);
+      set_time_step(s);
+      sample(scene, prm, s);
+    }
+  } catch (const std::exception& e) {
+    result.status = "failed";
+    result.reason = e.what();
+    return result;
+  }
+
+  const double end_time = prm.real("stop.end_time");
+  const long max_steps = static_cast<long>(prm.integer("stop.max_steps"));
+  const long sample_every = static_cast<long>(prm.integer("output.sample_every"));
+  const long snapshot_every = static_cast<long>(prm.integer("snapshots.every"));
+  const long start_step = s.step;
+  std::string stop_reason;
+  auto snapshot = [&] {
+    if (snapshot_every > 0 && !opt.snapshot_dir.empty() && s.step % snapshot_every == 0)
+      write_snapshot(opt.snapshot_dir, s.step / snapshot_every, s.particles, s.time, s.step);
+  };
+  try {
+    if (s.step == 0) snapshot();
+    while (true) {
+      if (s.time >= end_time) {
+        stop_reason = "end_time";
+        break;
+      }
+      if (s.step >= max_steps) {
+        stop_reason = "max_steps";
+        break;
+      }
+      if (auto why = scene.stop_reason(prm, s)) {
+        stop_reason = *why;
+        break;
+      }
+      const bool interrupted = (opt.interrupt && opt.interrupt->load()) ||
+                               (opt.interrupt_after_steps >= 0 && s.step - start_step >= opt.interrupt_after_steps);
+      if (interrupted) {
+        if (!opt.checkpoint_path.empty()) write_checkpoint(opt.checkpoint_path, s.particles, save_meta(s, spec.scene, prm));
+        result.status = "interrupted";
+        result.reason = opt.checkpoint_path.empty() ? "interrupted (no checkpoint path given)"
+                                                    : "interrupted; checkpoint written to " + opt.checkpoint_path;
+        finish_common(s, wall(), result);
+        result.series = s.series;
+        return result;
+      }
+
+      scene.update_schedules(prm, s);
+      s.scene_state["dt_steps." + s.dt_limit] += 1.0;
+      try {
+        advance(s);
+      } catch (const std::runtime_error&) {
+        // A diverged state can break the neighbour search (non-finite or far-flung positions);
+        // report it as the instability it is when a guard recognises it.
+        if (!check_stability(s)) throw;
+      }
+      set_time_step(s);
+      if (auto bad = check_stability(s)) {
+        result.status = "unstable";
+        result.reason = describe(*bad);
+        result.scalars["unstable_step"] = static_cast<double>(bad->step);
+        result.scalars["unstable_time"] = bad->time;
+        result.scalars["unstable_particle"] = static_cast<double>(bad->particle);
+        result.texts["unstable_quantity"] = bad->quantity;
+        result.texts["stop_reason"] = "unstable";
+        finish_common(s, wall(), result);
+        result.series = s.series;
+        return result;
+      }
+      if (s.step % sample_every == 0) {
+        sample(scene, prm, s);
+        if (opt.progress) opt.progress(Progress{s.step, s.time, end_time});
+      }
+      snapshot();
+      if (!opt.checkpoint_path.empty() && opt.checkpoint_every_steps > 0 && s.step % opt.checkpoint_every_steps == 0)
+        write_checkpoint(opt.checkpoint_path, s.particles, save_meta(s, spec.scene, prm));
+    }
+    if (s.series.rows.empty() || s.series.rows.back()[1] != static_cast<double>(s.step)) sample(scene, prm, s);
+    scene.finish(prm, s, result);
+  } catch (const std::exception& e) {
+    result.status = "failed";
+    result.reason = e.what();
+    finish_common(s, wall(), result);
+    result.series = s.series;
+    return result;
+  }
+  result.status = "ok";
+  result.texts["stop_reason"] = stop_reason;
+  finish_common(s, wall(), result);
+  result.series = std::move(s.series);
+  return result;
+}
+
+}  // namespace fracsph::solver

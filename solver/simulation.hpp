@@ -1,0 +1,63 @@
+#pragma once
+// The solver's one narrow interface: a scene spec in, a result and a time series out.
+// The campaign layer, the CLI and the tests call only this.
+#include <atomic>
+#include <functional>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "solver/params.hpp"
+#include "solver/series.hpp"
+
+namespace fracsph::solver {
+
+struct SceneSpec {
+  std::string scene;                            // a registered scene name
+  std::map<std::string, ParamValue> values;     // dotted keys as in the scene file
+};
+
+struct RunResult {
+  std::string status = "failed";                // ok | unstable | failed | interrupted
+  std::string reason;                           // why, for anything but ok
+  std::map<std::string, double> scalars;        // every numeric result (result.json)
+  std::map<std::string, std::string> texts;     // textual results: dt_limit, stop_reason, methods
+  TimeSeries series;                            // time, step, dt, kinetic_energy, scene columns
+};
+
+struct Progress {
+  long step = 0;
+  double time = 0.0, end_time = 0.0;
+};
+
+struct RunOptions {
+  std::string snapshot_dir;           // where snapshots go (if the scene asks for them)
+  std::string checkpoint_path;        // empty: no checkpoints
+  long checkpoint_every_steps = 0;    // 0: only when interrupted
+  std::string restart_from;           // checkpoint to continue from
+  const std::atomic<bool>* interrupt = nullptr;  // set by a signal: checkpoint and return
+  long interrupt_after_steps = -1;    // for tests: behave as interrupted after this many steps
+  std::function<void(const Progress&)> progress;  // called at every sample
+};
+
+// Invalid parameters: every error names the key and the allowed range.
+class InvalidParameters : public std::runtime_error {
+ public:
+  explicit InvalidParameters(std::vector<ParamError> errors);
+  const std::vector<ParamError>& errors() const { return errors_; }
+
+ private:
+  std::vector<ParamError> errors_;
+};
+
+std::vector<std::string> scene_names();
+// Every key a scene accepts (its own and the common ones), with defaults and ranges.
+// Throws InvalidParameters for an unknown scene.
+std::vector<ParamDecl> scene_parameters(const std::string& scene);
+
+// Validates the spec (throws InvalidParameters) and runs it. Physics failures are results
+// (status unstable), never exceptions; I/O failures become status failed with the reason.
+RunResult run_scene(const SceneSpec& spec, const RunOptions& options = {});
+
+}  // namespace fracsph::solver

@@ -1,0 +1,46 @@
+#pragma once
+// The complete state of a running simulation. Everything here that is not derivable from the
+// particle fields is written to checkpoints (see simulation.cpp: save/restore).
+#include <map>
+#include <string>
+
+#include "solver/forces.hpp"
+#include "solver/neighbors.hpp"
+#include "solver/particles.hpp"
+#include "solver/series.hpp"
+
+namespace fracsph::solver {
+
+// Axis-aligned box a fluid particle must stay in; leaving it is an instability.
+struct Domain {
+  double lo[3] = {-1e9, -1e9, -1e9};
+  double hi[3] = {1e9, 1e9, 1e9};
+};
+
+struct TimeStepControl {
+  double cfl = 0.25;        // C of physics.md
+  double spacing = 0.2944;  // lattice spacing Δ
+  double fixed_dt = 0.0;    // > 0: use this dt (for time-step series and the stiff test)
+  double dt_floor = 1e-5;   // a dt below this is a collapse: the run is unstable
+};
+
+struct SimulationState {
+  Particles particles;
+  NeighborList neighbors;
+  ForceModel model;
+  Domain domain;
+  TimeStepControl time_step;
+  int threads = 1;
+
+  long step = 0;
+  double time = 0.0;
+  double dt = 0.0;            // the step to take next
+  std::string dt_limit;       // which limit set dt: sound_speed | viscous | acceleration | fixed
+  double damping = 0.0;       // λ_d of the set-up damping in force this step (0 = none)
+
+  // The scene's own state (schedules, stop rule), checkpointed with everything else.
+  std::map<std::string, double> scene_state;
+  TimeSeries series;
+};
+
+}  // namespace fracsph::solver

@@ -1,0 +1,3 @@
+scene: zero_gravity_droplet
+stop:
+  end_time: .inf

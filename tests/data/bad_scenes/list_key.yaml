@@ -1,0 +1,3 @@
+scene: zero_gravity_droplet
+? [a, b]
+: 1

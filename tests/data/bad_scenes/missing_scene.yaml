@@ -1,0 +1,3 @@
+droplet_radius_h: 6
+fluid:
+  s_ff: 0.05

@@ -1,0 +1,5 @@
+scene: zero_gravity_droplet
+fluid:
+  s_ff:
+    - 0.05
+    - 0.10

@@ -1,0 +1,3 @@
+scene: zero_gravity_droplet
+threads:
+droplet_radius_h: 6

@@ -1,0 +1,2 @@
+scene: zero_gravity_droplet
+droplet_radius_h: "6"

@@ -1,0 +1,3 @@
+scene: zero_gravity_droplet
+fluid: &loop
+  again: *loop

@@ -1,0 +1,2 @@
+droplet_radius_h: 6
+scene: zero_gravity_droplett

@@ -1,0 +1,95 @@
+// The command line as a user meets it: exit codes, error messages, result files.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+struct CliRun {
+  int code = -1;
+  std::string output;
+};
+
+CliRun fracsph(const std::string& args) {
+  const std::string cmd = std::string(FRACSPH_BINARY) + " " + args + " 2>&1";
+  CliRun r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, pipe)) r.output += buf;
+  const int status = ::pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path temp_dir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("fracsph_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+}  // namespace
+
+TEST(Cli, HelpOnEverySubcommand) {
+  for (const char* sub : {"", "simulate ", "scenes "}) {
+    const CliRun r = fracsph(std::string(sub) + "--help");
+    EXPECT_EQ(r.code, 0) << sub << r.output;
+    EXPECT_NE(r.output.find("Usage"), std::string::npos) << r.output;
+  }
+}
+
+TEST(Cli, BadSceneFileExitsTwoNamingFileKeyAndRange) {
+  const fs::path d = temp_dir("bad");
+  write(d / "bad.yaml", "scene: zero_gravity_droplet\nfluid:\n  viscosity: -3\n");
+  const CliRun r = fracsph("simulate " + (d / "bad.yaml").string() + " --out " + (d / "out").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("bad.yaml:3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("fluid.viscosity"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("[1e-06, 10000]"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d / "out")) << "nothing may be written for bad input";
+  fs::remove_all(d);
+}
+
+TEST(Cli, SimulateWritesResultSeriesAndSnapshots) {
+  const fs::path d = temp_dir("ok");
+  write(d / "drop.yaml",
+        "scene: zero_gravity_droplet\ndroplet_radius_h: 1.5\nrelax: { time: 2 }\nstop: { end_time: 4 }\n"
+        "snapshots: { every: 20 }\n");
+  const CliRun r = fracsph("simulate " + (d / "drop.yaml").string() + " --quiet --out " + (d / "out").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(d / "out" / "result.json");
+  const auto j = nlohmann::json::parse(in);
+  for (const char* key : {"status", "reason", "n_particles", "steps", "simulated_time", "wall_seconds", "mean_density",
+                          "virial_pressure", "surface_tension", "droplet_radius", "dt_limit", "code_version"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["dt_limit"], "sound_speed");
+  EXPECT_GE(j["simulated_time"].get<double>(), 4.0);
+  std::ifstream csv(d / "out" / "series.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("time,step,dt,kinetic_energy", 0), 0u) << header;
+  EXPECT_TRUE(fs::exists(d / "out" / "snapshots" / "snapshots.xdmf"));
+  EXPECT_TRUE(fs::exists(d / "out" / "snapshots" / "snapshot_000000.h5"));
+  fs::remove_all(d);
+}
+
+TEST(Cli, OverrideWithSetAndRejectBadOverride) {
+  const fs::path d = temp_dir("set");
+  write(d / "drop.json", R"({"scene": "zero_gravity_droplet", "droplet_radius_h": 1.5})");
+  CliRun r = fracsph("simulate " + (d / "drop.json").string() + " --quiet --set stop.end_time=1 --out " + (d / "o").string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  r = fracsph("simulate " + (d / "drop.json").string() + " --set stop.end_tme=1 --out " + (d / "o2").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("stop.end_tme"), std::string::npos) << r.output;
+  fs::remove_all(d);
+}

@@ -1,0 +1,94 @@
+// Density (eq. 4) and momentum equation (eq. 1): conservation and reference values.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "solver/forces.hpp"
+#include "solver/kernel.hpp"
+
+using namespace fracsph::solver;
+
+namespace {
+void random_cloud(Particles& p, int n, double box, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, box), v(-0.1, 0.1);
+  for (int i = 0; i < n; ++i) p.add(ParticleKind::Fluid, u(rng), u(rng), u(rng));
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.vsx[i] = v(rng);
+    p.vsy[i] = v(rng);
+    p.vsz[i] = v(rng);
+  }
+}
+}  // namespace
+
+TEST(Forces, InternalForcesSumToZero) {
+  // Pressure, viscosity and the pairwise force are antisymmetric in i, j: Σ_i m a_i = 0.
+  Particles p;
+  random_cloud(p, 2000, 4.0, 11);  // ≈ 31 per unit volume: dense, with pressure > 0
+  NeighborList nl;
+  rebuild_neighbor_list(p, nl, 1, /*reorder=*/false);
+  ForceModel m;
+  m.viscosity = 0.5;
+  // Random clouds have density spikes the vdW pole cannot take; the linear EOS has none.
+  m.eos.kind = EosKind::Linear;
+  m.eos.rho0 = 25.0;
+  compute_density(p, nl, m.eos, 1);
+  compute_accelerations(p, nl, m, 1);
+  double sx = 0, sy = 0, sz = 0, mag = 0;
+  int pressured = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    sx += p.ax[i];
+    sy += p.ay[i];
+    sz += p.az[i];
+    mag += std::abs(p.ax[i]) + std::abs(p.ay[i]) + std::abs(p.az[i]);
+    pressured += p.p[i] > 0.0;
+  }
+  ASSERT_GT(mag, 1.0);
+  ASSERT_GT(pressured, 1000);  // the pressure term is exercised
+  EXPECT_LT(std::abs(sx) + std::abs(sy) + std::abs(sz), 1e-12 * mag);
+}
+
+TEST(Forces, TwoParticleReferenceValues) {
+  // Two fluid particles at r = 0.5 along x: every term by hand.
+  Particles p;
+  p.add(ParticleKind::Fluid, 0.0, 0.0, 0.0);
+  p.add(ParticleKind::Fluid, 0.5, 0.0, 0.0);
+  p.vsx = {0.1, -0.1};
+  NeighborList nl;
+  rebuild_neighbor_list(p, nl, 1, false);
+  ForceModel m;
+  m.eos.kind = EosKind::Linear;
+  m.eos.rho0 = 1.0;  // so that these two particles have pressure
+  m.viscosity = 0.2;
+  m.s_ff = 0.05;
+  compute_density(p, nl, m.eos, 1);
+  const double rho = kernel_w(0.0) + kernel_w(0.5);
+  EXPECT_DOUBLE_EQ(p.rho[0], rho);
+  const double P = rho - 1.0;
+  EXPECT_DOUBLE_EQ(p.p[0], P);
+  compute_accelerations(p, nl, m, 1);
+  const double r = 0.5, dw = kernel_dw(r);
+  // e_01 = (x0 − x1)/r = −x̂.
+  const double pressure = -(2.0 * P / (rho * rho)) * dw * (-1.0);
+  const double pair = 0.05 * pairwise_force_shape(r) * (-1.0);
+  const double visc = 2.0 * 0.2 / (rho * rho) * r * dw / (r * r + 1e-3) * (0.1 - (-0.1));
+  EXPECT_NEAR(p.ax[0], pressure + pair + visc, 1e-14);
+  EXPECT_NEAR(p.ax[1], -(pressure + pair + visc), 1e-14);
+  EXPECT_LT(pressure, 0.0);  // repelled (pushed to −x, away from particle 1)
+  EXPECT_LT(visc, 0.0);      // viscosity opposes the relative velocity (+0.1 vs −0.1)
+  EXPECT_EQ(p.ay[0], 0.0);
+}
+
+TEST(Forces, WallDensityAddsFluidToFixedBase) {
+  Particles p;
+  p.add(ParticleKind::Fluid, 0.0, 0.0, 0.4);
+  p.add(ParticleKind::Wall, 0.0, 0.0, 0.0);
+  p.rho_wall_base[1] = 30.0;
+  NeighborList nl;
+  rebuild_neighbor_list(p, nl, 1, false);
+  EquationOfState eos;
+  compute_density(p, nl, eos, 1);
+  EXPECT_DOUBLE_EQ(p.rho[0], kernel_w(0.0) + kernel_w(0.4));
+  EXPECT_DOUBLE_EQ(p.rho[1], 30.0 + kernel_w(0.4));
+}

@@ -1,0 +1,105 @@
+// Verlet lists from the cell-linked list equal brute force, including particles on cell faces.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "solver/neighbors.hpp"
+
+using namespace fracsph::solver;
+
+namespace {
+std::vector<std::uint32_t> listed_within(const Particles& p, const NeighborList& nl, std::size_t i, double r) {
+  std::vector<std::uint32_t> out;
+  for (auto k = nl.begin(i); k < nl.end(i); ++k) {
+    const auto j = nl.index[k];
+    const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+    if (dx * dx + dy * dy + dz * dz < r * r) out.push_back(j);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+}  // namespace
+
+TEST(Neighbors, EqualBruteForceOnRandomCloudWithFaceParticles) {
+  Particles p;
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> u(0.0, 6.0);
+  for (int i = 0; i < 1500; ++i) p.add(ParticleKind::Fluid, u(rng), u(rng), u(rng));
+  // Particles exactly on cell faces and corners (cell edge 1.2 from the minimum at 0).
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) p.add(ParticleKind::Fluid, 1.2 * i, 1.2 * j, 2.4);
+  p.add(ParticleKind::Fluid, 0.0, 0.0, 0.0);
+  NeighborList nl;
+  rebuild_neighbor_list(p, nl, 1);
+  ASSERT_EQ(nl.offsets.size(), p.size() + 1);
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto expect = brute_force_neighbors(p, i, nl.cutoff + nl.skin);
+    EXPECT_EQ(listed_within(p, nl, i, nl.cutoff + nl.skin), expect) << "particle " << i;
+    total += expect.size();
+  }
+  EXPECT_GT(total, 10000u);  // the cloud is dense enough for the test to mean something
+}
+
+TEST(Neighbors, WallsListFluidOnlyAndFluidListsWalls) {
+  Particles p;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 3.0);
+  for (int i = 0; i < 300; ++i) p.add(ParticleKind::Fluid, u(rng), u(rng), 0.3 + u(rng));
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) p.add(ParticleKind::Wall, 0.3 * i, 0.3 * j, 0.0);
+  NeighborList nl;
+  rebuild_neighbor_list(p, nl, 2);
+  // Reordering keeps fluid before walls.
+  for (std::size_t i = 0; i < p.size(); ++i)
+    EXPECT_EQ(p.kind[i], i < p.n_fluid() ? 0 : 1);
+  const double r = nl.cutoff + nl.skin;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    auto expect = brute_force_neighbors(p, i, r);
+    if (i >= p.n_fluid())
+      std::erase_if(expect, [&](std::uint32_t j) { return j >= p.n_fluid(); });
+    EXPECT_EQ(listed_within(p, nl, i, r), expect) << "particle " << i;
+  }
+}
+
+TEST(Neighbors, ThreadCountDoesNotChangeLists) {
+  auto build = [](int threads) {
+    Particles p;
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(0.0, 5.0);
+    for (int i = 0; i < 2000; ++i) p.add(ParticleKind::Fluid, u(rng), u(rng), u(rng));
+    NeighborList nl;
+    rebuild_neighbor_list(p, nl, threads);
+    return std::make_pair(nl.index, std::vector<double>(p.x));
+  };
+  EXPECT_EQ(build(1), build(2));
+}
+
+TEST(Neighbors, StaleAfterHalfSkinDisplacement) {
+  Particles p;
+  p.add(ParticleKind::Fluid, 0, 0, 0);
+  p.add(ParticleKind::Fluid, 0.5, 0, 0);
+  NeighborList nl;
+  rebuild_neighbor_list(p, nl, 1);
+  EXPECT_FALSE(neighbor_list_stale(p, nl));
+  p.x[0] += 0.49 * nl.skin;
+  EXPECT_FALSE(neighbor_list_stale(p, nl));
+  p.x[0] += 0.02 * nl.skin;
+  EXPECT_TRUE(neighbor_list_stale(p, nl));
+}
+
+TEST(Neighbors, EqualBruteForceWithoutReordering) {
+  // The lists must not depend on the particles being sorted by cell (e.g. the particle order
+  // restored from a checkpoint, or a caller that keeps its own order).
+  Particles p;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 4.0);
+  for (int i = 0; i < 1200; ++i) p.add(ParticleKind::Fluid, u(rng), u(rng), u(rng));
+  const std::vector<double> x_before = p.x;
+  NeighborList nl;
+  rebuild_neighbor_list(p, nl, 1, /*reorder=*/false);
+  ASSERT_EQ(p.x, x_before);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    EXPECT_EQ(listed_within(p, nl, i, nl.cutoff + nl.skin), brute_force_neighbors(p, i, nl.cutoff + nl.skin)) << i;
+}

@@ -1,0 +1,85 @@
+// A run stopped and restarted from its checkpoint ends bit-identical to one that ran straight
+// through; 1 thread and 2 threads give bit-identical results.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <unistd.h>
+
+#include "solver/simulation.hpp"
+
+using namespace fracsph::solver;
+
+namespace {
+SceneSpec small_drop(int threads) {
+  // ≈ 550 particles, 120 steps; damping ends at t = 3 so the schedule switches mid-run, and the
+  // neighbour lists are rebuilt (and particles reordered) several times.
+  return SceneSpec{"zero_gravity_droplet",
+                   {{"droplet_radius_h", 1.5},
+                    {"relax.time", 3.0},
+                    {"stop.end_time", 1e6},
+                    {"stop.max_steps", 120.0},
+                    {"output.sample_every", 1.0},
+                    {"neighbors.skin", 0.05},
+                    {"threads", static_cast<double>(threads)}}};
+}
+
+bool bitwise_equal(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void expect_identical(const RunResult& a, const RunResult& b) {
+  ASSERT_EQ(a.status, "ok") << a.reason;
+  ASSERT_EQ(b.status, "ok") << b.reason;
+  ASSERT_EQ(a.series.columns, b.series.columns);
+  ASSERT_EQ(a.series.rows.size(), b.series.rows.size());
+  for (std::size_t r = 0; r < a.series.rows.size(); ++r)
+    for (std::size_t c = 0; c < a.series.columns.size(); ++c)
+      ASSERT_TRUE(bitwise_equal(a.series.rows[r][c], b.series.rows[r][c]))
+          << "row " << r << " column " << a.series.columns[c] << ": " << a.series.rows[r][c] << " vs "
+          << b.series.rows[r][c];
+  for (const auto& [k, v] : a.scalars) {
+    if (k == "wall_seconds") continue;
+    ASSERT_TRUE(b.scalars.count(k)) << k;
+    EXPECT_TRUE(bitwise_equal(v, b.scalars.at(k))) << k << ": " << v << " vs " << b.scalars.at(k);
+  }
+  EXPECT_EQ(a.texts.at("dt_limit"), b.texts.at("dt_limit"));
+}
+}  // namespace
+
+TEST(Restart, EqualsContinuousRunBitwise) {
+  const RunResult straight = run_scene(small_drop(1));
+  ASSERT_GT(straight.scalars.at("neighbor_builds"), 2.0);  // reordering happened in between
+
+  const auto ckpt = std::filesystem::temp_directory_path() / ("fracsph_restart_" + std::to_string(::getpid()) + ".h5");
+  RunOptions stop;
+  stop.checkpoint_path = ckpt.string();
+  stop.interrupt_after_steps = 47;
+  const RunResult first = run_scene(small_drop(1), stop);
+  ASSERT_EQ(first.status, "interrupted") << first.reason;
+  ASSERT_EQ(first.scalars.at("steps"), 47.0);
+
+  RunOptions resume;
+  resume.restart_from = ckpt.string();
+  const RunResult second = run_scene(small_drop(1), resume);
+  std::filesystem::remove(ckpt);
+  expect_identical(straight, second);
+}
+
+TEST(Restart, RefusesCheckpointOfOtherParameters) {
+  const auto ckpt = std::filesystem::temp_directory_path() / ("fracsph_other_" + std::to_string(::getpid()) + ".h5");
+  RunOptions stop;
+  stop.checkpoint_path = ckpt.string();
+  stop.interrupt_after_steps = 5;
+  ASSERT_EQ(run_scene(small_drop(1), stop).status, "interrupted");
+  SceneSpec other = small_drop(1);
+  other.values["fluid.viscosity"] = 0.1;
+  RunOptions resume;
+  resume.restart_from = ckpt.string();
+  const RunResult r = run_scene(other, resume);
+  std::filesystem::remove(ckpt);
+  EXPECT_EQ(r.status, "failed");
+  EXPECT_NE(r.reason.find("other parameters"), std::string::npos) << r.reason;
+}
+
+TEST(Threads, OneAndTwoThreadsBitwiseEqual) {
+  expect_identical(run_scene(small_drop(1)), run_scene(small_drop(2)));
+}
