@@ -1,6 +1,7 @@
 #include "campaign/document.hpp"
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <string_view>
 
 namespace fracsph::campaign {
@@ -497,23 +499,60 @@ std::string yaml_error_text(const YAML::Exception& e) {
   return "invalid YAML: " + sentence(e.msg);
 }
 
+// Parses without building anything: used only to count documents.
+class IgnoreEvents : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// Runs a yaml-cpp call, turning its exceptions into an InputError at the line they name.
+template <class F>
+auto yaml_call(const std::string& path, F&& f) {
+  try {
+    return f();
+  } catch (const YAML::Exception& e) {
+    const std::string where = e.mark.is_null() ? path : path + ":" + std::to_string(e.mark.line + 1);
+    throw InputError(where + ": " + yaml_error_text(e));
+  }
+}
+
+// How many documents TEXT holds, counting no further than 2. Not YAML::LoadAll: in yaml-cpp
+// 0.7 it loops forever (allocating without bound) on a stray ',' at top level, because the
+// parser then yields empty documents without consuming anything. Stopping at 2 bounds it.
+int count_documents(const std::string& path, const std::string& text) {
+  return yaml_call(path, [&] {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    IgnoreEvents ignore;
+    int n = 0;
+    while (n < 2 && parser.HandleNextDocument(ignore)) ++n;
+    return n;
+  });
+}
+
 Document parse_yaml(const std::string& path, const std::string& text) {
   Document doc;
   doc.path = path;
   doc.is_yaml = true;
-  std::vector<YAML::Node> docs;
-  try {
-    docs = YAML::LoadAll(text);
-  } catch (const YAML::Exception& e) {
-    const std::string where =
-        e.mark.is_null() ? path : path + ":" + std::to_string(e.mark.line + 1);
-    throw InputError(where + ": " + yaml_error_text(e));
-  }
-  if (docs.empty()) throw InputError(path + ": is empty (no YAML document in it).");
-  if (docs.size() > 1)
-    throw InputError(path + ": holds " + std::to_string(docs.size()) +
-                     " YAML documents (separated by '---'); an input file holds exactly one.");
-  YamlConverter(doc).convert_root(docs.front());
+  const YAML::Node first = yaml_call(path, [&] { return YAML::Load(text); });
+  // Counted after the first document loaded, so that its errors are the ones reported.
+  const int documents = count_documents(path, text);
+  if (documents == 0) throw InputError(path + ": is empty (no YAML document in it).");
+  YamlConverter(doc).convert_root(first);
+  require_mapping(doc);
+  if (documents > 1)
+    throw InputError(path + ": holds more than one YAML document (separated by '---'), or text "
+                            "after the end of the first; an input file holds exactly one.");
   return doc;
 }
 

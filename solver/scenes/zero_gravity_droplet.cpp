@@ -5,7 +5,6 @@
 
 #include "solver/diagnostics.hpp"
 #include "solver/integrator.hpp"
-#include "solver/kernel.hpp"
 #include "solver/scene.hpp"
 
 namespace fracsph::solver {
@@ -26,6 +25,8 @@ class ZeroGravityDroplet final : public Scene {
         D::real("stop.end_time", 400.0, 0.0, 1e8, "simulated time at which the run stops"),
         D::real("stop.equilibrium_kinetic_energy", 0.0, 0.0, 1.0,
                 "stop once the kinetic energy per particle after set-up falls below this (0 = off)"),
+        D::real("measure.virial_depth", 1.0, 0.0, 10.0,
+                "P0 is summed over pairs with midpoint within R - depth of the centre (eq. 7: depth = h)"),
         D::real("measure.window", 0.5, 0.05, 1.0,
                 "fraction of the time after set-up, at the end, over which P0, R and sigma are averaged"),
     };
@@ -54,10 +55,11 @@ class ZeroGravityDroplet final : public Scene {
     return {"virial_pressure", "droplet_radius", "interior_density", "surface_tension"};
   }
 
-  void sample(const Params&, const SimulationState& s, std::vector<double>& row) const override {
+  void sample(const Params& prm, const SimulationState& s, std::vector<double>& row) const override {
     const auto c = fluid_centre_of_mass(s.particles);
     const DropSize size = drop_size(s.particles, c);
-    const double p0 = virial_pressure(s.particles, s.neighbors, s.model, c, size.radius - kernel_support);
+    const double p0 =
+        virial_pressure(s.particles, s.neighbors, s.model, c, size.radius - prm.real("measure.virial_depth"));
     row.push_back(p0);
     row.push_back(size.radius);
     row.push_back(size.interior_density);
@@ -89,7 +91,7 @@ class ZeroGravityDroplet final : public Scene {
     out.scalars["measure_samples"] = static_cast<double>(p0.count);
     out.texts["surface_tension_method"] =
         "Young-Laplace sigma = R P0 / 2 (eq. 6); P0 virial pressure (eq. 7) over pairs with midpoint within "
-        "R - h of the centre of mass; R = (3N/(4 pi rho_interior))^(1/3); window means after set-up";
+        "R - measure.virial_depth (default h) of the centre of mass; R = (3N/(4 pi rho_interior))^(1/3); window means after set-up";
   }
 };
 

@@ -328,7 +328,10 @@ const BadFile kBadFiles[] = {
     {"top_level_list.yaml", {"top_level_list.yaml:1", "top level must be a mapping", "a list"}},
     {"top_level_scalar.yaml", {"top_level_scalar.yaml:1", "top level must be a mapping"}},
     {"top_level_list.json", {"top_level_list.json", "top level must be a mapping", "a list"}},
-    {"two_documents.yaml", {"two_documents.yaml", "2 YAML documents"}},
+    // yaml-cpp's LoadAll would loop forever on these
+    {"only_comma.yaml", {"only_comma.yaml:1", "top level must be a mapping", "nothing"}},
+    {"stray_comma.yaml", {"stray_comma.yaml:2", "invalid YAML"}},
+    {"two_documents.yaml", {"two_documents.yaml", "more than one YAML document"}},
     // Syntax
     {"malformed.json", {"malformed.json:6", "invalid JSON", "byte 93", "line 6", "unexpected end of input"}},
     {"bad_indentation.yaml", {"bad_indentation.yaml:4", "invalid YAML"}},

@@ -1,0 +1,2 @@
+scene: zero_gravity_droplet
+,
