@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "solver/kernel.hpp"
 
@@ -63,11 +64,11 @@ double virial_pressure(const Particles& p, const NeighborList& nl, const ForceMo
     for (std::uint64_t k = nl.begin(i); k < nl.end(i); ++k) {
       const std::uint32_t j = nl.index[k];
       if (j <= i || j >= nf) continue;  // each fluid pair once
-      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+      double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+      nl.box.nearest_image(dx, dy, dz);
       const double r2 = dx * dx + dy * dy + dz * dz;
       if (r2 >= 1.0) continue;
-      const double mx = 0.5 * (p.x[i] + p.x[j]) - c[0], my = 0.5 * (p.y[i] + p.y[j]) - c[1],
-                   mz = 0.5 * (p.z[i] + p.z[j]) - c[2];
+      const double mx = p.x[i] - 0.5 * dx - c[0], my = p.y[i] - 0.5 * dy - c[1], mz = p.z[i] - 0.5 * dz - c[2];
       if (mx * mx + my * my + mz * mz >= rv2) continue;
       const double r = std::sqrt(r2);
       // r_ij · f_ij with f_ij along e_ij (m = 1): pressure part of eq. (1) and eq. (3).
@@ -77,6 +78,74 @@ double virial_pressure(const Particles& p, const NeighborList& nl, const ForceMo
   }
   const double volume = 4.0 / 3.0 * std::numbers::pi * r_virial * r_virial * r_virial;
   return sum / (3.0 * volume);
+}
+
+DropShape sessile_drop_shape(const Particles& p, double wall_surface, double spacing) {
+  DropShape d;
+  const std::size_t nf = p.n_fluid();
+  if (nf == 0) return d;
+  const auto c = fluid_centre_of_mass(p);
+  d.axis[0] = c[0];
+  d.axis[1] = c[1];
+  const double half = 0.5 * spacing;
+  double z_max = -1e300, z_min = 1e300;
+  for (std::size_t i = 0; i < nf; ++i) {
+    z_max = std::max(z_max, p.z[i]);
+    z_min = std::min(z_min, p.z[i]);
+    if (p.z[i] < wall_surface) ++d.below_wall;
+  }
+  d.height = z_max + half - wall_surface;
+  // Hull in horizontal slabs one spacing thick, from the lowest fluid layer up: the outermost
+  // radial distance from the axis in each slab (the paper's particle hull in vertical slices,
+  // taken all around the axis).
+  const int slabs = std::max(1, static_cast<int>(std::ceil((z_max - z_min) / spacing + 0.5)));
+  std::vector<double> r_out(static_cast<std::size_t>(slabs), -1.0);
+  for (std::size_t i = 0; i < nf; ++i) {
+    const int k = std::clamp(static_cast<int>(std::floor((p.z[i] - z_min) / spacing + 0.5)), 0, slabs - 1);
+    const double r = std::hypot(p.x[i] - c[0], p.y[i] - c[1]);
+    r_out[static_cast<std::size_t>(k)] = std::max(r_out[static_cast<std::size_t>(k)], r);
+  }
+  d.base_radius = r_out[0] + half;
+  d.contact_angle_cap = 2.0 * std::atan2(d.height, d.base_radius) * 180.0 / std::numbers::pi;
+  // Circle centred on the axis through the hull points (r, z): r² + z² = 2 z z_c + (R_c² − z_c²),
+  // linear least squares in z_c and C = R_c² − z_c². The first slab (in the wall's kernel
+  // range, where the hull is pulled by the wall) and the top slab (a cap of few particles) are
+  // left out; the angle is where the circle meets the wall surface.
+  double s1 = 0, sz = 0, szz = 0, sq = 0, szq = 0;
+  int n = 0;
+  for (int k = 1; k + 1 < slabs; ++k) {
+    if (r_out[static_cast<std::size_t>(k)] < 0.0) continue;
+    const double r = r_out[static_cast<std::size_t>(k)] + half;
+    const double z = z_min + k * spacing;
+    const double q = r * r + z * z;
+    s1 += 1;
+    sz += z;
+    szz += z * z;
+    sq += q;
+    szq += z * q;
+    ++n;
+  }
+  d.fit_points = n;
+  const double det = s1 * szz - sz * sz;
+  if (n >= 3 && det > 0.0) {
+    const double two_zc = (s1 * szq - sz * sq) / det;
+    const double cc = (szz * sq - sz * szq) / det;
+    const double zc = 0.5 * two_zc;
+    const double rc = std::sqrt(std::max(0.0, cc + zc * zc));
+    if (rc > 0.0) {
+      const double cosv = std::clamp((wall_surface - zc) / rc, -1.0, 1.0);
+      d.contact_angle_fit = std::acos(cosv) * 180.0 / std::numbers::pi;
+      double ss = 0.0;
+      for (int k = 1; k + 1 < slabs; ++k) {
+        if (r_out[static_cast<std::size_t>(k)] < 0.0) continue;
+        const double r = r_out[static_cast<std::size_t>(k)] + half, z = z_min + k * spacing;
+        const double e = std::hypot(r, z - zc) - rc;
+        ss += e * e;
+      }
+      d.fit_rms = std::sqrt(ss / n);
+    }
+  }
+  return d;
 }
 
 DensityRange fluid_density_range(const Particles& p) {

@@ -28,6 +28,20 @@ DropSize drop_size(const Particles& p, const std::array<double, 3>& centre);
 double virial_pressure(const Particles& p, const NeighborList& nl, const ForceModel& model,
                        const std::array<double, 3>& centre, double r_virial);
 
+// The shape of a drop resting on a horizontal wall whose surface is the plane z = wall_surface.
+// Particle centres lie half a spacing inside the liquid surface, so every outer extent gets Δ/2.
+struct DropShape {
+  double height = 0.0;          // H: top of the drop above the wall surface
+  double base_radius = 0.0;     // a: radius of the wetted footprint (the first fluid layer)
+  double contact_angle_cap = 0.0;  // degrees, spherical cap θ = 2 atan(H/a)
+  double contact_angle_fit = 0.0;  // degrees, circle fitted to the hull in vertical slices
+  double fit_rms = 0.0;         // rms distance of the hull points from the fitted circle
+  int fit_points = 0;
+  double axis[2] = {0.0, 0.0};  // x, y of the drop axis (centre of mass)
+  std::size_t below_wall = 0;   // fluid particles below the wall surface (should be 0)
+};
+DropShape sessile_drop_shape(const Particles& p, double wall_surface, double spacing);
+
 struct DensityRange {
   double min = 0.0, max = 0.0;
 };

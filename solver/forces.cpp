@@ -13,6 +13,7 @@ void compute_density(Particles& p, const NeighborList& nl, const EquationOfState
   const double* __restrict z = p.z.data();
   const std::uint32_t* __restrict idx = nl.index.data();
   const double self = kernel_w(0.0);
+  const Periodicity box = nl.box;
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     // Fluid: self-contribution; walls: their precomputed wall–wall sum (which includes self).
@@ -20,7 +21,8 @@ void compute_density(Particles& p, const NeighborList& nl, const EquationOfState
     const double xi = x[i], yi = y[i], zi = z[i];
     for (std::uint64_t k = nl.begin(i); k < nl.end(i); ++k) {
       const std::uint32_t j = idx[k];
-      const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+      double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+      box.nearest_image(dx, dy, dz);
       const double r2 = dx * dx + dy * dy + dz * dz;
       if (r2 < 1.0) rho += kernel_w(std::sqrt(r2));
     }
@@ -48,6 +50,7 @@ void compute_accelerations(Particles& p, const NeighborList& nl, const ForceMode
   const double s_of_kind[2] = {m.s_ff, m.s_fs};
   const double two_mu = 2.0 * m.viscosity;
   const double eps2 = m.visc_eps2;
+  const Periodicity box = nl.box;
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = 0; i < nf; ++i) {
     const double xi = x[i], yi = y[i], zi = z[i];
@@ -57,7 +60,8 @@ void compute_accelerations(Particles& p, const NeighborList& nl, const ForceMode
     double fx = 0.0, fy = 0.0, fz = 0.0;
     for (std::uint64_t k = nl.begin(i); k < nl.end(i); ++k) {
       const std::uint32_t j = idx[k];
-      const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+      double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+      box.nearest_image(dx, dy, dz);
       const double r2 = dx * dx + dy * dy + dz * dz;
       if (r2 >= 1.0) continue;
       const double r = std::sqrt(r2);

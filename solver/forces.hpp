@@ -14,6 +14,7 @@ struct ForceModel {
   double s_ff = 0.05;         // fluid–fluid strength of eq. (3)
   double s_fs = 0.0;          // fluid–solid strength of eq. (3)
   double gravity[3] = {0.0, 0.0, 0.0};
+  bool extrapolated_wall_velocity = false;  // Adami 2012 instead of v_wall = 0 (walls.hpp)
 };
 
 // Density pass: ρ_i = Σ_j m_j W(r_ij) including i itself (eq. 4). Fluid sums fluid and wall

@@ -1,5 +1,7 @@
 #include "solver/integrator.hpp"
 
+#include "solver/walls.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -46,6 +48,7 @@ void evaluate_forces(SimulationState& s, double dt_pred) {
   Particles& p = s.particles;
   if (neighbor_list_stale(p, s.neighbors)) rebuild_neighbor_list(p, s.neighbors, s.threads);
   compute_density(p, s.neighbors, s.model.eos, s.threads);
+  if (s.model.extrapolated_wall_velocity && p.n_wall() > 0) set_extrapolated_wall_velocity(p, s.neighbors, s.threads);
   const double h = 0.5 * dt_pred;
   const std::size_t n = p.size(), nf = p.n_fluid();
   for (std::size_t i = 0; i < nf; ++i) {
@@ -73,6 +76,13 @@ void advance(SimulationState& s) {
     p.y[i] += dt * p.vy[i];
     p.z[i] += dt * p.vz[i];
   }
+  const Periodicity& box = s.neighbors.box;
+  if (box.any())
+    for (std::size_t i = 0; i < nf; ++i) {
+      p.x[i] = box.wrap(0, p.x[i]);
+      p.y[i] = box.wrap(1, p.y[i]);
+      p.z[i] = box.wrap(2, p.z[i]);
+    }
   evaluate_forces(s, dt);
   const double keep = s.damping > 0.0 ? 1.0 - s.damping * dt : 1.0;
   for (std::size_t i = 0; i < nf; ++i) {  // kick ½dt (+ set-up damping)

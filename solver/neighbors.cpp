@@ -13,10 +13,11 @@ namespace {
 
 struct CellGrid {
   double lo[3]{};
-  double edge = 1.0;
+  double edge[3]{1.0, 1.0, 1.0};
   long n[3]{1, 1, 1};
+  bool periodic[3]{false, false, false};
   [[nodiscard]] long coord(double v, int d) const {
-    long c = static_cast<long>(std::floor((v - lo[d]) / edge));
+    long c = static_cast<long>(std::floor((v - lo[d]) / edge[d]));
     return std::clamp(c, 0L, n[d] - 1);
   }
   [[nodiscard]] long cell(double px, double py, double pz) const {
@@ -25,9 +26,8 @@ struct CellGrid {
   [[nodiscard]] long count() const { return n[0] * n[1] * n[2]; }
 };
 
-CellGrid make_grid(const Particles& p, double edge) {
+CellGrid make_grid(const Particles& p, const Periodicity& box, double edge) {
   CellGrid g;
-  g.edge = edge;
   double hi[3];
   for (int d = 0; d < 3; ++d) {
     g.lo[d] = std::numeric_limits<double>::infinity();
@@ -41,9 +41,22 @@ CellGrid make_grid(const Particles& p, double edge) {
     }
   long total = 1;
   for (int d = 0; d < 3; ++d) {
-    if (!std::isfinite(g.lo[d]) || !std::isfinite(hi[d]))
-      throw std::runtime_error("non-finite particle position in neighbour search");
-    g.n[d] = std::max(1L, static_cast<long>(std::floor((hi[d] - g.lo[d]) / edge)) + 1);
+    if (box.periodic[d]) {
+      // Whole cells tile the period; at least 3, so that the 27 cells around a particle are
+      // distinct and no neighbour is visited twice through the wrap.
+      g.periodic[d] = true;
+      g.lo[d] = box.lo[d];
+      g.n[d] = static_cast<long>(std::floor(box.length[d] / edge));
+      if (g.n[d] < 3)
+        throw std::invalid_argument("periodic length " + std::to_string(box.length[d]) +
+                                    " is shorter than 3 (h + skin) = " + std::to_string(3 * edge));
+      g.edge[d] = box.length[d] / static_cast<double>(g.n[d]);
+    } else {
+      if (!std::isfinite(g.lo[d]) || !std::isfinite(hi[d]))
+        throw std::runtime_error("non-finite particle position in neighbour search");
+      g.edge[d] = edge;
+      g.n[d] = std::max(1L, static_cast<long>(std::floor((hi[d] - g.lo[d]) / edge)) + 1);
+    }
     total *= g.n[d];
   }
   // A particle far away would make a huge empty grid; the stability guard (domain box) stops
@@ -87,19 +100,34 @@ void sort_by_cell(const Particles& p, const CellGrid& g, std::size_t first, std:
   for (std::size_t k = 0; k < order.size(); ++k) perm[first + k] = static_cast<std::uint32_t>(first + order[k]);
 }
 
+// Neighbouring cells of c along one axis: c−1, c, c+1, wrapped on a periodic axis.
+int axis_cells(const CellGrid& g, int d, long c, long out[3]) {
+  int k = 0;
+  for (long o = -1; o <= 1; ++o) {
+    long v = c + o;
+    if (g.periodic[d]) v = (v + g.n[d]) % g.n[d];
+    else if (v < 0 || v >= g.n[d]) continue;
+    out[k++] = v;
+  }
+  return k;
+}
+
 template <class Visit>
-void for_candidates(const Particles& p, const CellGrid& g, const CellRanges& ranges, std::size_t i,
-                    double r2max, Visit&& visit) {
+void for_candidates(const Particles& p, const Periodicity& box, const CellGrid& g, const CellRanges& ranges,
+                    std::size_t i, double r2max, Visit&& visit) {
   const double xi = p.x_ref[i], yi = p.y_ref[i], zi = p.z_ref[i];
-  const long cx = g.coord(xi, 0), cy = g.coord(yi, 1), cz = g.coord(zi, 2);
-  for (long ix = std::max(0L, cx - 1); ix <= std::min(g.n[0] - 1, cx + 1); ++ix)
-    for (long iy = std::max(0L, cy - 1); iy <= std::min(g.n[1] - 1, cy + 1); ++iy)
-      for (long iz = std::max(0L, cz - 1); iz <= std::min(g.n[2] - 1, cz + 1); ++iz) {
-        const std::size_t c = static_cast<std::size_t>((ix * g.n[1] + iy) * g.n[2] + iz);
+  long cx[3], cy[3], cz[3];
+  const int nx = axis_cells(g, 0, g.coord(xi, 0), cx), ny = axis_cells(g, 1, g.coord(yi, 1), cy),
+            nz = axis_cells(g, 2, g.coord(zi, 2), cz);
+  for (int a = 0; a < nx; ++a)
+    for (int b = 0; b < ny; ++b)
+      for (int c3 = 0; c3 < nz; ++c3) {
+        const std::size_t c = static_cast<std::size_t>((cx[a] * g.n[1] + cy[b]) * g.n[2] + cz[c3]);
         for (std::uint32_t k = ranges.start[c]; k < ranges.start[c + 1]; ++k) {
           const std::uint32_t j = ranges.order[k];
           if (j == i) continue;
-          const double dx = xi - p.x_ref[j], dy = yi - p.y_ref[j], dz = zi - p.z_ref[j];
+          double dx = xi - p.x_ref[j], dy = yi - p.y_ref[j], dz = zi - p.z_ref[j];
+          box.nearest_image(dx, dy, dz);
           if (dx * dx + dy * dy + dz * dz < r2max) visit(j);
         }
       }
@@ -112,7 +140,8 @@ bool neighbor_list_stale(const Particles& p, const NeighborList& nl) {
   const double lim2 = 0.25 * nl.skin * nl.skin;
   const std::size_t nf = p.n_fluid();
   for (std::size_t i = 0; i < nf; ++i) {
-    const double dx = p.x[i] - p.x_ref[i], dy = p.y[i] - p.y_ref[i], dz = p.z[i] - p.z_ref[i];
+    double dx = p.x[i] - p.x_ref[i], dy = p.y[i] - p.y_ref[i], dz = p.z[i] - p.z_ref[i];
+    nl.box.nearest_image(dx, dy, dz);
     if (dx * dx + dy * dy + dz * dz > lim2) return true;
   }
   return false;
@@ -127,7 +156,7 @@ void build_lists_from_reference(Particles& p, NeighborList& nl, int threads) {
     nl.index.clear();
     return;
   }
-  const CellGrid g = make_grid(p, range);
+  const CellGrid g = make_grid(p, nl.box, range);
   CellRanges fluid, wall;
   fill_ranges(p, g, 0, nf, fluid);
   fill_ranges(p, g, nf, n, wall);
@@ -138,8 +167,8 @@ void build_lists_from_reference(Particles& p, NeighborList& nl, int threads) {
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t c = 0;
     auto count = [&c](std::uint32_t) { ++c; };
-    for_candidates(p, g, fluid, i, r2max, count);
-    if (i < nf) for_candidates(p, g, wall, i, r2max, count);
+    for_candidates(p, nl.box, g, fluid, i, r2max, count);
+    if (i < nf) for_candidates(p, nl.box, g, wall, i, r2max, count);
     counts[i] = c;
   }
   for (std::size_t i = 0; i < n; ++i) nl.offsets[i + 1] = nl.offsets[i] + counts[i];
@@ -148,8 +177,8 @@ void build_lists_from_reference(Particles& p, NeighborList& nl, int threads) {
   for (std::size_t i = 0; i < n; ++i) {
     std::uint64_t k = nl.offsets[i];
     auto put = [&](std::uint32_t j) { nl.index[k++] = j; };
-    for_candidates(p, g, fluid, i, r2max, put);
-    if (i < nf) for_candidates(p, g, wall, i, r2max, put);
+    for_candidates(p, nl.box, g, fluid, i, r2max, put);
+    if (i < nf) for_candidates(p, nl.box, g, wall, i, r2max, put);
   }
 }
 
@@ -159,7 +188,7 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, int threads, bool reo
   p.y_ref = p.y;
   p.z_ref = p.z;
   if (reorder && n > 0) {
-    const CellGrid g = make_grid(p, nl.cutoff + nl.skin);
+    const CellGrid g = make_grid(p, nl.box, nl.cutoff + nl.skin);
     std::vector<std::uint32_t> perm(n);
     sort_by_cell(p, g, 0, nf, perm);
     sort_by_cell(p, g, nf, n, perm);
@@ -169,11 +198,13 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, int threads, bool reo
   ++nl.builds;
 }
 
-std::vector<std::uint32_t> brute_force_neighbors(const Particles& p, std::size_t i, double r) {
+std::vector<std::uint32_t> brute_force_neighbors(const Particles& p, const Periodicity& box, std::size_t i,
+                                                 double r) {
   std::vector<std::uint32_t> out;
   for (std::size_t j = 0; j < p.size(); ++j) {
     if (j == i) continue;
-    const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+    double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+    box.nearest_image(dx, dy, dz);
     if (dx * dx + dy * dy + dz * dz < r * r) out.push_back(static_cast<std::uint32_t>(j));
   }
   return out;

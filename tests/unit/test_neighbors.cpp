@@ -13,7 +13,8 @@ std::vector<std::uint32_t> listed_within(const Particles& p, const NeighborList&
   std::vector<std::uint32_t> out;
   for (auto k = nl.begin(i); k < nl.end(i); ++k) {
     const auto j = nl.index[k];
-    const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+    double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+    nl.box.nearest_image(dx, dy, dz);
     if (dx * dx + dy * dy + dz * dz < r * r) out.push_back(j);
   }
   std::sort(out.begin(), out.end());
@@ -35,7 +36,7 @@ TEST(Neighbors, EqualBruteForceOnRandomCloudWithFaceParticles) {
   ASSERT_EQ(nl.offsets.size(), p.size() + 1);
   std::size_t total = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const auto expect = brute_force_neighbors(p, i, nl.cutoff + nl.skin);
+    const auto expect = brute_force_neighbors(p, nl.box, i, nl.cutoff + nl.skin);
     EXPECT_EQ(listed_within(p, nl, i, nl.cutoff + nl.skin), expect) << "particle " << i;
     total += expect.size();
   }
@@ -56,7 +57,7 @@ TEST(Neighbors, WallsListFluidOnlyAndFluidListsWalls) {
     EXPECT_EQ(p.kind[i], i < p.n_fluid() ? 0 : 1);
   const double r = nl.cutoff + nl.skin;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    auto expect = brute_force_neighbors(p, i, r);
+    auto expect = brute_force_neighbors(p, nl.box, i, r);
     if (i >= p.n_fluid())
       std::erase_if(expect, [&](std::uint32_t j) { return j >= p.n_fluid(); });
     EXPECT_EQ(listed_within(p, nl, i, r), expect) << "particle " << i;
@@ -101,5 +102,29 @@ TEST(Neighbors, EqualBruteForceWithoutReordering) {
   rebuild_neighbor_list(p, nl, 1, /*reorder=*/false);
   ASSERT_EQ(p.x, x_before);
   for (std::size_t i = 0; i < p.size(); ++i)
-    EXPECT_EQ(listed_within(p, nl, i, nl.cutoff + nl.skin), brute_force_neighbors(p, i, nl.cutoff + nl.skin)) << i;
+    EXPECT_EQ(listed_within(p, nl, i, nl.cutoff + nl.skin), brute_force_neighbors(p, nl.box, i, nl.cutoff + nl.skin)) << i;
+}
+
+TEST(Neighbors, PeriodicAxesUseTheNearestImage) {
+  // Periodic in x and y (length 4.0 and 3.6 = 3 (h + skin), the shortest allowed), open in z.
+  Particles p;
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> ux(0.0, 4.0), uy(0.0, 3.6), uz(0.0, 3.0);
+  for (int i = 0; i < 1500; ++i) p.add(ParticleKind::Fluid, ux(rng), uy(rng), uz(rng));
+  p.add(ParticleKind::Fluid, 0.0, 0.0, 1.0);  // on the periodic faces
+  p.add(ParticleKind::Fluid, 3.999, 3.599, 1.0);
+  NeighborList nl;
+  nl.box.set(0, 0.0, 4.0);
+  nl.box.set(1, 0.0, 3.6);
+  rebuild_neighbor_list(p, nl, 2);
+  std::size_t across = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto expect = brute_force_neighbors(p, nl.box, i, nl.cutoff + nl.skin);
+    EXPECT_EQ(listed_within(p, nl, i, nl.cutoff + nl.skin), expect) << "particle " << i;
+    for (auto j : expect) across += std::abs(p.x[i] - p.x[j]) > 2.0;
+  }
+  EXPECT_GT(across, 100u);  // pairs that only the wrap makes neighbours were found
+  NeighborList too_short;
+  too_short.box.set(0, 0.0, 3.0);
+  EXPECT_THROW(rebuild_neighbor_list(p, too_short, 1), std::invalid_argument);
 }

@@ -1,0 +1,158 @@
+// Scene sessile_droplet (paper Sec. III.A, Fig. 3–4): an equilibrated drop on a flat wall;
+// s_fs and gravity ramped up as the paper does; static contact angle once the drop is stationary.
+#include <cmath>
+
+#include "solver/diagnostics.hpp"
+#include "solver/scene.hpp"
+#include "solver/scenes/drop_on_wall.hpp"
+
+namespace fracsph::solver {
+namespace {
+
+const double kDown[3] = {0.0, 0.0, -1.0};
+
+class SessileDroplet final : public Scene {
+ public:
+  std::string name() const override { return "sessile_droplet"; }
+  std::string summary() const override {
+    return "drop on a flat wall: static contact angle against the fluid-solid strength s_fs";
+  }
+
+  std::vector<ParamDecl> parameters() const override {
+    using D = ParamDecl;
+    auto decls = drop_on_wall_parameters();
+    decls.push_back(D::real("stop.end_time", 800.0, 0.0, 1e8, "simulated time at which the run stops"));
+    decls.push_back(D::real("stop.window", 100.0, 1.0, 1e6,
+                            "stationary when the drop height changed by less than stop.height_rel_tol over this time"));
+    decls.push_back(D::real("stop.height_rel_tol", 0.005, 0.0, 1.0, "see stop.window; 0 = run to end_time"));
+    // The paper's protocol for Fig. 4: one drop, s_fs lowered step by step, θ at each level.
+    decls.push_back(D::real("sweep.s_fs_step", 0.0, 0.0, 1.0,
+                            "after the first level, lower s_fs by this step at each level (0 = no sweep)"));
+    decls.push_back(D::real("sweep.s_fs_min", 0.005, 0.0, 1.0, "last level of the sweep"));
+    decls.push_back(D::real("sweep.first_hold", 200.0, 1.0, 1e6, "time at the first level after gravity is up"));
+    decls.push_back(D::real("sweep.hold_time", 120.0, 1.0, 1e6, "time at every further level"));
+    decls.push_back(D::real("sweep.measure_time", 50.0, 1.0, 1e6, "θ is averaged over the end of each level"));
+    return decls;
+  }
+
+  void build(const Params& prm, SimulationState& s) const override {
+    const DropOnWall d = build_drop_on_wall(prm, s, 0.0);
+    s.scene_state["gravity"] = d.gravity;
+    s.scene_state["wall_surface"] = d.wall.surface();
+    s.scene_state["volume"] = d.volume;
+  }
+
+  void update_schedules(const Params& prm, SimulationState& s) const override {
+    drop_on_wall_schedule(prm, s, s.scene_state.at("gravity"), kDown);
+    if (sweeping(prm)) s.model.s_fs = level_s_fs(prm, level_at(prm, s.time));
+  }
+
+  std::vector<std::string> sample_columns() const override {
+    return {"s_fs", "gravity", "droplet_height", "base_radius", "contact_angle_cap_deg", "contact_angle_fit_deg",
+            "below_wall"};
+  }
+
+  void sample(const Params&, const SimulationState& s, std::vector<double>& row) const override {
+    const DropShape d = sessile_drop_shape(s.particles, s.scene_state.at("wall_surface"), s.time_step.spacing);
+    row.insert(row.end(), {s.model.s_fs, -s.model.gravity[2], d.height, d.base_radius, d.contact_angle_cap,
+                           d.contact_angle_fit, static_cast<double>(d.below_wall)});
+  }
+
+  // Stationary: the mean drop height over the last stop.window and over the window before it
+  // agree within stop.height_rel_tol (a two-point comparison is fooled by the oscillation that
+  // the gravity ramp leaves behind).
+  std::optional<std::string> stop_reason(const Params& prm, const SimulationState& s) const override {
+    if (sweeping(prm)) {
+      if (s.time >= level_end(prm, levels(prm) - 1)) return "sweep_done";
+      return std::nullopt;
+    }
+    const double tol = prm.real("stop.height_rel_tol"), window = prm.real("stop.window");
+    if (tol <= 0.0 || s.time < drop_on_wall_settled_time(prm) + 2.0 * window || s.series.rows.empty()) return std::nullopt;
+    const WindowStats recent = window_stats(s.series, "droplet_height", s.time - window);
+    const WindowStats both = window_stats(s.series, "droplet_height", s.time - 2.0 * window);
+    if (recent.count < 3 || both.count <= recent.count) return std::nullopt;
+    const double earlier = (both.mean * static_cast<double>(both.count) - recent.mean * static_cast<double>(recent.count)) /
+                           static_cast<double>(both.count - recent.count);
+    if (std::abs(recent.mean - earlier) <= tol * recent.mean) return "stationary";
+    return std::nullopt;
+  }
+
+  void finish(const Params& prm, const SimulationState& s, RunResult& out) const override {
+    // Averages over the last stop.window (the stationary state), each estimate reported.
+    const double from = std::max(drop_on_wall_settled_time(prm), s.time - prm.real("stop.window"));
+    const WindowStats cap = window_stats(s.series, "contact_angle_cap_deg", from);
+    const WindowStats fit = window_stats(s.series, "contact_angle_fit_deg", from);
+    const WindowStats h = window_stats(s.series, "droplet_height", from);
+    const WindowStats a = window_stats(s.series, "base_radius", from);
+    out.scalars["contact_angle_deg"] = fit.mean;
+    out.scalars["contact_angle_fit_deg"] = fit.mean;
+    out.scalars["contact_angle_fit_stderr"] = fit.stderr_;
+    out.scalars["contact_angle_cap_deg"] = cap.mean;
+    out.scalars["contact_angle_cap_stderr"] = cap.stderr_;
+    out.scalars["contact_angle_spread_deg"] = std::abs(fit.mean - cap.mean);
+    out.scalars["droplet_height"] = h.mean;
+    out.scalars["base_radius"] = a.mean;
+    out.scalars["bond_number"] = prm.real("bond");
+    out.scalars["gravity"] = s.scene_state.at("gravity");
+    out.scalars["surface_tension_used"] = prm.real("fluid.surface_tension");
+    out.scalars["droplet_radius"] = drop_radius_for(prm);
+    out.scalars["s_fs"] = prm.real("wall.s_fs");
+    out.scalars["measure_from_time"] = from;
+    const DropShape now = sessile_drop_shape(s.particles, s.scene_state.at("wall_surface"), s.time_step.spacing);
+    out.scalars["fluid_below_wall"] = static_cast<double>(now.below_wall);
+    if (sweeping(prm))
+      for (int k = 0; k < levels(prm); ++k) {
+        const std::string n = std::to_string(k);
+        const double t1 = level_end(prm, k), t0 = t1 - prm.real("sweep.measure_time");
+        out.scalars["sweep_s_fs_" + n] = level_s_fs(prm, k);
+        out.scalars["sweep_contact_angle_fit_deg_" + n] = window_mean(s.series, "contact_angle_fit_deg", t0, t1);
+        out.scalars["sweep_contact_angle_cap_deg_" + n] = window_mean(s.series, "contact_angle_cap_deg", t0, t1);
+      }
+    out.texts["contact_angle_method"] =
+        "contact_angle_deg = circle fitted (least squares, centred on the drop axis) to the outermost particles of "
+        "horizontal slabs one spacing thick (the hull), evaluated at the wall surface; contact_angle_cap_deg = "
+        "spherical cap 2 atan(H/a); both averaged over the last stop.window";
+  }
+ private:
+  static bool sweeping(const Params& prm) { return prm.real("sweep.s_fs_step") > 0.0; }
+  static int levels(const Params& prm) {
+    const double top = prm.real("wall.s_fs"), step = prm.real("sweep.s_fs_step"), low = prm.real("sweep.s_fs_min");
+    int n = 1;
+    while (top - n * step > low + 1e-12) ++n;
+    return low < top ? n + 1 : 1;  // the whole steps, then the minimum itself
+  }
+  static double level_s_fs(const Params& prm, int k) {
+    const double v = prm.real("wall.s_fs") - k * prm.real("sweep.s_fs_step");
+    return k == levels(prm) - 1 ? prm.real("sweep.s_fs_min") : v;
+  }
+  // Level k ends at settled + first_hold + k · hold_time; the schedule is a function of time
+  // alone, so a restarted run does exactly what a continuous one does.
+  static double level_end(const Params& prm, int k) {
+    return drop_on_wall_settled_time(prm) + prm.real("sweep.first_hold") + k * prm.real("sweep.hold_time");
+  }
+  static int level_at(const Params& prm, double t) {
+    int k = 0;
+    while (k + 1 < levels(prm) && t >= level_end(prm, k)) ++k;
+    return k;
+  }
+  static double window_mean(const TimeSeries& series, const std::string& col, double t0, double t1) {
+    const int c = series.column(col), ct = series.column("time");
+    double sum = 0.0;
+    int n = 0;
+    for (const auto& row : series.rows)
+      if (row[ct] >= t0 && row[ct] <= t1) {
+        sum += row[c];
+        ++n;
+      }
+    return n ? sum / n : std::nan("");
+  }
+};
+
+}  // namespace
+
+const Scene& sessile_droplet_scene() {
+  static const SessileDroplet scene;
+  return scene;
+}
+
+}  // namespace fracsph::solver

@@ -1,0 +1,55 @@
+#include "solver/walls.hpp"
+
+#include <cmath>
+
+#include "solver/forces.hpp"
+#include "solver/kernel.hpp"
+
+namespace fracsph::solver {
+
+void add_flat_wall(Particles& p, const FlatWall& w) {
+  const long nx = std::lround((w.x1 - w.x0) / w.spacing), ny = std::lround((w.y1 - w.y0) / w.spacing);
+  for (int layer = 0; layer < w.layers; ++layer)
+    for (long i = 0; i < nx; ++i)
+      for (long j = 0; j < ny; ++j)
+        p.add(ParticleKind::Wall, w.x0 + (static_cast<double>(i) + 0.5) * w.spacing,
+              w.y0 + (static_cast<double>(j) + 0.5) * w.spacing, w.z_top - layer * w.spacing);
+}
+
+void compute_wall_base_density(Particles& p, const Periodicity& box, int threads) {
+  // The walls alone, as if they were fluid, in the same order: one density pass gives their
+  // wall–wall sums.
+  Particles walls;
+  for (std::size_t i = p.n_fluid(); i < p.size(); ++i) walls.add(ParticleKind::Fluid, p.x[i], p.y[i], p.z[i]);
+  NeighborList nl;
+  nl.box = box;
+  rebuild_neighbor_list(walls, nl, threads, /*reorder=*/false);
+  compute_density(walls, nl, EquationOfState{}, threads);
+  for (std::size_t k = 0; k < walls.size(); ++k) p.rho_wall_base[p.n_fluid() + k] = walls.rho[k];
+}
+
+void set_extrapolated_wall_velocity(Particles& p, const NeighborList& nl, int threads) {
+  const std::size_t n = p.size(), nf = p.n_fluid();
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t i = nf; i < n; ++i) {
+    double wsum = 0.0, ux = 0.0, uy = 0.0, uz = 0.0;
+    for (auto k = nl.begin(i); k < nl.end(i); ++k) {
+      const std::uint32_t j = nl.index[k];
+      double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+      nl.box.nearest_image(dx, dy, dz);
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 >= 1.0) continue;
+      const double w = kernel_w(std::sqrt(r2));
+      wsum += w;
+      ux += w * p.vx[j];
+      uy += w * p.vy[j];
+      uz += w * p.vz[j];
+    }
+    const double inv = wsum > 0.0 ? -1.0 / wsum : 0.0;
+    p.vx[i] = ux * inv;
+    p.vy[i] = uy * inv;
+    p.vz[i] = uz * inv;
+  }
+}
+
+}  // namespace fracsph::solver
