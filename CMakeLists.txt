@@ -12,6 +12,7 @@ endif()
 option(FRACSPH_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(FRACSPH_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(FRACSPH_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(FRACSPH_BUILD_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 # Warnings as errors on the project's own code only (third-party headers are SYSTEM).
 add_library(fracsph_warnings INTERFACE)
@@ -48,6 +49,7 @@ endif()
 configure_file(solver/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/version.hpp @ONLY)
 
 add_subdirectory(solver)
+add_subdirectory(db)
 add_subdirectory(campaign)
 
 if(FRACSPH_BUILD_TESTS)
@@ -56,4 +58,7 @@ if(FRACSPH_BUILD_TESTS)
 endif()
 if(FRACSPH_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(FRACSPH_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "campaign/campaign_cli.hpp"
 #include "campaign/document.hpp"
 #include "campaign/result_files.hpp"
 #include "campaign/scene_file.hpp"
@@ -140,6 +141,7 @@ int run_cli(int argc, char** argv) {
   cmd_sim->add_flag("--quiet", sim.quiet, "no progress line");
 
   auto* cmd_scenes = app.add_subcommand("scenes", "list the scenes and every key each accepts");
+  const auto campaign_cmds = add_campaign_commands(app);
 
   try {
     app.parse(argc, argv);
@@ -149,6 +151,7 @@ int run_cli(int argc, char** argv) {
   }
   if (*cmd_sim) return simulate(sim);
   if (*cmd_scenes) return list_scenes();
+  if (auto code = run_campaign_command(*campaign_cmds)) return *code;
   return kExitBadInput;
 }
 

@@ -3,4 +3,4 @@ file(GLOB FRACSPH_SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 add_library(fracsph_solver STATIC ${FRACSPH_SOLVER_SOURCES})
 target_include_directories(fracsph_solver PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_include_directories(fracsph_solver SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(fracsph_solver PUBLIC ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX PRIVATE fracsph_warnings)
+target_link_libraries(fracsph_solver PUBLIC ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX PRIVATE Eigen3::Eigen fracsph_warnings)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -80,11 +81,30 @@ double virial_pressure(const Particles& p, const NeighborList& nl, const ForceMo
   return sum / (3.0 * volume);
 }
 
-DropShape sessile_drop_shape(const Particles& p, double wall_surface, double spacing) {
+std::vector<double> unwrapped_x(const Particles& p, const Periodicity& box) {
+  std::vector<double> xs(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.n_fluid()));
+  if (box.periodic[0])
+    for (std::size_t i = 0; i < xs.size(); ++i) xs[i] += p.image_x[i] * box.length[0];
+  return xs;
+}
+
+double fluid_quantile(const Particles& p, const std::vector<double>& v, double q) {
+  const std::size_t nf = p.n_fluid();
+  if (nf == 0) return 0.0;
+  std::vector<double> w(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(nf));
+  const auto k = static_cast<std::size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(nf - 1));
+  std::nth_element(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(k), w.end());
+  return w[k];
+}
+
+DropShape sessile_drop_shape(const Particles& p, const std::vector<double>& xs, double wall_surface, double spacing) {
   DropShape d;
   const std::size_t nf = p.n_fluid();
   if (nf == 0) return d;
-  const auto c = fluid_centre_of_mass(p);
+  std::array<double, 3> c = fluid_centre_of_mass(p);
+  c[0] = 0.0;
+  for (std::size_t i = 0; i < nf; ++i) c[0] += xs[i];
+  c[0] /= static_cast<double>(nf);
   d.axis[0] = c[0];
   d.axis[1] = c[1];
   const double half = 0.5 * spacing;
@@ -102,7 +122,7 @@ DropShape sessile_drop_shape(const Particles& p, double wall_surface, double spa
   std::vector<double> r_out(static_cast<std::size_t>(slabs), -1.0);
   for (std::size_t i = 0; i < nf; ++i) {
     const int k = std::clamp(static_cast<int>(std::floor((p.z[i] - z_min) / spacing + 0.5)), 0, slabs - 1);
-    const double r = std::hypot(p.x[i] - c[0], p.y[i] - c[1]);
+    const double r = std::hypot(xs[i] - c[0], p.y[i] - c[1]);
     r_out[static_cast<std::size_t>(k)] = std::max(r_out[static_cast<std::size_t>(k)], r);
   }
   d.base_radius = r_out[0] + half;
@@ -126,6 +146,7 @@ DropShape sessile_drop_shape(const Particles& p, double wall_surface, double spa
     ++n;
   }
   d.fit_points = n;
+  d.contact_angle_fit = std::numeric_limits<double>::quiet_NaN();  // a puddle of few layers has no hull to fit
   const double det = s1 * szz - sz * sz;
   if (n >= 3 && det > 0.0) {
     const double two_zc = (s1 * szq - sz * sq) / det;

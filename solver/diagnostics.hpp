@@ -2,6 +2,7 @@
 // Measurements on the particle state: virial pressure (eq. 7), Young–Laplace surface tension
 // (eq. 6), drop radius and interior density, density range, Mach number.
 #include <array>
+#include <vector>
 
 #include "solver/forces.hpp"
 #include "solver/neighbors.hpp"
@@ -34,13 +35,20 @@ struct DropShape {
   double height = 0.0;          // H: top of the drop above the wall surface
   double base_radius = 0.0;     // a: radius of the wetted footprint (the first fluid layer)
   double contact_angle_cap = 0.0;  // degrees, spherical cap θ = 2 atan(H/a)
-  double contact_angle_fit = 0.0;  // degrees, circle fitted to the hull in vertical slices
+  double contact_angle_fit = 0.0;  // degrees, circle fitted to the hull in vertical slices; NaN if too flat to fit
   double fit_rms = 0.0;         // rms distance of the hull points from the fitted circle
   int fit_points = 0;
   double axis[2] = {0.0, 0.0};  // x, y of the drop axis (centre of mass)
   std::size_t below_wall = 0;   // fluid particles below the wall surface (should be 0)
 };
-DropShape sessile_drop_shape(const Particles& p, double wall_surface, double spacing);
+// xs: the x coordinate to use for each particle (p.x, or the unwrapped x on a periodic wall).
+DropShape sessile_drop_shape(const Particles& p, const std::vector<double>& xs, double wall_surface, double spacing);
+
+// x + image_x · L: continuous positions along a periodic x axis (p.x itself when not periodic).
+std::vector<double> unwrapped_x(const Particles& p, const Periodicity& box);
+
+// The q-quantile (0 ≤ q ≤ 1) of the fluid values v[0 .. n_fluid), by nth_element.
+double fluid_quantile(const Particles& p, const std::vector<double>& v, double q);
 
 struct DensityRange {
   double min = 0.0, max = 0.0;

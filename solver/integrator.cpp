@@ -79,7 +79,9 @@ void advance(SimulationState& s) {
   const Periodicity& box = s.neighbors.box;
   if (box.any())
     for (std::size_t i = 0; i < nf; ++i) {
-      p.x[i] = box.wrap(0, p.x[i]);
+      const double x = box.wrap(0, p.x[i]);
+      p.image_x[i] += (x < p.x[i]) - (x > p.x[i]);  // keeps x + image_x · L continuous
+      p.x[i] = x;
       p.y[i] = box.wrap(1, p.y[i]);
       p.z[i] = box.wrap(2, p.z[i]);
     }

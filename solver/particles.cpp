@@ -29,6 +29,7 @@ Particles::Particles() {
   register_field("inverse_density", inv_rho, 0);
   register_field("id", id, shown);
   register_field("kind", kind, shown);
+  register_field("image_x", image_x, state);
 }
 
 void Particles::register_field(std::string name, std::vector<double>& f, unsigned roles) {

@@ -40,6 +40,7 @@ class Particles {
   std::vector<double> p_rho2, inv_rho;  // scratch of the density pass: P/ρ² and 1/ρ
   std::vector<std::int64_t> id;       // original index: stable identity through reordering
   std::vector<std::int32_t> kind;     // ParticleKind
+  std::vector<std::int32_t> image_x;  // periodic x: times wrapped (+1 leaving at the top); x + image_x L is unwrapped
 
   [[nodiscard]] std::size_t size() const { return x.size(); }
   [[nodiscard]] std::size_t n_fluid() const { return n_fluid_; }

@@ -1,6 +1,7 @@
 #include "solver/scene.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace fracsph::solver {
 
@@ -51,9 +52,13 @@ WindowStats window_stats(const TimeSeries& series, const std::string& col, doubl
   if (c < 0 || t < 0) return w;
   std::vector<double> v;
   for (const auto& row : series.rows)
-    if (row[static_cast<std::size_t>(t)] >= t_from) v.push_back(row[static_cast<std::size_t>(c)]);
+    if (row[static_cast<std::size_t>(t)] >= t_from && std::isfinite(row[static_cast<std::size_t>(c)]))
+      v.push_back(row[static_cast<std::size_t>(c)]);
   w.count = v.size();
-  if (v.empty()) return w;
+  if (v.empty()) {
+    w.mean = std::numeric_limits<double>::quiet_NaN();
+    return w;
+  }
   double sum = 0.0;
   for (double x : v) sum += x;
   w.mean = sum / static_cast<double>(v.size());

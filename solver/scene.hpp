@@ -46,7 +46,8 @@ const Scene* find_scene(const std::string& name);
 void add_lattice_sphere(Particles& p, double radius, double spacing, const double centre[3]);
 
 // Mean and standard error of column `col` over rows with time ≥ t_from, the error from
-// block averages (5 blocks) because consecutive samples are correlated.
+// block averages (5 blocks) because consecutive samples are correlated. Non-finite samples (an
+// estimate that could not be made) are left out; no sample at all gives a NaN mean.
 struct WindowStats {
   double mean = 0.0, stderr_ = 0.0;
   std::size_t count = 0;

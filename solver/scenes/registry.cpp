@@ -7,9 +7,13 @@ const Scene& zero_gravity_droplet_scene();
 const Scene& test_fast_scene();   // for tests only
 const Scene& test_fault_scene();  // for tests only
 const Scene& sessile_droplet_scene();
+const Scene& inclined_wall_scene();
+const Scene& poiseuille_channel_scene();
+const Scene& nusselt_film_scene();
 
 const std::vector<const Scene*>& scene_registry() {
-  static const std::vector<const Scene*> scenes = {&zero_gravity_droplet_scene(), &test_fast_scene(), &test_fault_scene(), &sessile_droplet_scene()};
+  static const std::vector<const Scene*> scenes = {&zero_gravity_droplet_scene(), &test_fast_scene(), &test_fault_scene(), &sessile_droplet_scene(), &inclined_wall_scene(),
+                                                   &poiseuille_channel_scene(), &nusselt_film_scene()};
   return scenes;
 }
 

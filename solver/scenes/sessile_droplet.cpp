@@ -53,7 +53,7 @@ class SessileDroplet final : public Scene {
   }
 
   void sample(const Params&, const SimulationState& s, std::vector<double>& row) const override {
-    const DropShape d = sessile_drop_shape(s.particles, s.scene_state.at("wall_surface"), s.time_step.spacing);
+    const DropShape d = sessile_drop_shape(s.particles, s.particles.x, s.scene_state.at("wall_surface"), s.time_step.spacing);
     row.insert(row.end(), {s.model.s_fs, -s.model.gravity[2], d.height, d.base_radius, d.contact_angle_cap,
                            d.contact_angle_fit, static_cast<double>(d.below_wall)});
   }
@@ -84,12 +84,15 @@ class SessileDroplet final : public Scene {
     const WindowStats fit = window_stats(s.series, "contact_angle_fit_deg", from);
     const WindowStats h = window_stats(s.series, "droplet_height", from);
     const WindowStats a = window_stats(s.series, "base_radius", from);
-    out.scalars["contact_angle_deg"] = fit.mean;
+    // The hull fit is the primary estimate (the paper's); a drop too flat for it has only the cap.
+    const bool fitted = std::isfinite(fit.mean);
+    out.scalars["contact_angle_deg"] = fitted ? fit.mean : cap.mean;
+    out.texts["contact_angle_estimate_used"] = fitted ? "hull_fit" : "spherical_cap";
     out.scalars["contact_angle_fit_deg"] = fit.mean;
     out.scalars["contact_angle_fit_stderr"] = fit.stderr_;
     out.scalars["contact_angle_cap_deg"] = cap.mean;
     out.scalars["contact_angle_cap_stderr"] = cap.stderr_;
-    out.scalars["contact_angle_spread_deg"] = std::abs(fit.mean - cap.mean);
+    if (fitted) out.scalars["contact_angle_spread_deg"] = std::abs(fit.mean - cap.mean);
     out.scalars["droplet_height"] = h.mean;
     out.scalars["base_radius"] = a.mean;
     out.scalars["bond_number"] = prm.real("bond");
@@ -98,7 +101,7 @@ class SessileDroplet final : public Scene {
     out.scalars["droplet_radius"] = drop_radius_for(prm);
     out.scalars["s_fs"] = prm.real("wall.s_fs");
     out.scalars["measure_from_time"] = from;
-    const DropShape now = sessile_drop_shape(s.particles, s.scene_state.at("wall_surface"), s.time_step.spacing);
+    const DropShape now = sessile_drop_shape(s.particles, s.particles.x, s.scene_state.at("wall_surface"), s.time_step.spacing);
     out.scalars["fluid_below_wall"] = static_cast<double>(now.below_wall);
     if (sweeping(prm))
       for (int k = 0; k < levels(prm); ++k) {
@@ -140,7 +143,7 @@ class SessileDroplet final : public Scene {
     double sum = 0.0;
     int n = 0;
     for (const auto& row : series.rows)
-      if (row[ct] >= t0 && row[ct] <= t1) {
+      if (row[ct] >= t0 && row[ct] <= t1 && std::isfinite(row[c])) {
         sum += row[c];
         ++n;
       }

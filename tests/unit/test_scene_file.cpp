@@ -182,7 +182,7 @@ TEST(SceneFile, ValidatesADocumentBuiltInMemory) {
 // ---------------------------------------------------------------------------------------------
 // YAML scalar typing
 
-TEST(Document, YamlScalarTyping) {
+TEST(InputDocument, YamlScalarTyping) {
   ScratchDir dir;
   const Document doc = load_document(dir.write("types.yaml", R"(t1: true
 t2: True
@@ -236,7 +236,7 @@ s8: ""
   EXPECT_EQ(r.at("s8"), "");
 }
 
-TEST(Document, YamlSequencesAndMaps) {
+TEST(InputDocument, YamlSequencesAndMaps) {
   ScratchDir dir;
   const Document doc = load_document(dir.write("tree.yaml", "a: [1, x, {b: true}]\nc: {d: {e: 2}}\n"));
   EXPECT_EQ(doc.root, nlohmann::json::parse(R"({"a": [1.0, "x", {"b": true}], "c": {"d": {"e": 2.0}}})"));
@@ -245,7 +245,7 @@ TEST(Document, YamlSequencesAndMaps) {
 // ---------------------------------------------------------------------------------------------
 // Locations
 
-TEST(Document, YamlLinesOfEveryNode) {
+TEST(InputDocument, YamlLinesOfEveryNode) {
   ScratchDir dir;
   const std::string path = dir.write("lines.yaml", kValidYaml);
   const Document doc = load_document(path);
@@ -261,7 +261,7 @@ TEST(Document, YamlLinesOfEveryNode) {
   EXPECT_EQ(doc.line("/stop"), 8);
 }
 
-TEST(Document, WhereFormats) {
+TEST(InputDocument, WhereFormats) {
   Document yaml;
   yaml.path = "a.yaml";
   yaml.is_yaml = true;
@@ -294,6 +294,8 @@ TEST(InputErrorType, JoinsMessagesOnePerLine) {
 // ---------------------------------------------------------------------------------------------
 // The corpus of bad files
 
+namespace {
+
 struct BadFile {
   std::string file;
   std::vector<std::string> expected;  // substrings of the error
@@ -303,6 +305,8 @@ struct BadFile {
 void PrintTo(const BadFile& b, std::ostream* os) { *os << b.file; }
 
 class BadScene : public ::testing::TestWithParam<BadFile> {};
+
+}  // namespace
 
 TEST_P(BadScene, IsRejectedWithLocationAndKey) {
   const BadFile& bad = GetParam();
@@ -318,6 +322,8 @@ TEST_P(BadScene, IsRejectedWithLocationAndKey) {
     EXPECT_TRUE(m.back() == '.' || m.back() == '?') << m;
   }
 }
+
+namespace {
 
 const BadFile kBadFiles[] = {
     // Not a scene file at all
@@ -366,11 +372,17 @@ const BadFile kBadFiles[] = {
     {"several_errors.yaml", {"several_errors.yaml:2", "several_errors.yaml:3", "several_errors.yaml:5", "several_errors.yaml:7"}},
 };
 
+}  // namespace
+
+namespace {
+
 std::string case_name(const ::testing::TestParamInfo<BadFile>& info) {
   std::string name;
   for (char c : info.param.file) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
   return name;
 }
+
+}  // namespace
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadScene, ::testing::ValuesIn(kBadFiles), case_name);
 
@@ -397,7 +409,7 @@ TEST(BadSceneCorpus, AllErrorsOfAFileAreReportedInFileOrder) {
 // ---------------------------------------------------------------------------------------------
 // Files that are not there or too big
 
-TEST(Document, MissingFileAndDirectory) {
+TEST(InputDocument, MissingFileAndDirectory) {
   const std::string missing = bad_scene("no_such_file.yaml");
   const auto m = messages_of_load(missing);
   ASSERT_EQ(m.size(), 1u);
@@ -409,7 +421,7 @@ TEST(Document, MissingFileAndDirectory) {
   EXPECT_NE(d[0].find("is a directory"), std::string::npos) << d[0];
 }
 
-TEST(Document, SizeLimit) {
+TEST(InputDocument, SizeLimit) {
   ScratchDir dir;
   const std::string head = "scene: zero_gravity_droplet\n";
   std::string at_limit = head;
@@ -428,7 +440,7 @@ TEST(Document, SizeLimit) {
 // ---------------------------------------------------------------------------------------------
 // Robustness: damaged files fail with InputError and nothing else
 
-TEST(Document, DamagedFilesOnlyEverThrowInputError) {
+TEST(InputDocument, DamagedFilesOnlyEverThrowInputError) {
   ScratchDir dir;
   std::mt19937 rng(12345);  // fixed: a failure must reproduce
   const std::vector<std::pair<std::string, std::string>> seeds = {

@@ -1,0 +1,282 @@
+#include "campaign/campaign.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "campaign/cli.hpp"
+#include "campaign/result_files.hpp"
+#include "campaign/store.hpp"
+#include "campaign/study.hpp"
+#include "campaign/worker_pool.hpp"
+#include "solver/simulation.hpp"
+#include "solver/version.hpp"
+
+namespace fs = std::filesystem;
+
+namespace fracsph::campaign {
+
+namespace {
+
+const char* kDbName = "campaign.db";
+
+std::string study_copy_name(const std::string& study_path) {
+  return fs::path(study_path).extension() == ".json" ? "study.json" : "study.yaml";
+}
+
+std::string find_study_copy(const std::string& dir) {
+  for (const char* n : {"study.yaml", "study.json"})
+    if (fs::exists(fs::path(dir) / n)) return (fs::path(dir) / n).string();
+  return {};
+}
+
+// Holds DIR/coordinator.lock (flock, close-on-exec so that workers do not inherit it).
+class CoordinatorLock {
+ public:
+  explicit CoordinatorLock(const std::string& dir) {
+    const std::string path = dir + "/coordinator.lock";
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0 || ::flock(fd_, LOCK_EX | LOCK_NB) != 0)
+      throw std::runtime_error("another fracsph run is working on " + dir + " (" + path + " is locked)");
+  }
+  ~CoordinatorLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  CoordinatorLock(const CoordinatorLock&) = delete;
+  CoordinatorLock& operator=(const CoordinatorLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+// Moves an old campaign aside (for --new) into DIR/previous-<time>/.
+void move_aside(const std::string& dir) {
+  const std::string stamp = iso_time(unix_now());
+  fs::path dest = fs::path(dir) / ("previous-" + stamp);
+  for (int i = 1; fs::exists(dest); ++i) dest = fs::path(dir) / ("previous-" + stamp + "-" + std::to_string(i));
+  fs::create_directories(dest);
+  for (const char* n : {"campaign.db", "campaign.db-wal", "campaign.db-shm", "study.yaml", "study.json", "results",
+                        "checkpoints", "logs"}) {
+    const fs::path p = fs::path(dir) / n;
+    if (fs::exists(p)) fs::rename(p, dest / n);
+  }
+}
+
+int workers_default() {
+  const unsigned n = std::thread::hardware_concurrency();
+  return n ? static_cast<int>(n) : 1;
+}
+
+}  // namespace
+
+int run_campaign(const RunArgs& a) {
+  std::string study_path, dir = a.dir;
+  const bool target_is_dir = fs::is_directory(a.target);
+  if (target_is_dir) {
+    if (!dir.empty() && fs::weakly_canonical(dir) != fs::weakly_canonical(a.target)) {
+      std::cerr << "fracsph: error: give either a campaign directory or --dir, not two different directories\n";
+      return kExitBadInput;
+    }
+    dir = a.target;
+    if (!fs::exists(fs::path(dir) / kDbName)) {
+      std::cerr << "fracsph: error: " << dir << " is not a campaign directory (no " << kDbName
+                << "); give a study file to start one\n";
+      return kExitBadInput;
+    }
+    study_path = find_study_copy(dir);
+    if (study_path.empty()) {
+      std::cerr << "fracsph: error: " << dir << " has no study.yaml or study.json\n";
+      return kExitBadInput;
+    }
+  } else {
+    study_path = a.target;
+  }
+
+  Study study;
+  try {
+    study = load_study(study_path, StudyOptions{a.allow_large, kDefaultMaxJobs});
+  } catch (const InputError& e) {
+    std::cerr << "fracsph: error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (dir.empty()) dir = "campaigns/" + study.name;
+  const std::string db_path = (fs::path(dir) / kDbName).string();
+
+  try {
+    bool existing = fs::exists(db_path);
+    if (existing) {
+      // Compare with the campaign in DIR before touching anything.
+      std::string refusal;
+      {
+        Store old(db_path, true);
+        const auto rec = old.latest_study();
+        const auto ids = old.job_ids();
+        const auto sp = old.meta("series_points");
+        std::set<std::string> now_ids;
+        for (const auto& j : study.jobs) now_ids.insert(j.id);
+        std::size_t missing = 0;
+        for (const auto& id : ids) missing += now_ids.count(id) ? 0 : 1;
+        if (rec && rec->name != study.name)
+          refusal = "the campaign in " + dir + " is study '" + rec->name + "', not '" + study.name + "'";
+        else if (sp && *sp != std::to_string(study.series_points))
+          refusal = "series_points changed from " + *sp + " to " + std::to_string(study.series_points);
+        else if (missing > 0)
+          refusal = std::to_string(missing) + " of the campaign's " + std::to_string(ids.size()) +
+                    " jobs are not in this study (the scene values or the grid changed in more than growing)";
+      }
+      if (!refusal.empty()) {
+        if (!a.fresh) {
+          std::cerr << "fracsph: error: " << study_path << ": changed study: " << refusal
+                    << "; run with --new to start a new campaign in " << dir
+                    << " (the old one is kept in a previous-* folder) or use another --dir\n";
+          return kExitBadInput;
+        }
+      }
+      if (a.fresh) {
+        CoordinatorLock lock(dir);
+        move_aside(dir);
+        existing = false;
+      }
+    }
+    fs::create_directories(dir);
+    CoordinatorLock lock(dir);
+    Store store(db_path);
+    if (!target_is_dir) write_file_atomically((fs::path(dir) / study_copy_name(study_path)).string(), study.text);
+    store.add_study_version(study);
+    const std::size_t added = store.insert_jobs(study);
+    store.set_meta("physics_version", std::to_string(physics_version));
+    PoolOptions po;
+    po.dir = dir;
+    po.workers = a.workers > 0 ? a.workers : workers_default();
+    po.retries = a.retries;
+    po.job_timeout = a.job_timeout;
+    po.checkpoint_every = a.checkpoint_every;
+    po.quiet = a.quiet;
+    store.set_meta("workers", std::to_string(po.workers));
+    recover(store, po);
+    const Counts c = store.counts();
+    if (!a.quiet)
+      std::fprintf(stderr, "%s %s in %s: %zu jobs (%zu new), %lld done, %lld to run, %d workers\n",
+                   existing ? "resuming" : "starting", study.name.c_str(), dir.c_str(), study.jobs.size(), added,
+                   static_cast<long long>(c.by_state.at("done")),
+                   static_cast<long long>(c.by_state.at("pending") + c.by_state.at("running")), po.workers);
+    return run_pool(store, po);
+  } catch (const std::exception& e) {
+    std::cerr << "fracsph: error: " << e.what() << "\n";
+    return kExitFailed;
+  }
+}
+
+int campaign_status(const std::string& dir, bool as_json) {
+  const std::string db_path = (fs::path(dir) / kDbName).string();
+  if (!fs::exists(db_path)) {
+    std::cerr << "fracsph: error: " << dir << " is not a campaign directory (no " << kDbName << ")\n";
+    return kExitBadInput;
+  }
+  try {
+    Store store(db_path, true);
+    const Counts c = store.counts();
+    const double mean = store.mean_wall_seconds();
+    int workers = 1;
+    if (auto w = store.meta("workers")) workers = std::max(1, std::stoi(*w));
+    const double left = static_cast<double>(c.by_state.at("pending") + c.by_state.at("running"));
+    const double eta = mean > 0 ? left * mean / workers : -1;
+    std::vector<JobRow> failed = store.jobs_in_state("failed");
+    const auto rec = store.latest_study();
+    if (as_json) {
+      nlohmann::json j;
+      j["study"] = rec ? rec->name : "";
+      j["total"] = c.total;
+      j["states"] = c.by_state;
+      j["mean_job_seconds"] = mean;
+      j["eta_seconds"] = eta >= 0 ? nlohmann::json(eta) : nlohmann::json(nullptr);
+      j["failures"] = nlohmann::json::array();
+      for (const auto& f : failed)
+        j["failures"].push_back({{"job", f.id}, {"params", f.params}, {"attempts", f.attempts}, {"reason", f.reason}});
+      std::cout << j.dump(2) << "\n";
+      return kExitOk;
+    }
+    std::cout << "study " << (rec ? rec->name : "?") << " in " << dir << ": " << c.total << " jobs\n";
+    for (const auto& [s, n] : c.by_state) std::cout << "  " << s << ": " << n << "\n";
+    if (mean > 0) std::cout << "  mean job time: " << mean << " s";
+    if (eta >= 0) std::cout << ", ETA " << static_cast<long>(eta) << " s with " << workers << " workers";
+    if (mean > 0) std::cout << "\n";
+    if (!failed.empty()) std::cout << "failures:\n";
+    for (const auto& f : failed)
+      std::cout << "  " << f.id.substr(0, 12) << " " << f.params.dump() << " (" << f.attempts
+                << " attempts): " << f.reason << "\n";
+    return kExitOk;
+  } catch (const std::exception& e) {
+    std::cerr << "fracsph: error: " << e.what() << "\n";
+    return kExitFailed;
+  }
+}
+
+nlohmann::json study_schema() {
+  using nlohmann::json;
+  json axis_value = {{"type", json::array({"number", "boolean", "string"})}};
+  json range = {{"type", "object"},
+                {"additionalProperties", false},
+                {"required", json::array({"from", "to"})},
+                {"properties", {{"from", {{"type", "number"}}}, {"to", {{"type", "number"}}},
+                                {"count", {{"type", "integer"}, {"minimum", 1}}}, {"step", {{"type", "number"}}}}},
+                {"oneOf", json::array({{{"required", json::array({"count"})}}, {{"required", json::array({"step"})}}})}};
+  json axis = {{"oneOf", json::array({{{"type", "array"}, {"minItems", 1}, {"items", axis_value}}, range})},
+               {"description", "a list of values, a range {from, to, count} or {from, to, step} (ends included)"}};
+  json scenes = json::array();
+  json names = json::array();
+  for (const auto& name : solver::scene_names()) {
+    if (name.rfind("test_", 0) == 0) continue;  // test-only scenes are not published
+    names.push_back(name);
+    json props = {{"scene", {{"const", name}}},
+                  {"study", {{"type", "string"}, {"pattern", "^[A-Za-z0-9_][A-Za-z0-9_.-]{0,99}$"}}},
+                  {"series_points", {{"type", "integer"}, {"minimum", 2}, {"maximum", 100000}, {"default", 200}}},
+                  {"fit", {{"type", "object"}}},
+                  {"exclude", {{"type", "object"}}}};
+    json grid_props = json::object();
+    for (const auto& d : solver::scene_parameters(name)) {
+      json p;
+      switch (d.type) {
+        case solver::ParamType::Real:
+          p = {{"type", "number"}, {"minimum", d.min}, {"maximum", d.max}, {"default", d.default_number}};
+          break;
+        case solver::ParamType::Integer:
+          p = {{"type", "integer"}, {"minimum", d.min}, {"maximum", d.max}, {"default", d.default_number}};
+          break;
+        case solver::ParamType::Boolean:
+          p = {{"type", "boolean"}, {"default", d.default_number != 0}};
+          break;
+        case solver::ParamType::Choice:
+          p = {{"enum", d.choices}, {"default", d.default_choice}};
+          break;
+      }
+      p["description"] = d.doc;
+      // A dotted key may be written dotted or as nested mappings; the schema lists the dotted form.
+      props[d.key] = p;
+      grid_props[d.key] = axis;
+    }
+    grid_props["zip"] = {{"description", "axes that vary together: a mapping (or list of mappings) of axis to values, all of equal length"},
+                         {"oneOf", json::array({{{"type", "object"}}, {{"type", "array"}, {"items", {{"type", "object"}}}}})}};
+    props["grid"] = {{"type", "object"}, {"minProperties", 1}, {"additionalProperties", false}, {"properties", grid_props}};
+    scenes.push_back({{"if", {{"properties", {{"scene", {{"const", name}}}}}}},
+                      {"then", {{"properties", props}}}});
+  }
+  return {{"$schema", "https://json-schema.org/draft/2020-12/schema"},
+          {"$id", "https://fracsph.invalid/studies/study.schema.json"},
+          {"title", "fracsph study file"},
+          {"description",
+           "A scene file (scene + its keys, dotted or nested) plus study, grid and optional series_points, fit, "
+           "exclude. Generated by `fracsph schema` from the scene declarations."},
+          {"type", "object"},
+          {"required", json::array({"study", "scene", "grid"})},
+          {"properties", {{"scene", {{"enum", names}}}}},
+          {"allOf", scenes}};
+}
+
+}  // namespace fracsph::campaign

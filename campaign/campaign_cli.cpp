@@ -1,0 +1,69 @@
+#include "campaign/campaign_cli.hpp"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "campaign/campaign.hpp"
+#include "campaign/worker_pool.hpp"
+
+namespace fracsph::campaign {
+
+struct CampaignCommands {
+  RunArgs run;
+  std::string status_dir;
+  bool status_json = false;
+  std::string job_dir, job_id, job_token;
+  long job_checkpoint_every = 0;
+  CLI::App* cmd_run = nullptr;
+  CLI::App* cmd_status = nullptr;
+  CLI::App* cmd_job = nullptr;
+  CLI::App* cmd_schema = nullptr;
+};
+
+std::shared_ptr<CampaignCommands> add_campaign_commands(CLI::App& app) {
+  auto c = std::make_shared<CampaignCommands>();
+  auto* r = app.add_subcommand("run", "run a study (a campaign): expand the grid, run what is not done; resumes");
+  r->add_option("study", c->run.target, "study file (YAML or JSON), or a campaign directory to resume")->required();
+  r->add_option("-j,--jobs", c->run.workers, "worker processes (default: number of cores)")->check(CLI::Range(1, 1024));
+  r->add_option("--dir", c->run.dir, "campaign directory (default campaigns/<study>)");
+  r->add_option("--retries", c->run.retries, "run a failed job up to K more times")->check(CLI::Range(0, 100));
+  r->add_option("--job-timeout", c->run.job_timeout, "kill a job after SECONDS and record it as failed")
+      ->check(CLI::Range(0.0, 1e9));
+  r->add_option("--checkpoint-every", c->run.checkpoint_every, "steps between job checkpoints")
+      ->check(CLI::Range(1L, 1000000000L));
+  r->add_flag("--new", c->run.fresh, "start a new campaign in DIR even if the study changed (old one moved aside)");
+  r->add_flag("--allow-large", c->run.allow_large, "allow grids above 100000 jobs");
+  r->add_flag("--quiet", c->run.quiet, "no progress output");
+  c->cmd_run = r;
+
+  auto* s = app.add_subcommand("status", "counts per state, ETA and failures of a campaign");
+  s->add_option("dir", c->status_dir, "campaign directory")->required();
+  s->add_flag("--json", c->status_json, "machine-readable output");
+  c->cmd_status = s;
+
+  auto* j = app.add_subcommand("run-job", "(internal) run one job of a campaign");
+  j->group("");
+  j->add_option("dir", c->job_dir)->required();
+  j->add_option("job", c->job_id)->required();
+  j->add_option("token", c->job_token)->required();
+  j->add_option("--checkpoint-every", c->job_checkpoint_every);
+  c->cmd_job = j;
+
+  auto* sc = app.add_subcommand("schema", "(internal) print the JSON Schema of a study file");
+  sc->group("");
+  c->cmd_schema = sc;
+  return c;
+}
+
+std::optional<int> run_campaign_command(const CampaignCommands& c) {
+  if (*c.cmd_run) return run_campaign(c.run);
+  if (*c.cmd_status) return campaign_status(c.status_dir, c.status_json);
+  if (*c.cmd_job) return run_job_main(c.job_dir, c.job_id, c.job_token, c.job_checkpoint_every);
+  if (*c.cmd_schema) {
+    std::cout << study_schema().dump(2) << "\n";
+    return 0;
+  }
+  return std::nullopt;
+}
+
+}  // namespace fracsph::campaign

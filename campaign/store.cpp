@@ -1,0 +1,298 @@
+#include "campaign/store.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+
+#include "db/schema.hpp"
+#include "solver/version.hpp"
+
+namespace fracsph::campaign {
+
+double unix_now() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+std::string iso_time(double t) {
+  if (t <= 0) return {};
+  const std::time_t s = static_cast<std::time_t>(t);
+  std::tm tm{};
+  gmtime_r(&s, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string new_token() {
+  unsigned char bytes[16] = {};
+  std::ifstream r("/dev/urandom", std::ios::binary);
+  r.read(reinterpret_cast<char*>(bytes), sizeof bytes);
+  if (!r) {  // no /dev/urandom: time and pid, still unique enough for one host
+    const auto t = static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+    for (int i = 0; i < 8; ++i) bytes[i] = static_cast<unsigned char>(t >> (8 * i));
+    const auto p = static_cast<std::uint64_t>(::getpid());
+    for (int i = 0; i < 8; ++i) bytes[8 + i] = static_cast<unsigned char>(p >> (8 * i));
+  }
+  static const char* hex = "0123456789abcdef";
+  std::string s;
+  for (unsigned char b : bytes) {
+    s += hex[b >> 4];
+    s += hex[b & 15];
+  }
+  return s;
+}
+
+std::string host_name() {
+  char buf[256] = {};
+  if (::gethostname(buf, sizeof buf - 1) != 0) return "unknown";
+  return buf;
+}
+
+Store::Store(const std::string& path, bool read_only)
+    : db_(path, read_only ? db::Database::Mode::ReadOnly : db::Database::Mode::ReadWrite) {
+  if (!read_only) db::migrate(db_);
+}
+
+std::optional<StudyRecord> Store::latest_study() {
+  auto s = db_.prepare("SELECT name, text, hash, created FROM studies ORDER BY id DESC LIMIT 1");
+  if (!s.step()) return std::nullopt;
+  return StudyRecord{s.text(0), s.text(1), s.text(2), s.text(3)};
+}
+
+void Store::add_study_version(const Study& st) {
+  db::Transaction t(db_);
+  auto last = db_.prepare("SELECT hash FROM studies ORDER BY id DESC LIMIT 1");
+  if (last.step() && last.text(0) == st.text_hash) return;
+  db_.prepare("INSERT INTO studies(name, text, hash, created) VALUES (?, ?, ?, ?)")
+      .bind(1, st.name).bind(2, st.text).bind(3, st.text_hash).bind(4, iso_time(unix_now()))
+      .run();
+  auto m = db_.prepare("INSERT INTO meta(key, value) VALUES (?, ?) ON CONFLICT(key) DO UPDATE SET value = excluded.value");
+  m.bind(1, "study").bind(2, st.name).run();
+  m.bind(1, "series_points").bind(2, std::to_string(st.series_points)).run();
+  m.bind(1, "fit").bind(2, st.fit.dump()).run();
+  m.bind(1, "exclude").bind(2, st.exclude.dump()).run();
+  t.commit();
+}
+
+std::set<std::string> Store::job_ids() {
+  std::set<std::string> ids;
+  auto s = db_.prepare("SELECT id FROM jobs");
+  while (s.step()) ids.insert(s.text(0));
+  return ids;
+}
+
+std::size_t Store::insert_jobs(const Study& st) {
+  db::Transaction t(db_);
+  std::int64_t base = 0;
+  {
+    auto m = db_.prepare("SELECT COALESCE(MAX(seq) + 1, 0) FROM jobs");
+    if (m.step()) base = m.int64(0);
+  }
+  auto ins = db_.prepare(
+      "INSERT OR IGNORE INTO jobs(id, study, seq, scene, params, state, attempts, created) "
+      "VALUES (?, ?, ?, ?, ?, 'pending', 0, ?)");
+  std::size_t added = 0;
+  const double now = unix_now();
+  for (const auto& j : st.jobs) {
+    ins.bind(1, j.id).bind(2, st.name).bind(3, base + static_cast<std::int64_t>(j.seq)).bind(4, j.spec.scene)
+        .bind(5, values_to_json(j.spec.values).dump()).bind(6, now);
+    ins.run();
+    added += static_cast<std::size_t>(db_.changes());
+  }
+  t.commit();
+  return added;
+}
+
+std::optional<std::string> Store::meta(const std::string& key) {
+  auto s = db_.prepare("SELECT value FROM meta WHERE key = ?");
+  s.bind(1, key);
+  if (!s.step()) return std::nullopt;
+  return s.text(0);
+}
+
+void Store::set_meta(const std::string& key, const std::string& value) {
+  db::Transaction t(db_);
+  db_.prepare("INSERT INTO meta(key, value) VALUES (?, ?) ON CONFLICT(key) DO UPDATE SET value = excluded.value")
+      .bind(1, key).bind(2, value).run();
+  t.commit();
+}
+
+namespace {
+const char* kJobColumns =
+    "id, study, scene, state, COALESCE(token, ''), COALESCE(host, ''), COALESCE(reason, ''), params, attempts, "
+    "COALESCE(worker_pid, 0), COALESCE(lease_expiry, 0), COALESCE(started, 0), COALESCE(finished, 0), seq";
+
+JobRow read_job(const db::Statement& s) {
+  JobRow r;
+  r.id = s.text(0);
+  r.study = s.text(1);
+  r.scene = s.text(2);
+  r.state = s.text(3);
+  r.token = s.text(4);
+  r.host = s.text(5);
+  r.reason = s.text(6);
+  r.params = nlohmann::json::parse(s.text(7), nullptr, false);
+  r.attempts = static_cast<int>(s.int64(8));
+  r.pid = s.int64(9);
+  r.lease_expiry = s.real(10);
+  r.started = s.real(11);
+  r.finished = s.real(12);
+  r.seq = s.int64(13);
+  return r;
+}
+}  // namespace
+
+std::optional<JobRow> Store::job(const std::string& id) {
+  auto s = db_.prepare(std::string("SELECT ") + kJobColumns + " FROM jobs WHERE id = ?");
+  s.bind(1, id);
+  if (!s.step()) return std::nullopt;
+  return read_job(s);
+}
+
+std::vector<JobRow> Store::jobs_in_state(const std::string& state) {
+  auto s = db_.prepare(std::string("SELECT ") + kJobColumns + " FROM jobs WHERE state = ? ORDER BY seq");
+  s.bind(1, state);
+  std::vector<JobRow> out;
+  while (s.step()) out.push_back(read_job(s));
+  return out;
+}
+
+std::optional<Claim> Store::claim_next(double lease_seconds) {
+  db::Transaction t(db_);
+  auto s = db_.prepare("SELECT id, attempts FROM jobs WHERE state = 'pending' ORDER BY seq LIMIT 1");
+  if (!s.step()) return std::nullopt;
+  Claim c{s.text(0), new_token(), static_cast<int>(s.int64(1)) + 1};
+  const double now = unix_now();
+  db_.prepare(
+         "UPDATE jobs SET state = 'running', attempts = ?, token = ?, worker_pid = NULL, host = ?, "
+         "lease_expiry = ?, started = ?, finished = NULL WHERE id = ? AND state = 'pending'")
+      .bind(1, c.attempt).bind(2, c.token).bind(3, host_name()).bind(4, now + lease_seconds).bind(5, now)
+      .bind(6, c.id).run();
+  t.commit();
+  return c;
+}
+
+void Store::set_worker_pid(const std::string& id, const std::string& token, std::int64_t pid) {
+  db::Transaction t(db_);
+  db_.prepare("UPDATE jobs SET worker_pid = ? WHERE id = ? AND token = ?").bind(1, pid).bind(2, id).bind(3, token).run();
+  t.commit();
+}
+
+void Store::renew_leases(double lease_seconds) {
+  db::Transaction t(db_);
+  db_.prepare("UPDATE jobs SET lease_expiry = ? WHERE state = 'running' AND host = ?")
+      .bind(1, unix_now() + lease_seconds).bind(2, host_name()).run();
+  t.commit();
+}
+
+namespace {
+// Moves a running job (with this token) to STATE; false if the token is stale.
+bool transition(db::Database& db, const std::string& id, const std::string& token, const std::string& state,
+                const std::string& reason, bool uncount_attempt) {
+  auto u = db.prepare(
+      "UPDATE jobs SET state = ?, reason = ?, finished = ?, worker_pid = NULL, lease_expiry = NULL, "
+      "attempts = attempts - ? WHERE id = ? AND token = ? AND state = 'running'");
+  u.bind(1, state).bind(2, reason).bind(3, unix_now()).bind(4, uncount_attempt ? 1 : 0).bind(5, id).bind(6, token);
+  u.run();
+  return db.changes() == 1;
+}
+
+int attempts_of(db::Database& db, const std::string& id) {
+  auto s = db.prepare("SELECT attempts FROM jobs WHERE id = ?");
+  s.bind(1, id);
+  return s.step() ? static_cast<int>(s.int64(0)) : 0;
+}
+}  // namespace
+
+bool Store::ingest(const std::string& id, const nlohmann::json& file, int max_attempts, std::string* new_state) {
+  const std::string token = file.value("token", "");
+  const nlohmann::json& result = file.at("result");
+  const std::string status = result.value("status", "failed");
+  const std::string reason = result.value("reason", "");
+  db::Transaction t(db_);
+  std::string state;
+  bool uncount = false;
+  if (status == "ok") state = "done";
+  else if (status == "unstable") state = "unstable";
+  else if (status == "interrupted") state = "pending", uncount = true;
+  else state = attempts_of(db_, id) < max_attempts ? "pending" : "failed";
+  const std::string why = status == "ok" ? "" : (status == "failed" ? "failed: " : "") + reason;
+  if (!transition(db_, id, token, state, why, uncount)) return false;  // rolls back
+  if (state == "done" || state == "unstable") {
+    db_.prepare("DELETE FROM results WHERE job = ?").bind(1, id).run();
+    db_.prepare("DELETE FROM series WHERE job = ?").bind(1, id).run();
+    db_.prepare("DELETE FROM provenance WHERE job = ?").bind(1, id).run();
+    auto ins = db_.prepare("INSERT INTO results(job, name, value, text) VALUES (?, ?, ?, ?)");
+    for (const auto& [name, v] : result.items()) {
+      if (name == "parameters" || name == "scene") continue;
+      ins.bind(1, id).bind(2, name);
+      if (v.is_number()) ins.bind(3, v.get<double>()).bind_null(4);
+      else if (v.is_string()) ins.bind_null(3).bind(4, v.get<std::string>());
+      else if (v.is_boolean()) ins.bind(3, v.get<bool>() ? 1.0 : 0.0).bind_null(4);
+      else ins.bind_null(3).bind_null(4);
+      ins.run();
+    }
+    if (file.contains("series")) {
+      const auto& cols = file["series"].at("columns");
+      const auto& rows = file["series"].at("rows");
+      auto srs = db_.prepare("INSERT INTO series(job, sample, \"column\", value) VALUES (?, ?, ?, ?)");
+      for (std::size_t r = 0; r < rows.size(); ++r)
+        for (std::size_t c = 0; c < cols.size() && c < rows[r].size(); ++c) {
+          srs.bind(1, id).bind(2, static_cast<std::int64_t>(r)).bind(3, cols[c].get<std::string>());
+          if (rows[r][c].is_number()) srs.bind(4, rows[r][c].get<double>());
+          else srs.bind_null(4);
+          srs.run();
+        }
+    }
+    db_.prepare(
+           "INSERT INTO provenance(job, code_version, physics_version, build_type, host, started, finished, "
+           "wall_seconds) VALUES (?, ?, ?, ?, ?, ?, ?, ?)")
+        .bind(1, id).bind(2, result.value("code_version", std::string(code_version)))
+        .bind(3, static_cast<std::int64_t>(result.value("physics_version", static_cast<double>(physics_version))))
+        .bind(4, result.value("build_type", std::string(build_type))).bind(5, file.value("host", host_name()))
+        .bind(6, file.value("started", "")).bind(7, file.value("finished", ""))
+        .bind(8, file.value("wall_seconds", 0.0))
+        .run();
+  }
+  t.commit();
+  if (new_state) *new_state = state;
+  return true;
+}
+
+bool Store::record_failure(const std::string& id, const std::string& token, const std::string& reason,
+                           int max_attempts, std::string* new_state) {
+  db::Transaction t(db_);
+  const std::string state = attempts_of(db_, id) < max_attempts ? "pending" : "failed";
+  if (!transition(db_, id, token, state, reason, false)) return false;
+  t.commit();
+  if (new_state) *new_state = state;
+  return true;
+}
+
+bool Store::return_to_pending(const std::string& id, const std::string& token, const std::string& reason) {
+  db::Transaction t(db_);
+  if (!transition(db_, id, token, "pending", reason, true)) return false;
+  t.commit();
+  return true;
+}
+
+Counts Store::counts() {
+  Counts c;
+  for (const char* s : {"pending", "running", "done", "failed", "unstable"}) c.by_state[s] = 0;
+  auto s = db_.prepare("SELECT state, COUNT(*) FROM jobs GROUP BY state");
+  while (s.step()) {
+    c.by_state[s.text(0)] = s.int64(1);
+    c.total += s.int64(1);
+  }
+  return c;
+}
+
+double Store::mean_wall_seconds() {
+  auto s = db_.prepare("SELECT AVG(wall_seconds) FROM provenance");
+  return s.step() && !s.is_null(0) ? s.real(0) : 0.0;
+}
+
+}  // namespace fracsph::campaign

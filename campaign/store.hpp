@@ -1,0 +1,92 @@
+#pragma once
+// The campaign store: one SQLite file (DIR/campaign.db, schema in db/schema.cpp). The
+// coordinator is its only writer; workers only read their job. Every state change is one
+// BEGIN IMMEDIATE transaction, and a result is committed with its job's new state in the same
+// transaction, against the job's current attempt token (a late result of an old attempt is
+// rejected).
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "campaign/study.hpp"
+#include "db/sqlite.hpp"
+
+namespace fracsph::campaign {
+
+struct StudyRecord {
+  std::string name, text, hash, created;
+};
+
+struct Claim {
+  std::string id, token;
+  int attempt = 0;
+};
+
+struct JobRow {
+  std::string id, study, scene, state, token, host, reason;
+  nlohmann::json params;
+  int attempts = 0;
+  std::int64_t pid = 0;
+  double lease_expiry = 0, started = 0, finished = 0;
+  std::int64_t seq = 0;
+};
+
+struct Counts {
+  std::map<std::string, std::int64_t> by_state;  // every state, 0 included
+  std::int64_t total = 0;
+};
+
+double unix_now();
+std::string iso_time(double unix_seconds);
+std::string new_token();  // 128 random bits, hex
+std::string host_name();
+
+class Store {
+ public:
+  explicit Store(const std::string& db_path, bool read_only = false);
+
+  db::Database& db() { return db_; }
+
+  std::optional<StudyRecord> latest_study();
+  void add_study_version(const Study& s);
+  std::set<std::string> job_ids();
+  // Inserts the jobs not yet present (one transaction); returns how many were new.
+  std::size_t insert_jobs(const Study& s);
+
+  std::optional<std::string> meta(const std::string& key);
+  void set_meta(const std::string& key, const std::string& value);
+
+  std::optional<JobRow> job(const std::string& id);
+  std::vector<JobRow> jobs_in_state(const std::string& state);
+
+  // The next pending job (by seq): running, attempts + 1, a fresh token, lease.
+  std::optional<Claim> claim_next(double lease_seconds);
+  void set_worker_pid(const std::string& id, const std::string& token, std::int64_t pid);
+  void renew_leases(double lease_seconds);
+
+  // A worker's result file (see worker_pool.cpp). Returns false (and writes nothing) when the
+  // token is not the job's current attempt or the job is not running. max_attempts decides
+  // whether a failed result is retried.
+  bool ingest(const std::string& id, const nlohmann::json& file, int max_attempts, std::string* new_state = nullptr);
+  // A run that ended without a result (crash, timeout, missing file): failed, or pending again
+  // while attempts < max_attempts. False if the token is stale.
+  bool record_failure(const std::string& id, const std::string& token, const std::string& reason, int max_attempts,
+                      std::string* new_state = nullptr);
+  // Back to pending without counting the attempt (interrupted, coordinator died).
+  bool return_to_pending(const std::string& id, const std::string& token, const std::string& reason);
+
+  Counts counts();
+  // Mean wall seconds of finished jobs (0 if none).
+  double mean_wall_seconds();
+
+ private:
+  db::Database db_;
+};
+
+}  // namespace fracsph::campaign

@@ -1,0 +1,437 @@
+#include "campaign/worker_pool.hpp"
+
+#include <fcntl.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "campaign/cli.hpp"
+#include "campaign/result_files.hpp"
+#include "solver/version.hpp"
+
+namespace fs = std::filesystem;
+
+namespace fracsph::campaign {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_stop_signal(int) { g_stop.store(true); }
+
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
+}
+
+std::string result_path(const std::string& dir, const std::string& id, const std::string& token) {
+  return dir + "/results/" + id + "." + token + ".json";
+}
+std::string checkpoint_path(const std::string& dir, const std::string& id) { return dir + "/checkpoints/" + id + ".h5"; }
+
+std::optional<nlohmann::json> read_json(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  auto j = nlohmann::json::parse(ss.str(), nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("result")) return std::nullopt;
+  return j;
+}
+
+bool process_alive(std::int64_t pid) {
+  if (pid <= 0) return false;
+  if (::kill(static_cast<pid_t>(pid), 0) == 0) return true;
+  return errno == EPERM;
+}
+
+// Is PID a worker for job ID (guards against a reused pid)?
+bool is_worker_of(std::int64_t pid, const std::string& id) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/cmdline", std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string cmd = ss.str();
+  return cmd.find("run-job") != std::string::npos && cmd.find(id) != std::string::npos;
+}
+
+std::string short_id(const std::string& id) { return id.substr(0, 10); }
+
+std::string format_duration(double s) {
+  if (!(s >= 0) || s > 1e8) return "?";
+  const long t = static_cast<long>(s + 0.5);
+  char buf[64];
+  if (t >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  else if (t >= 60) std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  else std::snprintf(buf, sizeof buf, "%lds", t);
+  return buf;
+}
+
+struct Running {
+  std::string id, token;
+  pid_t pid = 0;
+  std::chrono::steady_clock::time_point started;
+  bool timed_out = false;
+};
+
+pid_t spawn_worker(const PoolOptions& o, const Claim& c) {
+  fs::create_directories(o.dir + "/logs");
+  const std::string log = o.dir + "/logs/" + c.id + ".log";
+  const std::string every = std::to_string(o.checkpoint_every);
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(3);  // the coordinator died already
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (fd >= 0) {
+      ::dup2(fd, 1);
+      ::dup2(fd, 2);
+      ::close(fd);
+    }
+    const int devnull = ::open("/dev/null", O_RDONLY);
+    if (devnull >= 0) {
+      ::dup2(devnull, 0);
+      ::close(devnull);
+    }
+    // Default dispositions for the worker; it installs its own.
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+    std::vector<std::string> args = {"fracsph", "run-job", o.dir, c.id, c.token, "--checkpoint-every", every};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv("/proc/self/exe", argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+class Progress {
+ public:
+  Progress(Store& store, const PoolOptions& o) : store_(store), o_(o), tty_(::isatty(2) && !o.quiet) {}
+
+  void job_finished(const std::string& id, const std::string& state, double seconds, const std::string& reason) {
+    if (state == "done" || state == "unstable") {
+      times_ += seconds;
+      ++n_times_;
+    }
+    if (tty_) {
+      if (state == "failed") {
+        clear();
+        std::fprintf(stderr, "job %s failed: %s\n", short_id(id).c_str(), reason.c_str());
+      }
+      draw();
+      return;
+    }
+    if (o_.quiet) return;
+    const Counts c = store_.counts();
+    std::fprintf(stderr, "[%lld/%lld done, %lld failed, %lld unstable] job %s %s after %.1f s%s%s, ETA %s\n",
+                 static_cast<long long>(c.by_state.at("done")), static_cast<long long>(c.total),
+                 static_cast<long long>(c.by_state.at("failed")), static_cast<long long>(c.by_state.at("unstable")),
+                 short_id(id).c_str(), state.c_str(), seconds, reason.empty() ? "" : ": ", reason.c_str(),
+                 format_duration(eta(c)).c_str());
+  }
+  void tick() {
+    if (tty_) draw();
+  }
+  void end() {
+    if (tty_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  double eta(const Counts& c) const {
+    const double mean = n_times_ ? times_ / n_times_ : store_.mean_wall_seconds();
+    const double left = static_cast<double>(c.by_state.at("pending") + c.by_state.at("running"));
+    return mean > 0 ? left * mean / std::max(1, o_.workers) : -1;
+  }
+  void clear() { std::fprintf(stderr, "\r\033[K"); }
+  void draw() {
+    const Counts c = store_.counts();
+    const auto finished = c.by_state.at("done") + c.by_state.at("unstable") + c.by_state.at("failed");
+    const int width = 30;
+    const int fill = c.total ? static_cast<int>(width * finished / c.total) : width;
+    std::string bar(static_cast<std::size_t>(fill), '#');
+    bar += std::string(static_cast<std::size_t>(width - fill), '.');
+    clear();
+    std::fprintf(stderr, "[%s] %lld/%lld done, %lld failed, %lld unstable, %lld running, ETA %s", bar.c_str(),
+                 static_cast<long long>(c.by_state.at("done")), static_cast<long long>(c.total),
+                 static_cast<long long>(c.by_state.at("failed")), static_cast<long long>(c.by_state.at("unstable")),
+                 static_cast<long long>(c.by_state.at("running")), format_duration(eta(c)).c_str());
+  }
+
+  Store& store_;
+  const PoolOptions& o_;
+  bool tty_;
+  double times_ = 0;
+  int n_times_ = 0;
+};
+
+std::string exit_reason(int status, bool timed_out, double timeout) {
+  if (timed_out) return "timeout: killed after " + solver::format_number(timeout) + " s";
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    return "crashed: killed by signal " + std::to_string(sig) + " (" + ::strsignal(sig) + ")";
+  }
+  if (WIFEXITED(status)) return "worker exited with code " + std::to_string(WEXITSTATUS(status)) + " without a result";
+  return "worker ended without a result";
+}
+
+// Handles a finished worker; returns the job's new state ("" if the result was stale).
+std::string finish(Store& store, const PoolOptions& o, const Running& r, int status, bool stopping,
+                   std::string& reason) {
+  const int max_attempts = 1 + o.retries;
+  std::string state;
+  if (auto file = read_json(result_path(o.dir, r.id, r.token))) {
+    if (!store.ingest(r.id, *file, max_attempts, &state)) return "";
+    reason = (*file)["result"].value("reason", "");
+  } else if (stopping && !r.timed_out) {
+    reason = "interrupted before a result was written";
+    store.return_to_pending(r.id, r.token, reason);
+    state = "pending";
+  } else {
+    reason = exit_reason(status, r.timed_out, o.job_timeout);
+    if (!store.record_failure(r.id, r.token, reason, max_attempts, &state)) return "";
+  }
+  if (state == "done" || state == "unstable") {
+    std::error_code ec;
+    fs::remove(checkpoint_path(o.dir, r.id), ec);
+  }
+  return state;
+}
+
+}  // namespace
+
+solver::TimeSeries downsample(const solver::TimeSeries& s, int n) {
+  if (n < 2 || s.rows.size() <= static_cast<std::size_t>(n)) return s;
+  solver::TimeSeries out;
+  out.columns = s.columns;
+  const std::size_t m = s.rows.size();
+  std::size_t last = m;
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(std::llround(static_cast<double>(i) * static_cast<double>(m - 1) / (n - 1)));
+    if (k == last) continue;
+    out.rows.push_back(s.rows[k]);
+    last = k;
+  }
+  return out;
+}
+
+void recover(Store& store, const PoolOptions& o) {
+  const double now = unix_now();
+  const std::string host = host_name();
+  for (const auto& j : store.jobs_in_state("running")) {
+    // A worker of a dead coordinator gets SIGTERM (PDEATHSIG), checkpoints and exits: wait for it.
+    if (j.host == host && process_alive(j.pid) && is_worker_of(j.pid, j.id)) {
+      for (int i = 0; i < 300 && process_alive(j.pid) && is_worker_of(j.pid, j.id); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      if (process_alive(j.pid) && is_worker_of(j.pid, j.id)) {
+        ::kill(static_cast<pid_t>(j.pid), SIGKILL);
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      }
+    }
+    if (auto file = read_json(result_path(o.dir, j.id, j.token))) {
+      std::string state;
+      if (store.ingest(j.id, *file, 1 + o.retries, &state)) {
+        if (state == "done" || state == "unstable") {
+          std::error_code ec;
+          fs::remove(checkpoint_path(o.dir, j.id), ec);
+        }
+        continue;
+      }
+    }
+    const bool gone = j.host != host ? j.lease_expiry < now : !process_alive(j.pid) || !is_worker_of(j.pid, j.id);
+    if (gone) store.return_to_pending(j.id, j.token, "resumed: the previous run stopped while this job was running");
+  }
+}
+
+int run_pool(Store& store, const PoolOptions& o) {
+  g_stop.store(false);
+  install_stop_handlers();
+  fs::create_directories(o.dir + "/results");
+  fs::create_directories(o.dir + "/checkpoints");
+  Progress progress(store, o);
+  std::map<pid_t, Running> running;
+  bool exhausted = false;
+  auto last_lease = std::chrono::steady_clock::now();
+  auto last_tick = last_lease;
+
+  auto reap = [&](bool block, bool stopping) {
+    while (!running.empty()) {
+      int status = 0;
+      const pid_t pid = ::waitpid(-1, &status, block ? 0 : WNOHANG);
+      if (pid == 0) return;
+      if (pid < 0) {
+        if (errno == EINTR) {
+          if (block) continue;
+          return;
+        }
+        return;
+      }
+      auto it = running.find(pid);
+      if (it == running.end()) continue;
+      const Running r = it->second;
+      running.erase(it);
+      std::string reason;
+      const std::string state = finish(store, o, r, status, stopping, reason);
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.started).count();
+      if (!state.empty()) progress.job_finished(r.id, state, secs, state == "done" ? "" : reason);
+      if (block) return;
+    }
+  };
+
+  while (!g_stop.load()) {
+    reap(false, false);
+    const auto now = std::chrono::steady_clock::now();
+    if (o.job_timeout > 0) {
+      for (auto& [pid, r] : running) {
+        if (!r.timed_out && std::chrono::duration<double>(now - r.started).count() > o.job_timeout) {
+          r.timed_out = true;
+          ::kill(pid, SIGKILL);
+        }
+      }
+    }
+    while (!exhausted && static_cast<int>(running.size()) < o.workers && !g_stop.load()) {
+      auto claim = store.claim_next(o.lease_seconds);
+      if (!claim) {
+        exhausted = true;
+        break;
+      }
+      const pid_t pid = spawn_worker(o, *claim);
+      running[pid] = Running{claim->id, claim->token, pid, std::chrono::steady_clock::now(), false};
+      store.set_worker_pid(claim->id, claim->token, pid);
+    }
+    if (running.empty()) {
+      // Retries put failed jobs back to pending: look again before finishing.
+      if (store.counts().by_state.at("pending") == 0) break;
+      exhausted = false;
+      continue;
+    }
+    if (now - last_lease > std::chrono::seconds(30)) {
+      store.renew_leases(o.lease_seconds);
+      last_lease = now;
+    }
+    if (now - last_tick > std::chrono::milliseconds(500)) {
+      progress.tick();
+      last_tick = now;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (exhausted && store.counts().by_state.at("pending") > 0) exhausted = false;
+  }
+
+  const bool stopped = g_stop.load();
+  if (stopped) {
+    for (auto& [pid, r] : running) ::kill(pid, SIGTERM);  // workers checkpoint and return
+    const auto t0 = std::chrono::steady_clock::now();
+    while (!running.empty()) {
+      reap(false, true);
+      if (std::chrono::steady_clock::now() - t0 > std::chrono::seconds(60))
+        for (auto& [pid, r] : running) ::kill(pid, SIGKILL);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  progress.end();
+  const Counts c = store.counts();
+  if (!o.quiet)
+    std::fprintf(stderr, "%s: %lld done, %lld unstable, %lld failed, %lld pending of %lld jobs\n",
+                 stopped ? "interrupted" : "finished", static_cast<long long>(c.by_state.at("done")),
+                 static_cast<long long>(c.by_state.at("unstable")), static_cast<long long>(c.by_state.at("failed")),
+                 static_cast<long long>(c.by_state.at("pending")), static_cast<long long>(c.total));
+  if (stopped) return kExitInterrupted;
+  return c.by_state.at("failed") > 0 ? kExitFailed : kExitOk;
+}
+
+int run_job_main(const std::string& dir, const std::string& id, const std::string& token, long checkpoint_every) {
+  ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+  g_stop.store(false);
+  install_stop_handlers();
+  solver::SceneSpec spec;
+  int series_points = 200;
+  try {
+    Store store(dir + "/campaign.db", true);
+    auto job = store.job(id);
+    if (!job) {
+      std::cerr << "fracsph run-job: no job " << id << " in " << dir << "\n";
+      return kExitBadInput;
+    }
+    if (job->token != token || job->state != "running") {
+      std::cerr << "fracsph run-job: attempt " << token << " is not the current attempt of job " << id << "\n";
+      return kExitBadInput;
+    }
+    spec.scene = job->scene;
+    spec.values = values_from_json(job->params);
+    if (auto sp = store.meta("series_points")) series_points = std::stoi(*sp);
+  } catch (const std::exception& e) {
+    std::cerr << "fracsph run-job: " << e.what() << "\n";
+    return kExitFailed;
+  }
+  const double t0 = unix_now();
+  solver::RunOptions opt;
+  opt.checkpoint_path = checkpoint_path(dir, id);
+  opt.checkpoint_every_steps = checkpoint_every;
+  opt.interrupt = &g_stop;
+  solver::RunResult r;
+  try {
+    if (fs::exists(opt.checkpoint_path)) {
+      opt.restart_from = opt.checkpoint_path;
+      r = solver::run_scene(spec, opt);
+      if (r.status == "failed" && r.scalars.empty()) {  // the checkpoint could not be restored
+        std::cerr << "fracsph run-job: checkpoint not usable (" << r.reason << "); starting afresh\n";
+        std::error_code ec;
+        fs::remove(opt.checkpoint_path, ec);
+        opt.restart_from.clear();
+        r = solver::run_scene(spec, opt);
+      }
+    } else {
+      r = solver::run_scene(spec, opt);
+    }
+  } catch (const std::exception& e) {
+    r = solver::RunResult{};
+    r.status = "failed";
+    r.reason = e.what();
+  }
+  const double t1 = unix_now();
+  const solver::TimeSeries s = downsample(r.series, series_points);
+  nlohmann::json file;
+  file["job"] = id;
+  file["token"] = token;
+  file["host"] = host_name();
+  file["started"] = iso_time(t0);
+  file["finished"] = iso_time(t1);
+  file["wall_seconds"] = t1 - t0;
+  file["result"] = result_to_json(spec, r);
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& row : s.rows) {
+    nlohmann::json jr = nlohmann::json::array();
+    for (double v : row) jr.push_back(std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr));
+    rows.push_back(std::move(jr));
+  }
+  file["series"] = {{"columns", s.columns}, {"rows", rows}};
+  try {
+    write_file_atomically(result_path(dir, id, token), file.dump() + "\n");
+  } catch (const std::exception& e) {
+    std::cerr << "fracsph run-job: " << e.what() << "\n";
+    return kExitFailed;
+  }
+  std::cerr << "job " << id << ": " << r.status << (r.reason.empty() ? "" : " (" + r.reason + ")") << "\n";
+  if (r.status == "ok") return kExitOk;
+  if (r.status == "unstable") return kExitUnstable;
+  if (r.status == "interrupted") return kExitInterrupted;
+  return kExitFailed;
+}
+
+}  // namespace fracsph::campaign

@@ -1,0 +1,37 @@
+#pragma once
+// The local worker pool. The coordinator (run_pool) is the only writer of the store: it claims
+// jobs, runs each in its own process (fork/exec of this binary: `fracsph run-job DIR JOB TOKEN`),
+// and ingests the result file the worker writes atomically to DIR/results/JOB.TOKEN.json.
+// A crash, a timeout or a missing result is recorded as failed with the reason; workers die with
+// the coordinator (PR_SET_PDEATHSIG) after writing a checkpoint.
+#include <string>
+
+#include "campaign/store.hpp"
+
+namespace fracsph::campaign {
+
+struct PoolOptions {
+  std::string dir;
+  int workers = 1;
+  int retries = 0;            // a failed job runs at most 1 + retries times
+  double job_timeout = 0;     // seconds; 0 = none
+  long checkpoint_every = 2000;  // steps between worker checkpoints
+  double lease_seconds = 120;
+  bool quiet = false;
+};
+
+// Runs every pending job. Exit code: 0 all done/unstable, 1 some failed, 3 interrupted.
+int run_pool(Store& store, const PoolOptions& options);
+
+// At start-up (holding the coordinator lock): orphaned workers of a dead coordinator are
+// stopped, result files of current attempts are ingested, and running jobs whose worker is gone
+// (or whose lease expired) go back to pending.
+void recover(Store& store, const PoolOptions& options);
+
+// The hidden `fracsph run-job DIR JOB TOKEN` subcommand (the worker process).
+int run_job_main(const std::string& dir, const std::string& id, const std::string& token, long checkpoint_every);
+
+// Evenly spaced rows of SERIES (first and last included), at most N.
+solver::TimeSeries downsample(const solver::TimeSeries& series, int n);
+
+}  // namespace fracsph::campaign

@@ -1,0 +1,106 @@
+#include "db/schema.hpp"
+
+#include <string>
+#include <vector>
+
+namespace fracsph::db {
+
+namespace {
+
+// migrations[i] takes a database from user_version i to i + 1. Never edit a released step;
+// append a new one (and raise kSchemaVersion).
+const std::vector<std::string>& migrations() {
+  static const std::vector<std::string> steps = {
+      // 0 -> 1: the first schema.
+      R"SQL(
+CREATE TABLE studies (
+  id       INTEGER PRIMARY KEY,
+  name     TEXT NOT NULL,
+  text     TEXT NOT NULL,            -- the study file as given
+  hash     TEXT NOT NULL,            -- SHA-256 of text
+  created  TEXT NOT NULL             -- ISO 8601 UTC
+);
+CREATE TABLE jobs (
+  id            TEXT PRIMARY KEY,    -- SHA-256 of scene + canonical parameters + physics version
+  study         TEXT NOT NULL,
+  seq           INTEGER NOT NULL,    -- position in the expanded grid (run order)
+  scene         TEXT NOT NULL,
+  params        TEXT NOT NULL,       -- JSON object of the given (canonical) values
+  state         TEXT NOT NULL DEFAULT 'pending'
+                CHECK (state IN ('pending','running','done','failed','unstable')),
+  attempts      INTEGER NOT NULL DEFAULT 0,
+  token         TEXT,                -- current attempt token; results of other attempts are rejected
+  worker_pid    INTEGER,
+  host          TEXT,
+  lease_expiry  REAL,                -- unix seconds
+  created       REAL NOT NULL,       -- unix seconds
+  started       REAL,
+  finished      REAL,
+  reason        TEXT
+);
+CREATE INDEX jobs_state ON jobs(state, seq);
+CREATE TABLE results (
+  job    TEXT NOT NULL REFERENCES jobs(id),
+  name   TEXT NOT NULL,
+  value  REAL,                       -- numeric results
+  text   TEXT,                       -- textual results
+  PRIMARY KEY (job, name)
+);
+CREATE TABLE series (
+  job     TEXT NOT NULL REFERENCES jobs(id),
+  sample  INTEGER NOT NULL,
+  "column" TEXT NOT NULL,
+  value   REAL,
+  PRIMARY KEY (job, sample, "column")
+);
+CREATE TABLE provenance (
+  job              TEXT PRIMARY KEY REFERENCES jobs(id),
+  code_version     TEXT NOT NULL,
+  physics_version  INTEGER NOT NULL,
+  build_type       TEXT NOT NULL,
+  host             TEXT NOT NULL,
+  started          TEXT,             -- ISO 8601 UTC
+  finished         TEXT,
+  wall_seconds     REAL
+);
+CREATE TABLE fits (
+  id            INTEGER PRIMARY KEY,
+  study         TEXT NOT NULL,
+  group_key     TEXT NOT NULL,
+  payload       TEXT NOT NULL,       -- JSON
+  code_version  TEXT NOT NULL,
+  created       TEXT NOT NULL
+);
+CREATE TABLE meta (
+  key    TEXT PRIMARY KEY,
+  value  TEXT
+);
+)SQL",
+  };
+  return steps;
+}
+
+}  // namespace
+
+void migrate(Database& db) {
+  const auto& steps = migrations();
+  static_assert(kSchemaVersion >= 1);
+  {
+    const int v = db.user_version();
+    if (v > static_cast<int>(steps.size()))
+      throw Error(db.path() + ": schema version " + std::to_string(v) + " is newer than this fracsph (" +
+                      std::to_string(kSchemaVersion) + "); use a newer fracsph",
+                  0);
+    if (v == static_cast<int>(steps.size())) return;
+  }
+  while (true) {
+    Transaction t(db);
+    const int v = db.user_version();  // re-read under the write lock: another process may have migrated
+    if (v >= static_cast<int>(steps.size())) return;
+    db.exec(steps[static_cast<std::size_t>(v)]);
+    db.set_user_version(v + 1);
+    t.commit();
+  }
+}
+
+}  // namespace fracsph::db

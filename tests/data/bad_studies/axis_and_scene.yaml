@@ -1,0 +1,5 @@
+study: s
+scene: test_fast
+value: 3
+grid:
+  value: [1]

@@ -1,0 +1,4 @@
+study: s
+scene: test_fast
+grid:
+  value: []

@@ -1,0 +1,5 @@
+study: s
+scene: test_fast
+grid:
+  value: [1]
+fit: [1, 2]

@@ -1,0 +1,2 @@
+study: s
+scene: test_fast

@@ -1,0 +1,4 @@
+study: ../../etc
+scene: test_fast
+grid:
+  value: [1, 2]

@@ -1,0 +1,4 @@
+study: s
+scene: no_such_scene
+grid:
+  value: [1]

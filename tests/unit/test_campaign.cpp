@@ -1,0 +1,215 @@
+// The campaign engine end to end, through the fracsph binary: resume, grown and changed
+// studies, crashing jobs, kill -9 of the coordinator, reproducibility across -j.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <thread>
+
+#include "campaign/store.hpp"
+
+namespace fs = std::filesystem;
+using namespace fracsph::campaign;
+
+namespace {
+struct CliRun {
+  int code = -1;
+  std::string output;
+};
+
+CliRun run_fracsph(const std::string& args) {
+  const std::string cmd = std::string(FRACSPH_BINARY) + " " + args + " 2>&1";
+  CliRun r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, pipe)) r.output += buf;
+  const int status = ::pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+pid_t spawn(const std::vector<std::string>& args) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    std::vector<std::string> a = args;
+    for (auto& s : a) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    std::freopen("/dev/null", "w", stderr);
+    ::execv(FRACSPH_BINARY, argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+fs::path temp_dir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("fracsph_campaign_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string write(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+using Results = std::map<std::string, std::map<std::string, std::string>>;  // job -> name -> value
+
+// Every result (but wall time) and every series value of a campaign, as text.
+Results results_of(const fs::path& dir) {
+  Store s((dir / "campaign.db").string(), true);
+  Results out;
+  auto q = s.db().prepare("SELECT job, name, COALESCE(printf('%.17g', value), text, 'null') FROM results");
+  while (q.step())
+    if (q.text(1) != "wall_seconds") {
+      EXPECT_TRUE(out[q.text(0)].emplace(q.text(1), q.text(2)).second) << "a result twice";
+    }
+  auto ser = s.db().prepare("SELECT job, sample, \"column\", printf('%.17g', value) FROM series");
+  while (ser.step()) out[ser.text(0)]["series:" + std::to_string(ser.int64(1)) + ":" + ser.text(2)] = ser.text(3);
+  return out;
+}
+
+std::map<std::string, std::int64_t> states_of(const fs::path& dir) {
+  Store s((dir / "campaign.db").string(), true);
+  return s.counts().by_state;
+}
+
+const char* kFastStudy =
+    "study: fast\nscene: test_fast\nstop: {end_time: 3.0}\nstep_delay: 0.01\n"
+    "grid:\n  value: [1, 2, 3]\n  radius: [0.6, 0.7]\n";
+}  // namespace
+
+TEST(Campaign, SameStudyTwiceGrownGridChangedStudy) {
+  const fs::path d = temp_dir("resume");
+  const std::string s1 = write(d / "s.yaml", "study: r\nscene: test_fast\ngrid:\n  value: [1, 2]\n");
+  const std::string dir = (d / "c").string();
+  CliRun r = run_fracsph("run " + s1 + " -j 2 --quiet --dir " + dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(states_of(dir)["done"], 2);
+  EXPECT_TRUE(fs::exists(d / "c" / "study.yaml"));
+  const Results first = results_of(dir);
+
+  // The same study again, by file and by directory: no new jobs, nothing rerun.
+  r = run_fracsph("run " + s1 + " --dir " + dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("(0 new)"), std::string::npos) << r.output;
+  r = run_fracsph("run " + dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("(0 new)"), std::string::npos) << r.output;
+  EXPECT_EQ(results_of(dir), first);
+
+  // Grown grid: only the new point runs.
+  const std::string s2 = write(d / "s2.yaml", "study: r\nscene: test_fast\ngrid:\n  value: [1, 2, 3]\n");
+  r = run_fracsph("run " + s2 + " --quiet --dir " + dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  auto states = states_of(dir);
+  EXPECT_EQ(states["done"], 3);
+  const Results grown = results_of(dir);
+  for (const auto& [job, vals] : first) EXPECT_EQ(grown.at(job), vals);
+
+  // Changed study (another scene value): refused, nothing changed; --new starts afresh.
+  const std::string s3 = write(d / "s3.yaml", "study: r\nscene: test_fast\nradius: 0.6\ngrid:\n  value: [1, 2, 3]\n");
+  r = run_fracsph("run " + s3 + " --quiet --dir " + dir);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("changed study"), std::string::npos) << r.output;
+  EXPECT_EQ(results_of(dir), grown);
+  r = run_fracsph("run " + s3 + " --quiet --new --dir " + dir);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(states_of(dir)["done"], 3);
+  EXPECT_NE(results_of(dir), grown);
+
+  r = run_fracsph("status " + dir + " --json");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["states"]["done"], 3);
+  EXPECT_EQ(j["total"], 3);
+  fs::remove_all(d);
+}
+
+TEST(Campaign, CrashingJobsAreFailedWithReasonOthersFinish) {
+  const fs::path d = temp_dir("fault");
+  const std::string s = write(d / "s.yaml",
+                              "study: f\nscene: test_fault\ngrid:\n  mode: [ok, segfault, abort, hang]\n");
+  const std::string dir = (d / "c").string();
+  const CliRun r = run_fracsph("run " + s + " -j 2 --retries 1 --job-timeout 2 --dir " + dir);
+  EXPECT_EQ(r.code, 1) << r.output;
+  auto states = states_of(dir);
+  EXPECT_EQ(states["done"], 1);
+  EXPECT_EQ(states["failed"], 3);
+  Store st((fs::path(dir) / "campaign.db").string(), true);
+  std::map<std::string, std::string> reason_of;
+  for (const auto& j : st.jobs_in_state("failed")) {
+    reason_of[j.params["mode"]] = j.reason;
+    EXPECT_EQ(j.attempts, 2) << "one retry";
+  }
+  EXPECT_NE(reason_of["segfault"].find("signal 11"), std::string::npos) << reason_of["segfault"];
+  EXPECT_NE(reason_of["abort"].find("signal 6"), std::string::npos) << reason_of["abort"];
+  EXPECT_NE(reason_of["hang"].find("timeout"), std::string::npos) << reason_of["hang"];
+  const CliRun status = run_fracsph("status " + dir);
+  EXPECT_NE(status.output.find("Segmentation fault"), std::string::npos) << status.output;
+  fs::remove_all(d);
+}
+
+TEST(Campaign, KillNineOfTheCoordinatorThenResumeEqualsUninterrupted) {
+  const fs::path d = temp_dir("kill");
+  const std::string s = write(d / "s.yaml", kFastStudy);
+  const std::string ref = (d / "ref").string(), ref2 = (d / "ref2").string(), dir = (d / "c").string();
+  CliRun r = run_fracsph("run " + s + " -j 1 --quiet --dir " + ref);
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = run_fracsph("run " + s + " -j 2 --quiet --dir " + ref2);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const Results expected = results_of(ref);
+  ASSERT_EQ(expected.size(), 6u);
+  EXPECT_EQ(results_of(ref2), expected) << "-j 1 and -j 2 differ";
+
+  std::mt19937 rng(12345u ^ static_cast<unsigned>(::getpid()));
+  std::uniform_int_distribution<int> ms(50, 900);
+  int kills = 0;
+  for (int round = 0; round < 4; ++round) {
+    const pid_t pid = spawn({"fracsph", "run", s, "-j", "2", "--quiet", "--checkpoint-every", "5", "--dir", dir});
+    std::this_thread::sleep_for(std::chrono::milliseconds(ms(rng)));
+    int status = 0;
+    if (::waitpid(pid, &status, WNOHANG) == 0) {
+      ::kill(pid, SIGKILL);
+      ++kills;
+    }
+    ::waitpid(pid, &status, 0);
+  }
+  r = run_fracsph("run " + s + " -j 2 --quiet --checkpoint-every 5 --dir " + dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  auto states = states_of(dir);
+  EXPECT_EQ(states["done"], 6);
+  EXPECT_EQ(states["pending"] + states["running"] + states["failed"], 0);
+  EXPECT_EQ(results_of(dir), expected) << "after " << kills << " kills";
+  fs::remove_all(d);
+}
+
+TEST(Campaign, CtrlCReturnsJobsToPendingAndResumes) {
+  const fs::path d = temp_dir("sigint");
+  const std::string s = write(d / "s.yaml", kFastStudy);
+  const std::string dir = (d / "c").string();
+  const pid_t pid = spawn({"fracsph", "run", s, "-j", "2", "--quiet", "--checkpoint-every", "5", "--dir", dir});
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  const int code = WEXITSTATUS(status);
+  EXPECT_TRUE(code == 3 || code == 0) << code;
+  auto states = states_of(dir);
+  EXPECT_EQ(states["running"], 0);
+  EXPECT_EQ(states["failed"], 0);
+  const CliRun r = run_fracsph("run " + dir + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(states_of(dir)["done"], 6);
+  fs::remove_all(d);
+}

@@ -1,0 +1,139 @@
+// The SQLite store: schema, stale attempt tokens, many writers at once.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "campaign/store.hpp"
+#include "campaign/worker_pool.hpp"
+#include "db/schema.hpp"
+
+namespace fs = std::filesystem;
+using namespace fracsph::campaign;
+
+namespace {
+fs::path temp_dir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("fracsph_store_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+Study tiny_study(int n) {
+  Study s;
+  s.name = "t";
+  s.text = "text";
+  s.text_hash = "h";
+  for (int i = 0; i < n; ++i) {
+    JobSpec j;
+    j.id = "job" + std::to_string(i);
+    j.seq = static_cast<std::size_t>(i);
+    j.spec.scene = "test_fast";
+    j.spec.values["value"] = static_cast<double>(i);
+    s.jobs.push_back(j);
+  }
+  return s;
+}
+
+nlohmann::json result_file(const std::string& token, const std::string& status) {
+  return {{"token", token},
+          {"result", {{"status", status}, {"reason", ""}, {"value", 1.5}, {"dt_limit", "viscous"}}},
+          {"series", {{"columns", {"time", "x"}}, {"rows", {{0.0, 1.0}, {1.0, 2.0}}}}}};
+}
+}  // namespace
+
+TEST(Store, SchemaVersionAndTables) {
+  const fs::path d = temp_dir("schema");
+  Store s((d / "c.db").string());
+  EXPECT_EQ(s.db().user_version(), fracsph::db::kSchemaVersion);
+  for (const char* t : {"studies", "jobs", "results", "series", "provenance", "fits"}) {
+    auto q = s.db().prepare("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = ?");
+    q.bind(1, t);
+    ASSERT_TRUE(q.step());
+    EXPECT_EQ(q.int64(0), 1) << t;
+  }
+  auto q = s.db().prepare("PRAGMA journal_mode");
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.text(0), "wal");
+  // A database from a newer fracsph is refused.
+  s.db().set_user_version(99);
+  EXPECT_THROW(fracsph::db::migrate(s.db()), fracsph::db::Error);
+  fs::remove_all(d);
+}
+
+TEST(Store, ResultsOfAStaleAttemptAreRejected) {
+  const fs::path d = temp_dir("token");
+  Store s((d / "c.db").string());
+  EXPECT_EQ(s.insert_jobs(tiny_study(2)), 2u);
+  EXPECT_EQ(s.insert_jobs(tiny_study(2)), 0u);
+  auto c1 = s.claim_next(60);
+  ASSERT_TRUE(c1);
+  EXPECT_TRUE(s.return_to_pending(c1->id, c1->token, "test"));
+  auto c2 = s.claim_next(60);
+  ASSERT_TRUE(c2);
+  EXPECT_EQ(c2->id, c1->id);
+  EXPECT_NE(c2->token, c1->token);
+  EXPECT_FALSE(s.ingest(c1->id, result_file(c1->token, "ok"), 1)) << "old token";
+  EXPECT_EQ(s.job(c1->id)->state, "running");
+  std::string state;
+  EXPECT_TRUE(s.ingest(c2->id, result_file(c2->token, "ok"), 1, &state));
+  EXPECT_EQ(state, "done");
+  EXPECT_FALSE(s.ingest(c2->id, result_file(c2->token, "ok"), 1)) << "twice";
+  auto q = s.db().prepare("SELECT COUNT(*) FROM results WHERE job = ?");
+  q.bind(1, c2->id);
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.int64(0), 4);  // status, reason, value, dt_limit
+  fs::remove_all(d);
+}
+
+TEST(Store, ManyWritersAtOnceNeverSeeDatabaseLocked) {
+  const fs::path d = temp_dir("writers");
+  const std::string path = (d / "c.db").string();
+  {
+    Store s(path);
+    s.insert_jobs(tiny_study(200));
+  }
+  constexpr int kWriters = 8;
+  std::vector<pid_t> pids;
+  for (int w = 0; w < kWriters; ++w) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      int code = 0;
+      try {
+        Store s(path);
+        while (auto c = s.claim_next(60)) {
+          if (!s.ingest(c->id, result_file(c->token, "ok"), 1)) code = 3;
+          s.set_meta("writer" + std::to_string(w), c->id);
+        }
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "writer %d: %s\n", w, e.what());
+        code = 1;
+      }
+      ::_exit(code);
+    }
+    pids.push_back(pid);
+  }
+  for (pid_t p : pids) {
+    int status = 0;
+    ::waitpid(p, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "a writer failed";
+  }
+  Store s(path);
+  EXPECT_EQ(s.counts().by_state["done"], 200);
+  auto q = s.db().prepare("SELECT COUNT(*) FROM results");
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.int64(0), 800);
+  fs::remove_all(d);
+}
+
+TEST(Store, DownsampleKeepsEnds) {
+  fracsph::solver::TimeSeries t;
+  t.columns = {"time"};
+  for (int i = 0; i < 1000; ++i) t.rows.push_back({static_cast<double>(i)});
+  const auto s = downsample(t, 200);
+  EXPECT_EQ(s.rows.size(), 200u);
+  EXPECT_EQ(s.rows.front()[0], 0.0);
+  EXPECT_EQ(s.rows.back()[0], 999.0);
+  EXPECT_EQ(downsample(t, 2000).rows.size(), 1000u);
+}

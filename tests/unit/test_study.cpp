@@ -1,0 +1,147 @@
+// Study files: expansion counts, job identities, and the corpus of bad study files.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "campaign/job_id.hpp"
+#include "campaign/study.hpp"
+
+namespace fs = std::filesystem;
+using namespace fracsph::campaign;
+
+namespace {
+fs::path temp_dir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("fracsph_study_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+fs::path write(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+  return p;
+}
+}  // namespace
+
+TEST(Sha256, KnownVectors) {
+  EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  EXPECT_EQ(sha256_hex(std::string(1000000, 'a')), "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+  EXPECT_EQ(sha256_hex(std::string(55, 'x')).size(), 64u);
+  EXPECT_NE(sha256_hex(std::string(55, 'x')), sha256_hex(std::string(56, 'x')));
+}
+
+TEST(JobId, CanonicalFloats) {
+  EXPECT_EQ(canonical_number(30.000000000000004), 30.0);
+  EXPECT_EQ(canonical_number(0.1 + 0.2), 0.3);
+  EXPECT_EQ(canonical_number(-0.0), 0.0);
+  std::map<std::string, fracsph::solver::ParamValue> a{{"value", 30.000000000000004}}, b{{"value", 30.0}};
+  EXPECT_EQ(job_id("test_fast", a), job_id("test_fast", b));
+  std::map<std::string, fracsph::solver::ParamValue> c{{"value", 30.0001}};
+  EXPECT_NE(job_id("test_fast", a), job_id("test_fast", c));
+  EXPECT_NE(job_id("test_fast", b), job_id("test_fault", b));
+  // Stable across builds: the identity of a fixed point never changes unless the physics does.
+  EXPECT_EQ(job_canonical_text("test_fast", b, 1), "scene=test_fast\nphysics_version=1\nvalue=30\n");
+}
+
+TEST(Study, ExpandsTheFig5Grid405Jobs) {
+  const fs::path d = temp_dir("fig5");
+  const auto p = write(d / "s.yaml",
+                       "study: fig5\nscene: test_fast\ngrid:\n"
+                       "  value: [0.14, 0.28, 0.42, 0.56, 0.70, 0.84, 0.98, 1.22, 1.50]\n"
+                       "  radius: {from: 0.5, to: 2.1, count: 9}\n"
+                       "  fluid.s_ff: {from: 0.01, to: 0.05, step: 0.01}\n");
+  const Study s = load_study(p.string());
+  EXPECT_EQ(s.jobs.size(), 405u);
+  EXPECT_EQ(s.name, "fig5");
+  std::set<std::string> ids;
+  for (const auto& j : s.jobs) ids.insert(j.id);
+  EXPECT_EQ(ids.size(), 405u);
+  // The same file twice: the same identities, in the same order.
+  const Study again = load_study(p.string());
+  ASSERT_EQ(again.jobs.size(), s.jobs.size());
+  for (std::size_t i = 0; i < s.jobs.size(); ++i) EXPECT_EQ(again.jobs[i].id, s.jobs[i].id);
+  // The step range's 0.030000000000000002 is the list's 0.03.
+  const auto p2 = write(d / "t.yaml",
+                        "study: fig5\nscene: test_fast\ngrid:\n"
+                        "  value: [0.14, 0.28, 0.42, 0.56, 0.70, 0.84, 0.98, 1.22, 1.50]\n"
+                        "  radius: [0.5, 0.7, 0.9, 1.1, 1.3, 1.5, 1.7, 1.9, 2.1]\n"
+                        "  fluid.s_ff: [0.01, 0.02, 0.03, 0.04, 0.05]\n");
+  const Study listed = load_study(p2.string());
+  std::set<std::string> ids2;
+  for (const auto& j : listed.jobs) ids2.insert(j.id);
+  EXPECT_EQ(ids, ids2);
+  fs::remove_all(d);
+}
+
+TEST(Study, ZipAndRangesAndDefaults) {
+  const fs::path d = temp_dir("zip");
+  const auto p = write(d / "s.json",
+                       R"({"study": "z", "scene": "test_fast", "series_points": 50,
+                           "fit": {"law": "x"}, "grid": {"zip": [{"value": [1, 2, 3]}, {"radius": [0.5, 0.6, 0.7]}],
+                           "fluid.s_ff": {"from": 0.04, "to": 0.05, "count": 2}}})");
+  const Study s = load_study(p.string());
+  EXPECT_EQ(s.jobs.size(), 6u);
+  EXPECT_EQ(s.series_points, 50);
+  EXPECT_EQ(s.fit["law"], "x");
+  fs::remove_all(d);
+}
+
+TEST(Study, GrownGridKeepsOldIdentities) {
+  const fs::path d = temp_dir("grow");
+  const Study a = load_study(write(d / "a.yaml", "study: g\nscene: test_fast\ngrid:\n  value: [1, 2]\n").string());
+  const Study b = load_study(write(d / "b.yaml", "study: g\nscene: test_fast\ngrid:\n  value: [1, 2, 3]\n").string());
+  std::set<std::string> ib;
+  for (const auto& j : b.jobs) ib.insert(j.id);
+  for (const auto& j : a.jobs) EXPECT_TRUE(ib.count(j.id));
+  fs::remove_all(d);
+}
+
+TEST(Study, LargeGridNeedsTheFlag) {
+  const fs::path d = temp_dir("large");
+  const auto p = write(d / "s.yaml",
+                       "study: big\nscene: test_fast\ngrid:\n  value: {from: 0, to: 1, count: 400}\n"
+                       "  radius: {from: 0.2, to: 3, count: 300}\n");
+  EXPECT_THROW(load_study(p.string()), InputError);
+  EXPECT_EQ(load_study(p.string(), StudyOptions{true}).jobs.size(), 120000u);
+  fs::remove_all(d);
+}
+
+TEST(Study, SafeNames) {
+  for (const char* ok : {"fig5", "a.b-c_d", "A1"}) EXPECT_TRUE(is_safe_study_name(ok)) << ok;
+  for (const char* bad : {"", "..", ".", "../../etc", "a/b", "a\\b", "-x", "a b", ".hidden"})
+    EXPECT_FALSE(is_safe_study_name(bad)) << bad;
+}
+
+// Every file of the corpus: a clear error naming the file (and a line or pointer), exit 2 from
+// the command line, and nothing written anywhere.
+TEST(Study, BadStudyCorpus) {
+  const fs::path corpus = fs::path(FRACSPH_TEST_DATA_DIR) / "bad_studies";
+  const fs::path work = temp_dir("corpus");
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(corpus)) {
+    ++n;
+    const std::string file = e.path().string();
+    try {
+      (void)load_study(file);
+      ADD_FAILURE() << file << " was accepted";
+    } catch (const InputError& err) {
+      EXPECT_NE(std::string(err.what()).find(file), std::string::npos) << err.what();
+    } catch (const std::exception& err) {
+      ADD_FAILURE() << file << ": not an InputError: " << err.what();
+    }
+    const std::string cmd = "cd " + work.string() + " && " + FRACSPH_BINARY + " run " + file + " --quiet >/dev/null 2>&1";
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status)) << file;
+    EXPECT_EQ(WEXITSTATUS(status), 2) << file;
+    EXPECT_TRUE(fs::is_empty(work)) << file << ": something was written";
+    EXPECT_FALSE(fs::exists(corpus / "campaigns"));
+  }
+  EXPECT_GE(n, 20);
+  fs::remove_all(work);
+}
