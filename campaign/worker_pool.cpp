@@ -199,6 +199,11 @@ std::string finish(Store& store, const PoolOptions& o, const Running& r, int sta
   if (auto file = read_json(result_path(o.dir, r.id, r.token))) {
     if (!store.ingest(r.id, *file, max_attempts, &state)) return "";
     reason = (*file)["result"].value("reason", "");
+    // A run that ended "failed" would fail again from its own checkpoint: a retry starts afresh.
+    if (state != "done" && state != "unstable") {
+      std::error_code ec;
+      fs::remove(checkpoint_path(o.dir, r.id), ec);
+    }
   } else if (stopping && !r.timed_out) {
     reason = "interrupted before a result was written";
     store.return_to_pending(r.id, r.token, reason);

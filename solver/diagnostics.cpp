@@ -73,7 +73,7 @@ double virial_pressure(const Particles& p, const NeighborList& nl, const ForceMo
       if (mx * mx + my * my + mz * mz >= rv2) continue;
       const double r = std::sqrt(r2);
       // r_ij · f_ij with f_ij along e_ij (m = 1): pressure part of eq. (1) and eq. (3).
-      const double f = -(pi_rho2 + p.p[j] / (p.rho[j] * p.rho[j])) * kernel_dw(r) + m.s_ff * pairwise_force_shape(r);
+      const double f = central_pair_force(pi_rho2, p.p[j] / (p.rho[j] * p.rho[j]), m.s_ff, r, kernel_dw(r));
       sum += r * f;
     }
   }

@@ -66,10 +66,8 @@ void compute_accelerations(Particles& p, const NeighborList& nl, const ForceMode
       if (r2 >= 1.0) continue;
       const double r = std::sqrt(r2);
       const double dw = kernel_dw(r);
-      // Eq. (1), pressure: −m_j (P_i/ρ_i² + P_j/ρ_j²) W′ e_ij  (W′ < 0: repulsive).
-      // Eq. (3), pairwise force per unit mass: s_ij F(r) e_ij.
-      const double radial = -(pi_rho2 + p_rho2[j]) * dw +
-                            s_of_kind[kind[j]] * pairwise_force_shape(r);
+      // Eq. (1) pressure (W′ < 0: repulsive) and eq. (3) pairwise force, along e_ij.
+      const double radial = central_pair_force(pi_rho2, p_rho2[j], s_of_kind[kind[j]], r, dw);
       const double inv_r = r > 0.0 ? 1.0 / r : 0.0;
       // Eq. (2) (Morris 1997): m_j 2μ/(ρ_i ρ_j) · r W′/(r² + ε²) · (v*_i − v*_j).
       const double visc = two_mu_inv_rhoi * inv_rho[j] * r * dw / (r2 + eps2);

@@ -12,6 +12,7 @@ TimeStepChoice choose_time_step(const SimulationState& s) {
   const Particles& p = s.particles;
   const TimeStepControl& c = s.time_step;
   double c2max = 0.0, v2max = 0.0, a2max = 0.0;
+  for (std::size_t i = p.n_fluid(); i < p.size(); ++i) c2max = std::max(c2max, s.model.eos.sound_speed2(p.rho[i]));
   for (std::size_t i = 0; i < p.n_fluid(); ++i) {
     c2max = std::max(c2max, s.model.eos.sound_speed2(p.rho[i]));
     v2max = std::max(v2max, p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
@@ -48,7 +49,6 @@ void evaluate_forces(SimulationState& s, double dt_pred) {
   Particles& p = s.particles;
   if (neighbor_list_stale(p, s.neighbors)) rebuild_neighbor_list(p, s.neighbors, s.threads);
   compute_density(p, s.neighbors, s.model.eos, s.threads);
-  if (s.model.extrapolated_wall_velocity && p.n_wall() > 0) set_extrapolated_wall_velocity(p, s.neighbors, s.threads);
   const double h = 0.5 * dt_pred;
   const std::size_t n = p.size(), nf = p.n_fluid();
   for (std::size_t i = 0; i < nf; ++i) {
@@ -56,7 +56,10 @@ void evaluate_forces(SimulationState& s, double dt_pred) {
     p.vsy[i] = p.vy[i] + h * p.ay[i];
     p.vsz[i] = p.vz[i] + h * p.az[i];
   }
-  for (std::size_t i = nf; i < n; ++i) {  // walls: their (model) velocity, never integrated
+  // Walls are never integrated: their velocity is zero, or (Adami 2012) extrapolated from the
+  // predicted fluid velocities just set, the same time level the viscous term sees.
+  if (s.model.extrapolated_wall_velocity && p.n_wall() > 0) set_extrapolated_wall_velocity(p, s.neighbors, s.threads);
+  for (std::size_t i = nf; i < n; ++i) {
     p.vsx[i] = p.vx[i];
     p.vsy[i] = p.vy[i];
     p.vsz[i] = p.vz[i];

@@ -41,6 +41,8 @@ CellGrid make_grid(const Particles& p, const Periodicity& box, double edge) {
     }
   long total = 1;
   for (int d = 0; d < 3; ++d) {
+    if (!std::isfinite(g.lo[d]) || !std::isfinite(hi[d]))
+      throw std::runtime_error("non-finite particle position in neighbour search");
     if (box.periodic[d]) {
       // Whole cells tile the period; at least 3, so that the 27 cells around a particle are
       // distinct and no neighbour is visited twice through the wrap.
@@ -52,8 +54,6 @@ CellGrid make_grid(const Particles& p, const Periodicity& box, double edge) {
                                     " is shorter than 3 (h + skin) = " + std::to_string(3 * edge));
       g.edge[d] = box.length[d] / static_cast<double>(g.n[d]);
     } else {
-      if (!std::isfinite(g.lo[d]) || !std::isfinite(hi[d]))
-        throw std::runtime_error("non-finite particle position in neighbour search");
       g.edge[d] = edge;
       g.n[d] = std::max(1L, static_cast<long>(std::floor((hi[d] - g.lo[d]) / edge)) + 1);
     }

@@ -46,6 +46,21 @@ void add_lattice_sphere(Particles& p, double radius, double spacing, const doubl
       }
 }
 
+double window_mean(const TimeSeries& series, const std::string& col, double t0, double t1) {
+  const int c = series.column(col), t = series.column("time");
+  if (c < 0 || t < 0) return std::numeric_limits<double>::quiet_NaN();
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const auto& row : series.rows) {
+    const double tt = row[static_cast<std::size_t>(t)], v = row[static_cast<std::size_t>(c)];
+    if (tt >= t0 && tt <= t1 && std::isfinite(v)) {
+      sum += v;
+      ++n;
+    }
+  }
+  return n ? sum / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
+}
+
 WindowStats window_stats(const TimeSeries& series, const std::string& col, double t_from) {
   WindowStats w;
   const int c = series.column(col), t = series.column("time");

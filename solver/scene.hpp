@@ -54,4 +54,7 @@ struct WindowStats {
 };
 WindowStats window_stats(const TimeSeries& series, const std::string& col, double t_from);
 
+// Mean of the finite samples of `col` with t0 ≤ time ≤ t1; NaN if there are none.
+double window_mean(const TimeSeries& series, const std::string& col, double t0, double t1);
+
 }  // namespace fracsph::solver

@@ -40,7 +40,10 @@ void configure(const Params& prm, SimulationState& s) {
   s.model.visc_eps2 = prm.real("fluid.viscosity_epsilon2");
   s.model.s_ff = prm.real("fluid.s_ff");
   s.model.eos.kind = parse_eos_kind(prm.choice("fluid.eos"));
-  s.model.eos.rho0 = prm.real("fluid.density");
+  // The vdW liquid branch is cut where its own pressure vanishes (39.206 for the defaults), so P
+  // is continuous whatever fluid.density sets the lattice to; the other EOS cut at fluid.density.
+  s.model.eos.rho0 = s.model.eos.kind == EosKind::VanDerWaals ? s.model.eos.liquid_zero_pressure_density()
+                                                              : prm.real("fluid.density");
   s.model.eos.c0 = prm.real("fluid.sound_speed");
   s.time_step.cfl = prm.real("cfl");
   s.time_step.fixed_dt = prm.real("time_step.fixed");
@@ -77,6 +80,19 @@ CheckpointMeta save_meta(const SimulationState& s, const std::string& scene, con
   m.scalars["run.dt"] = s.dt;
   m.scalars["run.damping"] = s.damping;
   m.scalars["run.neighbor_builds"] = static_cast<double>(s.neighbors.builds);
+  // What the scene configured besides the particles (periodic box, domain, model constants a
+  // scene sets once in build()): restored as it was, so no scene has to rebuild it.
+  for (int d = 0; d < 3; ++d) {
+    const std::string k = std::to_string(d);
+    m.scalars["box.periodic" + k] = s.neighbors.box.periodic[d] ? 1.0 : 0.0;
+    m.scalars["box.lo" + k] = s.neighbors.box.lo[d];
+    m.scalars["box.length" + k] = s.neighbors.box.length[d];
+    m.scalars["domain.lo" + k] = s.domain.lo[d];
+    m.scalars["domain.hi" + k] = s.domain.hi[d];
+    m.scalars["model.gravity" + k] = s.model.gravity[d];
+  }
+  m.scalars["model.s_fs"] = s.model.s_fs;
+  m.scalars["model.extrapolated_wall_velocity"] = s.model.extrapolated_wall_velocity ? 1.0 : 0.0;
   m.texts["scene"] = scene;
   m.texts["parameters"] = prm.canonical();
   m.texts["dt_limit"] = s.dt_limit;
@@ -104,6 +120,21 @@ void restore(const std::string& path, const std::string& scene, const Params& pr
   s.dt = take("run.dt");
   s.damping = take("run.damping");
   s.neighbors.builds = static_cast<std::uint64_t>(take("run.neighbor_builds"));
+  for (int d = 0; d < 3; ++d) {
+    const std::string k = std::to_string(d);
+    if (take("box.periodic" + k) != 0.0) {
+      const double lo = take("box.lo" + k);
+      s.neighbors.box.set(d, lo, take("box.length" + k));
+    } else {
+      take("box.lo" + k);
+      take("box.length" + k);
+    }
+    s.domain.lo[d] = take("domain.lo" + k);
+    s.domain.hi[d] = take("domain.hi" + k);
+    s.model.gravity[d] = take("model.gravity" + k);
+  }
+  s.model.s_fs = take("model.s_fs");
+  s.model.extrapolated_wall_velocity = take("model.extrapolated_wall_velocity") != 0.0;
   s.dt_limit = m.texts["dt_limit"];
   s.scene_state = std::move(m.scalars);
   s.series = std::move(m.series);

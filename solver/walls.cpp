@@ -41,9 +41,9 @@ void set_extrapolated_wall_velocity(Particles& p, const NeighborList& nl, int th
       if (r2 >= 1.0) continue;
       const double w = kernel_w(std::sqrt(r2));
       wsum += w;
-      ux += w * p.vx[j];
-      uy += w * p.vy[j];
-      uz += w * p.vz[j];
+      ux += w * p.vsx[j];
+      uy += w * p.vsy[j];
+      uz += w * p.vsz[j];
     }
     const double inv = wsum > 0.0 ? -1.0 / wsum : 0.0;
     p.vx[i] = ux * inv;

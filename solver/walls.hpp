@@ -24,7 +24,8 @@ void compute_wall_base_density(Particles& p, const Periodicity& box, int threads
 
 // Adami (2012) wall velocity for the viscous term: minus the kernel-weighted velocity of the fluid
 // around each wall particle (zero where no fluid is near), so the no-slip condition holds at the
-// wall surface rather than at the wall particles.
+// wall surface rather than at the wall particles. Reads the fluid's predicted velocities
+// (vsx…), writes the walls' vx… (which the force pass then takes as theirs).
 void set_extrapolated_wall_velocity(Particles& p, const NeighborList& nl, int threads);
 
 }  // namespace fracsph::solver

@@ -125,13 +125,18 @@ class InclinedWall final : public Scene {
     out.scalars["inclination_deg"] = prm.real("inclination_deg");
     // Static contact angle: the end of set-up, before gravity (for the scaling table).
     const double relax = prm.real("relax.time");
-    out.scalars["static_contact_angle_fit_deg"] = mean_between(s.series, "contact_angle_fit_deg", relax - 30.0, relax);
-    out.scalars["static_contact_angle_cap_deg"] = mean_between(s.series, "contact_angle_cap_deg", relax - 30.0, relax);
+    out.scalars["static_contact_angle_fit_deg"] = window_mean(s.series, "contact_angle_fit_deg", relax - 30.0, relax);
+    out.scalars["static_contact_angle_cap_deg"] = window_mean(s.series, "contact_angle_cap_deg", relax - 30.0, relax);
     out.scalars["contact_angle_deg"] = out.scalars["static_contact_angle_fit_deg"];
+    // How settled the drop was when gravity came on: the relative change of its height over the
+    // 30 time units before. Much above 1% means set-up was too short for a static angle.
+    const double h_end = window_mean(s.series, "droplet_height", relax - 10.0, relax);
+    const double h_before = window_mean(s.series, "droplet_height", relax - 40.0, relax - 30.0);
+    out.scalars["static_height_drift"] = std::abs(h_end - h_before) / h_end;
     // Shape at the end (the moving drop).
-    out.scalars["droplet_height"] = mean_between(s.series, "droplet_height", s.time - window, s.time);
-    out.scalars["base_length"] = mean_between(s.series, "base_length", s.time - window, s.time);
-    out.scalars["film_fraction"] = mean_between(s.series, "film_fraction", s.time - window, s.time);
+    out.scalars["droplet_height"] = window_mean(s.series, "droplet_height", s.time - window, s.time);
+    out.scalars["base_length"] = window_mean(s.series, "base_length", s.time - window, s.time);
+    out.scalars["film_fraction"] = window_mean(s.series, "film_fraction", s.time - window, s.time);
     out.scalars["fluid_below_wall"] = s.series.rows.empty() ? 0.0 : s.series.rows.back()[static_cast<std::size_t>(s.series.column("below_wall"))];
     out.texts["front_velocity_method"] =
         "front = measure.front_quantile of the unwrapped fluid x along the slope; front_velocity = v_inf of "
@@ -149,13 +154,6 @@ class InclinedWall final : public Scene {
       if (row[static_cast<std::size_t>(ct)] >= t0 && row[static_cast<std::size_t>(ct)] <= t1)
         out.push_back(row[static_cast<std::size_t>(c)]);
     return out;
-  }
-
-  static double mean_between(const TimeSeries& s, const std::string& name, double t0, double t1) {
-    const auto v = column(s, name, t0, t1);
-    double m = 0.0;
-    for (double x : v) m += x / static_cast<double>(v.size());
-    return v.empty() ? std::nan("") : m;
   }
 
   static TerminalVelocityFit fit_front(const TimeSeries& s, double t0, double t1) {

@@ -32,6 +32,8 @@ class SessileDroplet final : public Scene {
     decls.push_back(D::real("sweep.first_hold", 200.0, 1.0, 1e6, "time at the first level after gravity is up"));
     decls.push_back(D::real("sweep.hold_time", 120.0, 1.0, 1e6, "time at every further level"));
     decls.push_back(D::real("sweep.measure_time", 50.0, 1.0, 1e6, "θ is averaged over the end of each level"));
+    decls.push_back(D::real("sweep.ramp_time", 20.0, 0.0, 1e6,
+                            "s_fs moves linearly to each new level over this time (the paper's incremental decrease)"));
     return decls;
   }
 
@@ -44,7 +46,8 @@ class SessileDroplet final : public Scene {
 
   void update_schedules(const Params& prm, SimulationState& s) const override {
     drop_on_wall_schedule(prm, s, s.scene_state.at("gravity"), kDown);
-    if (sweeping(prm)) s.model.s_fs = level_s_fs(prm, level_at(prm, s.time));
+    // The sweep begins once set-up (the s_fs ramp from 0) and the gravity ramp are over.
+    if (sweeping(prm) && s.time >= drop_on_wall_settled_time(prm)) s.model.s_fs = swept_s_fs(prm, s.time);
   }
 
   std::vector<std::string> sample_columns() const override {
@@ -68,6 +71,7 @@ class SessileDroplet final : public Scene {
     }
     const double tol = prm.real("stop.height_rel_tol"), window = prm.real("stop.window");
     if (tol <= 0.0 || s.time < drop_on_wall_settled_time(prm) + 2.0 * window || s.series.rows.empty()) return std::nullopt;
+    if (s.series.rows.back()[1] != static_cast<double>(s.step)) return std::nullopt;  // nothing new since the last sample
     const WindowStats recent = window_stats(s.series, "droplet_height", s.time - window);
     const WindowStats both = window_stats(s.series, "droplet_height", s.time - 2.0 * window);
     if (recent.count < 3 || both.count <= recent.count) return std::nullopt;
@@ -133,21 +137,17 @@ class SessileDroplet final : public Scene {
   static double level_end(const Params& prm, int k) {
     return drop_on_wall_settled_time(prm) + prm.real("sweep.first_hold") + k * prm.real("sweep.hold_time");
   }
+  static double swept_s_fs(const Params& prm, double t) {
+    const int k = level_at(prm, t);
+    if (k == 0) return level_s_fs(prm, 0);
+    const double ramp = prm.real("sweep.ramp_time");
+    const double f = ramp > 0.0 ? std::min(1.0, (t - level_end(prm, k - 1)) / ramp) : 1.0;
+    return level_s_fs(prm, k - 1) + f * (level_s_fs(prm, k) - level_s_fs(prm, k - 1));
+  }
   static int level_at(const Params& prm, double t) {
     int k = 0;
     while (k + 1 < levels(prm) && t >= level_end(prm, k)) ++k;
     return k;
-  }
-  static double window_mean(const TimeSeries& series, const std::string& col, double t0, double t1) {
-    const int c = series.column(col), ct = series.column("time");
-    double sum = 0.0;
-    int n = 0;
-    for (const auto& row : series.rows)
-      if (row[ct] >= t0 && row[ct] <= t1 && std::isfinite(row[c])) {
-        sum += row[c];
-        ++n;
-      }
-    return n ? sum / n : std::nan("");
   }
 };
 

@@ -47,7 +47,7 @@ class WallFlow : public Scene {
 
   void build(const Params& prm, SimulationState& s) const override {
     const double dx = s.time_step.spacing;
-    const double period = std::round(prm.real("period_h") / dx) * dx;
+    const double period = std::ceil(prm.real("period_h") / dx) * dx;  // never below the validated minimum
     // Fluid layers fill the gap: layer k at z = (k + ½) Δ above the bottom wall surface (z = 0).
     const long layers = std::max(1L, std::lround(prm.real("gap_h") / dx));
     const long n = std::lround(period / dx);

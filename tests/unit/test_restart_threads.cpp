@@ -83,3 +83,33 @@ TEST(Restart, RefusesCheckpointOfOtherParameters) {
 TEST(Threads, OneAndTwoThreadsBitwiseEqual) {
   expect_identical(run_scene(small_drop(1)), run_scene(small_drop(2)));
 }
+
+TEST(Restart, WallSceneOnAPeriodicWallEqualsContinuousRun) {
+  // Walls, a periodic axis, ramps of s_fs and gravity and the extrapolated wall velocity: all of
+  // it must come back from the checkpoint.
+  auto spec = [] {
+    return SceneSpec{"inclined_wall",
+                     {{"droplet_radius_h", 1.2},
+                      {"wall.length_h", 4.0},
+                      {"wall.velocity_model", std::string("extrapolated")},
+                      {"ramp.s_fs_time", 1.0},
+                      {"relax.time", 2.0},
+                      {"ramp.gravity_time", 1.0},
+                      {"bond", 3.0},
+                      {"stop.end_time", 1e6},
+                      {"stop.max_steps", 90.0},
+                      {"output.sample_every", 1.0},
+                      {"neighbors.skin", 0.05}}};
+  };
+  const RunResult straight = run_scene(spec());
+  const auto ckpt = std::filesystem::temp_directory_path() / ("fracsph_wall_restart_" + std::to_string(::getpid()) + ".h5");
+  RunOptions stop;
+  stop.checkpoint_path = ckpt.string();
+  stop.interrupt_after_steps = 53;
+  ASSERT_EQ(run_scene(spec(), stop).status, "interrupted");
+  RunOptions resume;
+  resume.restart_from = ckpt.string();
+  const RunResult second = run_scene(spec(), resume);
+  std::filesystem::remove(ckpt);
+  expect_identical(straight, second);
+}

@@ -1,0 +1,51 @@
+// Wall validation against analytic flows (issue: "Walls and wetting"; Morris 1997):
+// body-force Poiseuille flow between two walls and a Nusselt film on an inclined wall.
+//
+// Known deviations, kept as they are rather than loosened (README, "Known deviations"); run them
+// with --gtest_also_run_disabled_tests. Measured (gap 4.12 h, μ = 1, g = 2e-4, t = 400 ≈ 6 viscous
+// times, zero-velocity wall):
+//  - with the pairwise force (s_ff = s_fs = 0.05) the profile is a plug: u ≈ 0.010 flat from
+//    z = 0.8 h to 3.3 h against the parabola's 0.0166 maximum; mean speed −34%, profile error 40%.
+//    The lattice liquid held together by the pairwise force resists shear like a solid and slides
+//    on a slip layer at each wall — the same near-plug profile physics.md reports inside sliding
+//    drops, and a candidate cause of their 10–15× excess speed.
+//  - without it (s_ff = s_fs = 0: plain SPH with the same walls) the profile is parabolic but
+//    17% too fast, slip length 0.17 h beyond the wall surface; mean speed +25%.
+//  - the Nusselt film (H = 2.94 h, α = 30°, s_ff = s_fs = 0.05) never becomes a steady shear flow:
+//    its mean speed falls from 0.0066 at t = 147 to 0.0027 at t = 298 against 0.0113 (−69% over
+//    the last quarter), the first layer nearly at rest (0.0006) and the rest a slowly sliding block.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "solver/simulation.hpp"
+
+using namespace fracsph::solver;
+
+namespace {
+RunResult flow(const std::string& scene, double s) {
+  SceneSpec spec{scene, {{"fluid.s_ff", s}, {"wall.s_fs", s}, {"stop.end_time", 400.0}, {"threads", 2.0}}};
+  const RunResult r = run_scene(spec);
+  if (r.status == "ok")
+    std::printf("%s (s = %.2f): mean %.5f vs analytic %.5f (%+.1f%%), profile error %.1f%%, slip length %.3f h\n",
+                scene.c_str(), s, r.scalars.at("mean_velocity"), r.scalars.at("analytic_mean_velocity"),
+                100 * r.scalars.at("mean_velocity_rel_error"), 100 * r.scalars.at("profile_max_rel_error"),
+                r.scalars.count("slip_length") ? r.scalars.at("slip_length") : -1.0);
+  return r;
+}
+}  // namespace
+
+TEST(WallFlows, DISABLED_PoiseuilleProfileWithinFivePercent) {
+  for (double s : {0.05, 0.0}) {
+    const RunResult r = flow("poiseuille_channel", s);
+    ASSERT_EQ(r.status, "ok") << r.reason;
+    EXPECT_LT(r.scalars.at("profile_max_rel_error"), 0.05) << "s = " << s;
+    EXPECT_NEAR(r.scalars.at("mean_velocity_rel_error"), 0.0, 0.05) << "s = " << s;
+  }
+}
+
+TEST(WallFlows, DISABLED_NusseltFilmMeanSpeedWithinFivePercent) {
+  const RunResult r = flow("nusselt_film", 0.05);
+  ASSERT_EQ(r.status, "ok") << r.reason;
+  EXPECT_NEAR(r.scalars.at("mean_velocity_rel_error"), 0.0, 0.05);
+}
