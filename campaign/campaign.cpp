@@ -156,6 +156,7 @@ int run_campaign(const RunArgs& a) {
     po.workers = a.workers > 0 ? a.workers : workers_default();
     po.retries = a.retries;
     po.job_timeout = a.job_timeout;
+    po.job_memory_mb = a.job_memory_mb;
     po.checkpoint_every = a.checkpoint_every;
     po.quiet = a.quiet;
     store.set_meta("workers", std::to_string(po.workers));

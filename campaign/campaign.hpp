@@ -19,6 +19,7 @@ struct RunArgs {
   int workers = 0;     // 0: number of cores
   int retries = 0;
   double job_timeout = 0;
+  double job_memory_mb = 0;  // per-job address-space limit; 0 = none
   long checkpoint_every = 2000;
   bool fresh = false;  // --new
   bool allow_large = false;

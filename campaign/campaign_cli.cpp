@@ -29,6 +29,9 @@ std::shared_ptr<CampaignCommands> add_campaign_commands(CLI::App& app) {
   r->add_option("--retries", c->run.retries, "run a failed job up to K more times")->check(CLI::Range(0, 100));
   r->add_option("--job-timeout", c->run.job_timeout, "kill a job after SECONDS and record it as failed")
       ->check(CLI::Range(0.0, 1e9));
+  r->add_option("--job-memory-mb", c->run.job_memory_mb,
+                "limit each job's address space to MB; a job above it is recorded as failed")
+      ->check(CLI::Range(0.0, 1e9));
   r->add_option("--checkpoint-every", c->run.checkpoint_every, "steps between job checkpoints")
       ->check(CLI::Range(1L, 1000000000L));
   r->add_flag("--new", c->run.fresh, "start a new campaign in DIR even if the study changed (old one moved aside)");

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -107,6 +108,11 @@ pid_t spawn_worker(const PoolOptions& o, const Claim& c) {
     if (devnull >= 0) {
       ::dup2(devnull, 0);
       ::close(devnull);
+    }
+    if (o.job_memory_mb > 0) {  // a job above it fails to allocate and is recorded as failed
+      const auto bytes = static_cast<rlim_t>(o.job_memory_mb * 1024.0 * 1024.0);
+      const rlimit limit{bytes, bytes};
+      ::setrlimit(RLIMIT_AS, &limit);
     }
     // Default dispositions for the worker; it installs its own.
     signal(SIGINT, SIG_DFL);
@@ -408,6 +414,11 @@ int run_job_main(const std::string& dir, const std::string& id, const std::strin
     r = solver::RunResult{};
     r.status = "failed";
     r.reason = e.what();
+  }
+  if (r.status == "failed" && r.reason.find("bad_alloc") != std::string::npos) {
+    rlimit limit{};
+    if (::getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
+      r.reason = "memory limit exceeded (" + std::to_string(limit.rlim_cur >> 20) + " MB): " + r.reason;
   }
   const double t1 = unix_now();
   const solver::TimeSeries s = downsample(r.series, series_points);

@@ -15,6 +15,7 @@ struct PoolOptions {
   int workers = 1;
   int retries = 0;            // a failed job runs at most 1 + retries times
   double job_timeout = 0;     // seconds; 0 = none
+  double job_memory_mb = 0;   // address-space limit of each worker (RLIMIT_AS); 0 = none
   long checkpoint_every = 2000;  // steps between worker checkpoints
   double lease_seconds = 120;
   bool quiet = false;

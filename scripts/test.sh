@@ -16,4 +16,15 @@ echo "== Sanitizer build (ASan + UBSan), unit tests"
 scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFRACSPH_SANITIZE=ON -DFRACSPH_BUILD_BENCH=OFF
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -L unit --timeout 900
+if command -v clang++ >/dev/null; then
+  # Bounded libFuzzer run of the study parser and validator (clang only); the corpus starts from
+  # the shipped studies and the bad-input regression files, and a crash fails the run.
+  echo "== Fuzz: study parser (libFuzzer, 30 s)"
+  scripts/build.sh build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang -DFRACSPH_BUILD_FUZZ=ON \
+    -DFRACSPH_BUILD_TESTS=OFF -DFRACSPH_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  corpus=$(mktemp -d)
+  build-fuzz/fuzz/fuzz_study -max_total_time=30 -seed=1 -rss_limit_mb=2048 -artifact_prefix=build-fuzz/ \
+    "$corpus" tests/data/bad_studies studies
+  rm -rf "$corpus"
+fi
 echo "== All tests passed"

@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <thread>
+#include <vector>
 
 #include "solver/integrator.hpp"
 #include "solver/scene.hpp"
@@ -57,7 +58,9 @@ class TestFault final : public Scene {
   std::vector<ParamDecl> parameters() const override {
     using D = ParamDecl;
     return {
-        D::choice("mode", "ok", {"ok", "segfault", "abort", "hang", "sleep"}, "for tests only: how to misbehave"),
+        D::choice("mode", "ok", {"ok", "segfault", "abort", "hang", "sleep", "allocate"},
+                  "for tests only: how to misbehave"),
+        D::real("megabytes", 512.0, 1.0, 1e6, "for tests only: how much mode 'allocate' allocates and touches"),
         D::real("seconds", 1.0, 0.0, 3600.0, "for tests only: how long mode 'sleep' sleeps"),
         D::real("value", 0.0, -1e9, 1e9, "for tests only: echoed into the result scalar 'value'"),
         D::real("stop.end_time", 0.5, 0.0, 1e8, "simulated time at which the run stops"),
@@ -71,6 +74,10 @@ class TestFault final : public Scene {
     if (mode == "hang")
       while (true) std::this_thread::sleep_for(std::chrono::seconds(1));
     if (mode == "sleep") std::this_thread::sleep_for(std::chrono::duration<double>(prm.real("seconds")));
+    if (mode == "allocate") {
+      std::vector<char> block(static_cast<std::size_t>(prm.real("megabytes") * 1024.0 * 1024.0), 1);
+      s.scene_state["allocated"] = block[block.size() / 2];
+    }
     const double c[3] = {0.0, 0.0, 0.0};
     add_lattice_sphere(s.particles, 0.6, s.time_step.spacing, c);
   }

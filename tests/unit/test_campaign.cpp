@@ -159,6 +159,27 @@ TEST(Campaign, CrashingJobsAreFailedWithReasonOthersFinish) {
   fs::remove_all(d);
 }
 
+TEST(Campaign, JobAboveTheMemoryLimitIsFailedWithReason) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: RLIMIT_AS cannot apply under it";
+#else
+  const fs::path d = temp_dir("memory");
+  const std::string s = write(d / "s.yaml",
+                              "study: m\nscene: test_fault\nmegabytes: 400\ngrid:\n  mode: [ok, allocate]\n");
+  const std::string dir = (d / "c").string();
+  const CliRun r = run_fracsph("run " + s + " -j 2 --job-memory-mb 300 --dir " + dir);
+  EXPECT_EQ(r.code, 1) << r.output;
+  auto states = states_of(dir);
+  EXPECT_EQ(states["done"], 1);
+  EXPECT_EQ(states["failed"], 1);
+  Store st((fs::path(dir) / "campaign.db").string(), true);
+  const auto failed = st.jobs_in_state("failed");
+  ASSERT_EQ(failed.size(), 1u);
+  EXPECT_NE(failed[0].reason.find("memory limit exceeded (300 MB)"), std::string::npos) << failed[0].reason;
+  fs::remove_all(d);
+#endif
+}
+
 TEST(Campaign, KillNineOfTheCoordinatorThenResumeEqualsUninterrupted) {
   const fs::path d = temp_dir("kill");
   const std::string s = write(d / "s.yaml", kFastStudy);
