@@ -11,6 +11,7 @@
 #include "campaign/document.hpp"
 #include "campaign/result_files.hpp"
 #include "campaign/scene_file.hpp"
+#include "campaign/stop_signal.hpp"
 #include "solver/simulation.hpp"
 #include "solver/version.hpp"
 
@@ -18,15 +19,6 @@ namespace fracsph::campaign {
 
 namespace {
 
-std::atomic<bool> g_interrupt{false};
-extern "C" void on_signal(int) { g_interrupt.store(true); }
-
-void install_signal_handlers() {
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  for (int sig : {SIGINT, SIGTERM, SIGUSR1}) sigaction(sig, &sa, nullptr);
-}
 
 // "key=value" from --set: numbers, true/false, or text.
 solver::ParamValue parse_override_value(const std::string& text) {
@@ -83,14 +75,14 @@ int simulate(const SimulateArgs& a) {
   opt.checkpoint_path = out + "/checkpoint.h5";
   opt.checkpoint_every_steps = a.checkpoint_every;
   opt.restart_from = a.restart;
-  opt.interrupt = &g_interrupt;
+  opt.interrupt = &stop_requested();
   opt.interrupt_after_steps = a.stop_after;
   if (!a.quiet) {
     opt.progress = [](const solver::Progress& p) {
       std::fprintf(stderr, "\r  step %ld  t = %.1f / %.1f   ", p.step, p.time, p.end_time);
     };
   }
-  install_signal_handlers();
+  install_stop_handlers();
   const solver::RunResult r = solver::run_scene(spec, opt);
   if (!a.quiet) std::fprintf(stderr, "\n");
   write_result_files(out, spec, r);

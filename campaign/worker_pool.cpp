@@ -1,5 +1,7 @@
 #include "campaign/worker_pool.hpp"
 
+#include "campaign/stop_signal.hpp"
+
 #include <fcntl.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
@@ -29,15 +31,6 @@ namespace fracsph::campaign {
 
 namespace {
 
-std::atomic<bool> g_stop{false};
-extern "C" void on_stop_signal(int) { g_stop.store(true); }
-
-void install_stop_handlers() {
-  struct sigaction sa {};
-  sa.sa_handler = on_stop_signal;
-  sigemptyset(&sa.sa_mask);
-  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
-}
 
 std::string result_path(const std::string& dir, const std::string& id, const std::string& token) {
   return dir + "/results/" + id + "." + token + ".json";
@@ -271,7 +264,6 @@ void recover(Store& store, const PoolOptions& o) {
 }
 
 int run_pool(Store& store, const PoolOptions& o) {
-  g_stop.store(false);
   install_stop_handlers();
   fs::create_directories(o.dir + "/results");
   fs::create_directories(o.dir + "/checkpoints");
@@ -305,7 +297,7 @@ int run_pool(Store& store, const PoolOptions& o) {
     }
   };
 
-  while (!g_stop.load()) {
+  while (!stop_requested().load()) {
     reap(false, false);
     const auto now = std::chrono::steady_clock::now();
     if (o.job_timeout > 0) {
@@ -316,7 +308,7 @@ int run_pool(Store& store, const PoolOptions& o) {
         }
       }
     }
-    while (!exhausted && static_cast<int>(running.size()) < o.workers && !g_stop.load()) {
+    while (!exhausted && static_cast<int>(running.size()) < o.workers && !stop_requested().load()) {
       auto claim = store.claim_next(o.lease_seconds);
       if (!claim) {
         exhausted = true;
@@ -344,7 +336,7 @@ int run_pool(Store& store, const PoolOptions& o) {
     if (exhausted && store.counts().by_state.at("pending") > 0) exhausted = false;
   }
 
-  const bool stopped = g_stop.load();
+  const bool stopped = stop_requested().load();
   if (stopped) {
     for (auto& [pid, r] : running) ::kill(pid, SIGTERM);  // workers checkpoint and return
     const auto t0 = std::chrono::steady_clock::now();
@@ -368,7 +360,6 @@ int run_pool(Store& store, const PoolOptions& o) {
 
 int run_job_main(const std::string& dir, const std::string& id, const std::string& token, long checkpoint_every) {
   ::prctl(PR_SET_PDEATHSIG, SIGTERM);
-  g_stop.store(false);
   install_stop_handlers();
   solver::SceneSpec spec;
   int series_points = 200;
@@ -394,7 +385,7 @@ int run_job_main(const std::string& dir, const std::string& id, const std::strin
   solver::RunOptions opt;
   opt.checkpoint_path = checkpoint_path(dir, id);
   opt.checkpoint_every_steps = checkpoint_every;
-  opt.interrupt = &g_stop;
+  opt.interrupt = &stop_requested();
   solver::RunResult r;
   try {
     if (fs::exists(opt.checkpoint_path)) {

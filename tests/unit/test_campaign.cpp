@@ -14,27 +14,14 @@
 #include <thread>
 
 #include "campaign/store.hpp"
+#include "tests/support/run_fracsph.hpp"
 
 namespace fs = std::filesystem;
 using namespace fracsph::campaign;
 
 namespace {
-struct CliRun {
-  int code = -1;
-  std::string output;
-};
-
-CliRun run_fracsph(const std::string& args) {
-  const std::string cmd = std::string(FRACSPH_BINARY) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, pipe)) r.output += buf;
-  const int status = ::pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using fracsph::testing::CliRun;
+using fracsph::testing::run_fracsph;
 
 pid_t spawn(const std::vector<std::string>& args) {
   const pid_t pid = ::fork();
@@ -50,12 +37,7 @@ pid_t spawn(const std::vector<std::string>& args) {
   return pid;
 }
 
-fs::path temp_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("fracsph_campaign_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir(const std::string& name) { return fracsph::testing::scratch_dir("fracsph_campaign", name); }
 
 std::string write(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;

@@ -9,39 +9,21 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/support/run_fracsph.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
-struct CliRun {
-  int code = -1;
-  std::string output;
-};
-
-CliRun fracsph(const std::string& args) {
-  const std::string cmd = std::string(FRACSPH_BINARY) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, pipe)) r.output += buf;
-  const int status = ::pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-fs::path temp_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("fracsph_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using fracsph::testing::CliRun;
+using fracsph::testing::run_fracsph;
+fs::path temp_dir(const std::string& name) { return fracsph::testing::scratch_dir("fracsph_cli", name); }
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 }  // namespace
 
 TEST(Cli, HelpOnEverySubcommand) {
   for (const char* sub : {"", "simulate ", "scenes "}) {
-    const CliRun r = fracsph(std::string(sub) + "--help");
+    const CliRun r = run_fracsph(std::string(sub) + "--help");
     EXPECT_EQ(r.code, 0) << sub << r.output;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << r.output;
   }
@@ -50,7 +32,7 @@ TEST(Cli, HelpOnEverySubcommand) {
 TEST(Cli, BadSceneFileExitsTwoNamingFileKeyAndRange) {
   const fs::path d = temp_dir("bad");
   write(d / "bad.yaml", "scene: zero_gravity_droplet\nfluid:\n  viscosity: -3\n");
-  const CliRun r = fracsph("simulate " + (d / "bad.yaml").string() + " --out " + (d / "out").string());
+  const CliRun r = run_fracsph("simulate " + (d / "bad.yaml").string() + " --out " + (d / "out").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("bad.yaml:3"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("fluid.viscosity"), std::string::npos) << r.output;
@@ -64,7 +46,7 @@ TEST(Cli, SimulateWritesResultSeriesAndSnapshots) {
   write(d / "drop.yaml",
         "scene: zero_gravity_droplet\ndroplet_radius_h: 1.5\nrelax: { time: 2 }\nstop: { end_time: 4 }\n"
         "snapshots: { every: 20 }\n");
-  const CliRun r = fracsph("simulate " + (d / "drop.yaml").string() + " --quiet --out " + (d / "out").string());
+  const CliRun r = run_fracsph("simulate " + (d / "drop.yaml").string() + " --quiet --out " + (d / "out").string());
   ASSERT_EQ(r.code, 0) << r.output;
   std::ifstream in(d / "out" / "result.json");
   const auto j = nlohmann::json::parse(in);
@@ -86,9 +68,9 @@ TEST(Cli, SimulateWritesResultSeriesAndSnapshots) {
 TEST(Cli, OverrideWithSetAndRejectBadOverride) {
   const fs::path d = temp_dir("set");
   write(d / "drop.json", R"({"scene": "zero_gravity_droplet", "droplet_radius_h": 1.5})");
-  CliRun r = fracsph("simulate " + (d / "drop.json").string() + " --quiet --set stop.end_time=1 --out " + (d / "o").string());
+  CliRun r = run_fracsph("simulate " + (d / "drop.json").string() + " --quiet --set stop.end_time=1 --out " + (d / "o").string());
   EXPECT_EQ(r.code, 0) << r.output;
-  r = fracsph("simulate " + (d / "drop.json").string() + " --set stop.end_tme=1 --out " + (d / "o2").string());
+  r = run_fracsph("simulate " + (d / "drop.json").string() + " --set stop.end_tme=1 --out " + (d / "o2").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("stop.end_tme"), std::string::npos) << r.output;
   fs::remove_all(d);

@@ -1,0 +1,37 @@
+#pragma once
+// Test support: run the fracsph binary as a user would, and scratch directories.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+namespace fracsph::testing {
+
+struct CliRun {
+  int code = -1;        // exit code (-1 if killed by a signal)
+  std::string output;   // stdout and stderr together
+};
+
+inline CliRun run_fracsph(const std::string& args) {
+  const std::string cmd = std::string(FRACSPH_BINARY) + " " + args + " 2>&1";
+  CliRun r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, pipe)) r.output += buf;
+  const int status = ::pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+// A fresh, empty directory under the system temp dir, unique to this process.
+inline std::filesystem::path scratch_dir(const std::string& prefix, const std::string& name) {
+  auto d = std::filesystem::temp_directory_path() / (prefix + "_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+}  // namespace fracsph::testing
