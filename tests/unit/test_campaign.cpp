@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -118,6 +119,13 @@ TEST(Campaign, SameStudyTwiceGrownGridChangedStudy) {
 }
 
 TEST(Campaign, CrashingJobsAreFailedWithReasonOthersFinish) {
+#if defined(__SANITIZE_ADDRESS__)
+  // Under ASan a SIGSEGV becomes a sanitizer report and an abort (signal 6); let the workers'
+  // segfault stay a segfault, as it is for users.
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string opts = asan ? std::string(asan) + ":" : std::string();
+  ::setenv("ASAN_OPTIONS", (opts + "handle_segv=0").c_str(), 1);
+#endif
   const fs::path d = temp_dir("fault");
   const std::string s = write(d / "s.yaml",
                               "study: f\nscene: test_fault\ngrid:\n  mode: [ok, segfault, abort, hang]\n");
