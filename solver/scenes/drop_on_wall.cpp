@@ -94,6 +94,10 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
   s.domain.hi[2] = cz + far;
   s.model.s_fs = 0.0;
   s.model.extrapolated_wall_velocity = prm.choice("wall.velocity_model") == "extrapolated";
+  // What the schedules and diagnostics of both wall scenes read back (checkpointed with the state).
+  s.scene_state["gravity"] = d.gravity;
+  s.scene_state["wall_surface"] = d.wall.surface();
+  s.scene_state["volume"] = d.volume;
   return d;
 }
 

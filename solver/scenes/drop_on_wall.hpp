@@ -27,7 +27,8 @@ double gravity_for(const Params& prm, double volume);
 
 // Builds drop and wall; `periodic_length_x` > 0 makes the wall periodic along x with a period of
 // that length (rounded to whole lattice spacings); the footprint is otherwise as wide as the
-// drop can reach. Sets domain, s_ff/s_fs (s_fs starts at 0), wall velocity model.
+// drop can reach. Sets domain, s_ff/s_fs (s_fs starts at 0), wall velocity model, and the
+// scene_state entries gravity, wall_surface and volume.
 DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double periodic_length_x);
 
 // s_fs ramp and damping during set-up, then gravity |g| ramped along `direction` (unit vector).

@@ -43,10 +43,7 @@ class InclinedWall final : public Scene {
   void build(const Params& prm, SimulationState& s) const override {
     const double r = drop_radius_for(prm);
     const double len = prm.real("wall.length_h") > 0.0 ? prm.real("wall.length_h") : 4.0 * r + 10.0;
-    const DropOnWall d = build_drop_on_wall(prm, s, len);
-    s.scene_state["gravity"] = d.gravity;
-    s.scene_state["wall_surface"] = d.wall.surface();
-    s.scene_state["volume"] = d.volume;
+    build_drop_on_wall(prm, s, len);
   }
 
   void update_schedules(const Params& prm, SimulationState& s) const override {

@@ -38,10 +38,7 @@ class SessileDroplet final : public Scene {
   }
 
   void build(const Params& prm, SimulationState& s) const override {
-    const DropOnWall d = build_drop_on_wall(prm, s, 0.0);
-    s.scene_state["gravity"] = d.gravity;
-    s.scene_state["wall_surface"] = d.wall.surface();
-    s.scene_state["volume"] = d.volume;
+    build_drop_on_wall(prm, s, 0.0);
   }
 
   void update_schedules(const Params& prm, SimulationState& s) const override {
