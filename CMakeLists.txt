@@ -40,13 +40,14 @@ find_package(Threads REQUIRED)
 # It is part of every job identity (campaigns rerun only when the physics changes);
 # the git commit is stored beside it as provenance.
 set(FRACSPH_PHYSICS_VERSION 1)
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-  OUTPUT_VARIABLE FRACSPH_GIT_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT FRACSPH_GIT_VERSION)
-  set(FRACSPH_GIT_VERSION "unknown")
-endif()
 configure_file(solver/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/version.hpp @ONLY)
+# The commit is read at every build, not at configure time (cmake/code_version.cmake).
+set(FRACSPH_CODE_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/code_version.cpp)
+set(FRACSPH_CODE_VERSION_ARGS -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${FRACSPH_CODE_VERSION_CPP}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/code_version.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${FRACSPH_CODE_VERSION_ARGS})
+add_custom_target(fracsph_code_version ALL COMMAND ${CMAKE_COMMAND} ${FRACSPH_CODE_VERSION_ARGS}
+  BYPRODUCTS ${FRACSPH_CODE_VERSION_CPP} COMMENT "code version from git describe" VERBATIM)
 
 add_subdirectory(solver)
 add_subdirectory(db)
