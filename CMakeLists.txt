@@ -52,6 +52,7 @@ add_custom_target(fracsph_code_version ALL COMMAND ${CMAKE_COMMAND} ${FRACSPH_CO
 add_subdirectory(solver)
 add_subdirectory(db)
 add_subdirectory(campaign)
+add_subdirectory(reports)
 
 if(FRACSPH_BUILD_TESTS)
   enable_testing()

@@ -115,7 +115,7 @@ int list_scenes() {
 
 }  // namespace
 
-int run_cli(int argc, char** argv) {
+int run_cli(int argc, char** argv, const std::vector<CommandGroup>& more) {
   CLI::App app{"fracsph: pairwise-force SPH for droplets and rivulets in rock fractures, and campaigns of it"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("fracsph ") + code_version + " (physics version " +
@@ -134,6 +134,7 @@ int run_cli(int argc, char** argv) {
 
   auto* cmd_scenes = app.add_subcommand("scenes", "list the scenes and every key each accepts");
   const auto campaign_cmds = add_campaign_commands(app);
+  for (const auto& g : more) g.add(app);
 
   try {
     app.parse(argc, argv);
@@ -144,6 +145,8 @@ int run_cli(int argc, char** argv) {
   if (*cmd_sim) return simulate(sim);
   if (*cmd_scenes) return list_scenes();
   if (auto code = run_campaign_command(*campaign_cmds)) return *code;
+  for (const auto& g : more)
+    if (auto code = g.run()) return *code;
   return kExitBadInput;
 }
 

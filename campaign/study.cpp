@@ -6,6 +6,7 @@
 #include <iterator>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <unordered_map>
 
 #include "campaign/job_id.hpp"
@@ -15,7 +16,7 @@ namespace fracsph::campaign {
 
 namespace {
 
-const std::vector<std::string> kStudyKeys = {"study", "grid", "fit", "exclude", "series_points"};
+const std::vector<std::string> kStudyKeys = {"study", "grid", "cases", "fit", "exclude", "convergence", "series_points"};
 constexpr std::size_t kMaxReportedJobErrors = 5;
 
 std::string sentence(std::string s) {
@@ -329,6 +330,7 @@ void expand(Checker& c, const std::vector<solver::ParamDecl>& decls, Study& stud
     std::map<std::string, std::string> pointer_of;
     for (std::size_t f = 0; f < study.factors.size(); ++f)
       for (const auto& a : study.factors[f].axes) {
+        if (!a.present.empty() && !a.present[idx[f]]) continue;  // a case that leaves the key alone
         job.spec.values[a.key] = a.values[idx[f]];
         pointer_of[a.key] = a.value_pointers[idx[f]];
         point += (point.empty() ? "" : ", ") + a.key + "=" + value_text(a.values[idx[f]]);
@@ -350,6 +352,11 @@ void expand(Checker& c, const std::vector<solver::ParamDecl>& decls, Study& stud
       }
       continue;
     }
+    if (study.case_factor < study.factors.size()) {
+      job.case_name = study.case_names[idx[study.case_factor]];
+      job.expect = study.case_expect[idx[study.case_factor]];
+      point += (point.empty() ? "" : ", ") + std::string("case ") + job.case_name;
+    }
     job.id = job_id(job.spec.scene, job.spec.values);
     auto [it, inserted] = seen.emplace(job.id, n);
     if (!inserted) {
@@ -362,6 +369,242 @@ void expand(Checker& c, const std::vector<solver::ParamDecl>& decls, Study& stud
   }
 }
 
+
+// One value of a case (a number, true/false or a text), canonical; false after reporting.
+bool single_value(Checker& c, const nlohmann::json& v, const std::string& pointer, const std::string& what,
+                  solver::ParamValue& out) {
+  if (v.is_number()) {
+    double x = 0;
+    if (!number_of(c, v, pointer, what, x)) return false;
+    out = canonical_number(x);
+  } else if (v.is_boolean()) {
+    out = v.get<bool>();
+  } else if (v.is_string()) {
+    out = v.get<std::string>();
+  } else {
+    c.add(pointer, what + ": expected a single value (a number, true/false or a text), got " + describe(v));
+    return false;
+  }
+  return true;
+}
+
+const std::vector<std::string> kStatuses = {"ok", "unstable", "failed"};
+const std::vector<std::string> kDtLimits = {"sound_speed", "viscous", "acceleration", "fixed"};
+const std::vector<std::string> kGuards = {"density", "position", "velocity", "acceleration", "domain", "time_step"};
+
+std::string one_of(const std::vector<std::string>& xs) {
+  std::string t;
+  for (const auto& x : xs) t += (t.empty() ? "" : ", ") + x;
+  return "one of " + t;
+}
+
+bool choice_of(Checker& c, const nlohmann::json& v, const std::string& pointer, const std::string& what,
+               const std::vector<std::string>& allowed, std::string& out) {
+  if (!v.is_string() || std::find(allowed.begin(), allowed.end(), v.get<std::string>()) == allowed.end()) {
+    c.add(pointer, what + ": expected " + one_of(allowed) + ", got " + describe(v));
+    return false;
+  }
+  out = v.get<std::string>();
+  return true;
+}
+
+void parse_expectation(Checker& c, const nlohmann::json& e, const std::string& pointer, Expectation& out) {
+  if (!e.is_object()) {
+    c.add(pointer, "key 'expect': expected a mapping {status, dt_limit, guard}, got " + describe(e));
+    return;
+  }
+  for (const auto& [k, v] : e.items()) {
+    const std::string p = json_pointer_append(pointer, k);
+    if (k == "status") choice_of(c, v, p, "key 'expect.status'", kStatuses, out.status);
+    else if (k == "dt_limit") choice_of(c, v, p, "key 'expect.dt_limit'", kDtLimits, out.dt_limit);
+    else if (k == "guard") choice_of(c, v, p, "key 'expect.guard'", kGuards, out.guard);
+    else c.add(p, "key 'expect': unknown key '" + k + "' (allowed: status, dt_limit, guard)");
+  }
+  if (!out.guard.empty() && out.status != "unstable")
+    c.add(pointer, "key 'expect.guard': a guard can only fire in a run expected to be 'unstable'");
+}
+
+// Flattens a case mapping into dotted scene keys (nested mappings allowed, as in scene files).
+void flatten_case(Checker& c, const nlohmann::json& m, const std::string& prefix, const std::string& pointer,
+                  std::vector<std::tuple<std::string, const nlohmann::json*, std::string>>& out) {
+  for (const auto& [k, v] : m.items()) {
+    const std::string key = prefix.empty() ? k : prefix + "." + k;
+    const std::string p = json_pointer_append(pointer, k);
+    if (prefix.empty() && (k == "name" || k == "expect")) continue;
+    if (v.is_object()) flatten_case(c, v, key, p, out);
+    else out.emplace_back(key, &v, p);
+  }
+}
+
+void parse_cases(Checker& c, const nlohmann::json& cases, const std::vector<solver::ParamDecl>* decls, Study& study) {
+  if (!cases.is_array() || cases.empty()) {
+    c.add("/cases", "key 'cases': expected a non-empty list of mappings {name, expect, scene keys...}, got " +
+                        describe(cases));
+    return;
+  }
+  if (cases.size() > kMaxAxisValues) {
+    c.add("/cases", "key 'cases': more than " + std::to_string(kMaxAxisValues) + " cases");
+    return;
+  }
+  std::set<std::string> grid_keys;
+  for (const auto& f : study.factors)
+    for (const auto& a : f.axes) grid_keys.insert(a.key);
+  GridFactor f;
+  std::map<std::string, std::size_t> axis_of;
+  std::set<std::string> names;
+  const std::size_t n = cases.size();
+  bool ok = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string cp = json_pointer_append("/cases", std::to_string(i));
+    const auto& m = cases[i];
+    study.case_names.emplace_back("case" + std::to_string(i + 1));
+    study.case_expect.emplace_back();
+    if (!m.is_object()) {
+      c.add(cp, "case #" + std::to_string(i + 1) + ": expected a mapping of scene keys to values, got " + describe(m));
+      ok = false;
+      continue;
+    }
+    if (auto it = m.find("name"); it != m.end()) {
+      if (!it->is_string() || it->get<std::string>().empty() || it->get<std::string>().size() > 100) {
+        c.add(json_pointer_append(cp, "name"), "key 'name': expected a text of 1 to 100 characters, got " + describe(*it));
+        ok = false;
+      } else {
+        study.case_names.back() = it->get<std::string>();
+      }
+    }
+    if (!names.insert(study.case_names.back()).second) {
+      c.add(cp, "case #" + std::to_string(i + 1) + ": the name '" + study.case_names.back() + "' is used twice");
+      ok = false;
+    }
+    if (auto it = m.find("expect"); it != m.end())
+      parse_expectation(c, *it, json_pointer_append(cp, "expect"), study.case_expect.back());
+    std::vector<std::tuple<std::string, const nlohmann::json*, std::string>> entries;
+    flatten_case(c, m, "", cp, entries);
+    for (const auto& [key, v, p] : entries) {
+      const std::string what = "case '" + study.case_names.back() + "' key '" + key + "'";
+      if (key == "scene") {
+        c.add(p, what + ": the scene cannot vary within a study");
+        ok = false;
+        continue;
+      }
+      if (decls && !solver::find_decl(*decls, key)) {
+        c.add(p, what + ": not a key of the scene (`fracsph scenes` lists them)");
+        ok = false;
+        continue;
+      }
+      if (grid_keys.count(key)) {
+        c.add(p, what + ": also a grid axis; give it in one place only");
+        ok = false;
+        continue;
+      }
+      solver::ParamValue value;
+      if (!single_value(c, *v, p, what, value)) {
+        ok = false;
+        continue;
+      }
+      auto [it, inserted] = axis_of.emplace(key, f.axes.size());
+      if (inserted) {
+        GridAxis a;
+        a.key = key;
+        a.pointer = p;
+        a.values.assign(n, solver::ParamValue{0.0});
+        a.value_pointers.assign(n, "/cases");
+        a.present.assign(n, false);
+        f.axes.push_back(std::move(a));
+      }
+      auto& a = f.axes[it->second];
+      a.values[i] = value;
+      a.value_pointers[i] = p;
+      a.present[i] = true;
+    }
+  }
+  if (!ok) return;
+  if (f.axes.empty()) {  // cases that only name themselves: one factor of n points nonetheless
+    GridAxis a;
+    a.key = "";
+    a.values.assign(n, solver::ParamValue{0.0});
+    a.value_pointers.assign(n, "/cases");
+    a.present.assign(n, false);
+    f.axes.push_back(std::move(a));
+  }
+  study.case_factor = study.factors.size();
+  study.factors.push_back(std::move(f));
+}
+
+void parse_fit(Checker& c, const nlohmann::json& fit, const std::vector<solver::ParamDecl>* decls, Study& study) {
+  FitSpec spec;
+  for (const auto& [k, v] : fit.items()) {
+    const std::string p = json_pointer_append("/fit", k);
+    if (k == "law") {
+      choice_of(c, v, p, "key 'fit.law'", {"ca_vs_bo_sin_alpha"}, spec.law);
+    } else if (k == "group_by") {
+      if (!v.is_string() || (decls && !solver::find_decl(*decls, v.get<std::string>())))
+        c.add(p, "key 'fit.group_by': expected a key of the scene (the fluid-solid system, e.g. wall.s_fs), got " +
+                     describe(v));
+      else
+        spec.group_by = v.get<std::string>();
+    } else {
+      c.add(p, "key 'fit': unknown key '" + k + "' (allowed: law, group_by)");
+    }
+  }
+  study.fit_spec = spec;
+}
+
+void parse_exclude(Checker& c, const nlohmann::json& ex, Study& study) {
+  auto& r = study.exclusion;
+  for (const auto& [k, v] : ex.items()) {
+    const std::string p = json_pointer_append("/exclude", k);
+    double x = 0;
+    if (k == "min_capillary_number" || k == "max_film_fraction") {
+      if (!number_of(c, v, p, "key 'exclude." + k + "'", x)) continue;
+      if (x < 0 || x > 1) {
+        c.add(p, "key 'exclude." + k + "': expected a number in [0, 1], got " + solver::format_number(x));
+        continue;
+      }
+      (k == "min_capillary_number" ? r.min_capillary_number : r.max_film_fraction) = x;
+    } else if (k == "require_steady") {
+      if (!v.is_boolean()) c.add(p, "key 'exclude.require_steady': expected true or false, got " + describe(v));
+      else r.require_steady = v.get<bool>();
+    } else {
+      c.add(p, "key 'exclude': unknown key '" + k + "' (allowed: min_capillary_number, max_film_fraction, "
+                                                     "require_steady)");
+    }
+  }
+}
+
+void parse_convergence(Checker& c, const nlohmann::json& cv, Study& study) {
+  ConvergenceSpec spec;
+  bool ok = true;
+  for (const auto& [k, v] : cv.items()) {
+    const std::string p = json_pointer_append("/convergence", k);
+    if (k == "quantity" || k == "axis") {
+      if (!v.is_string() || v.get<std::string>().empty()) {
+        c.add(p, "key 'convergence." + k + "': expected a name, got " + describe(v));
+        ok = false;
+      } else {
+        (k == "quantity" ? spec.quantity : spec.axis) = v.get<std::string>();
+      }
+    } else if (k == "finest") {
+      ok = choice_of(c, v, p, "key 'convergence.finest'", {"max", "min"}, spec.finest) && ok;
+    } else {
+      c.add(p, "key 'convergence': unknown key '" + k + "' (allowed: quantity, axis, finest)");
+      ok = false;
+    }
+  }
+  if (!ok) return;
+  if (spec.quantity.empty() || spec.axis.empty()) {
+    c.add("/convergence", "key 'convergence': needs 'quantity' (a result, e.g. surface_tension) and 'axis'");
+    return;
+  }
+  bool found = false;
+  for (const auto& f : study.factors)
+    for (const auto& a : f.axes) found = found || (a.key == spec.axis && f.axes.size() == 1);
+  if (!found) {
+    c.add("/convergence/axis", "key 'convergence.axis': '" + spec.axis + "' is not a (non-zipped) grid axis");
+    return;
+  }
+  study.convergence = spec;
+}
 }  // namespace
 
 bool is_safe_study_name(const std::string& name) {
@@ -438,10 +681,17 @@ Study study_from_document(const Document& doc, std::string text, const StudyOpti
   std::optional<std::vector<solver::ParamDecl>> decls;
   if (base_ok) decls = solver::scene_parameters(study.base.scene);
 
-  if (auto it = root.find("grid"); it == root.end()) {
-    c.add("", "missing required key 'grid' (a mapping of scene keys to lists or ranges)");
-  } else {
-    parse_grid(c, *it, decls ? &*decls : nullptr, study.base, study);
+  const auto* d = decls ? &*decls : nullptr;
+  const auto grid = root.find("grid"), cases = root.find("cases");
+  if (grid == root.end() && cases == root.end())
+    c.add("", "missing required key 'grid' (a mapping of scene keys to lists or ranges) or 'cases' (a list of points)");
+  if (grid != root.end()) parse_grid(c, *grid, d, study.base, study);
+  if (cases != root.end()) parse_cases(c, *cases, d, study);
+  if (study.fit.is_object()) parse_fit(c, study.fit, d, study);
+  if (study.exclude.is_object()) parse_exclude(c, study.exclude, study);
+  if (auto it = root.find("convergence"); it != root.end()) {
+    if (!it->is_object()) c.add("/convergence", "key 'convergence': expected a mapping, got " + describe(*it));
+    else parse_convergence(c, *it, study);
   }
   if (!c.empty()) c.raise();
   expand(c, *decls, study);

@@ -8,14 +8,21 @@
 //     wall.s_fs: {from: 0.01, to: 0.05, step: 0.01}   # a range by step (ends included)
 //     zip:                               #   axes that vary together (one factor of the product)
 //       - {fluid.s_ff: [0.04, 0.05], fluid.viscosity: [0.03, 0.04]}
+//   cases:                               # optional: explicit points (one more factor of the
+//     - {name: stiff, fluid.viscosity: 10,  #   product); each sets a few scene keys (dotted), may
+//        expect: {status: ok, dt_limit: viscous}}  # name itself and state the verdict it must get
 //   series_points: 200                   # optional; time-series samples kept per job
-//   fit: {...}                           # optional mappings, stored verbatim for the fit stage
-//   exclude: {...}
+//   fit: {law: ca_vs_bo_sin_alpha, group_by: wall.s_fs}   # optional: the scaling-law fit
+//   exclude: {min_capillary_number: 1e-6, max_film_fraction: 0.1, require_steady: true}
+//   convergence: {quantity: surface_tension, axis: droplet_radius_h, finest: max}
+//
+// One of grid or cases is required; with both, every case runs at every grid point.
 //
 // Everything is validated before anything is written; every expanded job's values are checked
 // against the scene's declarations. Errors are InputError messages that name the file, the line
 // (YAML) or JSON Pointer (JSON), the key and the allowed range.
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +47,32 @@ struct GridAxis {
   std::string pointer;  // JSON Pointer of the axis in the file
   std::vector<solver::ParamValue> values;  // canonical
   std::vector<std::string> value_pointers; // where each value is written (the axis for ranges)
+  std::vector<bool> present;               // cases only: false where a case leaves the key alone
+};
+
+// What a case must come out as (checked by `fracsph report` and the stiff-extreme test).
+struct Expectation {
+  std::string status;    // ok | unstable | failed; empty = not stated
+  std::string dt_limit;  // the time-step limit that must govern (sound_speed, viscous, ...)
+  std::string guard;     // for unstable: the quantity whose guard must fire (density, ...)
+  [[nodiscard]] bool empty() const { return status.empty() && dt_limit.empty() && guard.empty(); }
+};
+
+// The scaling-law fit (paper eq. 10) and its exclusion rules, with defaults.
+struct FitSpec {
+  std::string law = "ca_vs_bo_sin_alpha";
+  std::string group_by = "wall.s_fs";
+};
+struct ExclusionRules {
+  double min_capillary_number = 1e-6;  // below: the drop never moved (below onset)
+  double max_film_fraction = 0.1;      // above: the drop left a strong tail or broke up
+  bool require_steady = true;          // the terminal velocity must have converged
+};
+
+// Error against run time over one grid axis: quantity, axis, which end is the finest.
+struct ConvergenceSpec {
+  std::string quantity, axis;
+  std::string finest = "max";  // max | min (e.g. cfl: the smallest is the finest)
 };
 
 // One factor of the Cartesian product: a single axis, or a zip group of equally long axes.
@@ -52,6 +85,8 @@ struct JobSpec {
   std::string id;        // SHA-256 hex (campaign/job_id.hpp)
   std::size_t seq = 0;   // position in the expansion
   solver::SceneSpec spec;  // base values with the grid point, canonical
+  std::string case_name;   // cases only
+  Expectation expect;      // cases only
 };
 
 struct Study {
@@ -61,8 +96,14 @@ struct Study {
   std::string text_hash;   // SHA-256 of text
   solver::SceneSpec base;  // the scene part (canonical values)
   std::vector<GridFactor> factors;
-  nlohmann::json fit = nullptr, exclude = nullptr;
+  nlohmann::json fit = nullptr, exclude = nullptr;  // as written
+  std::optional<FitSpec> fit_spec;                   // when `fit` is given
+  ExclusionRules exclusion;                          // defaults unless `exclude` is given
+  std::optional<ConvergenceSpec> convergence;
   int series_points = 200;
+  std::vector<std::string> case_names;    // cases only, in file order
+  std::vector<Expectation> case_expect;
+  std::size_t case_factor = static_cast<std::size_t>(-1);  // index of the cases' factor
   std::vector<JobSpec> jobs;
 };
 

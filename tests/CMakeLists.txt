@@ -10,7 +10,7 @@ foreach(suite unit physics)
   set(target fracsph_${suite}_tests)
   string(TOUPPER ${suite} SUITE)
   add_executable(${target} ${FRACSPH_${SUITE}_TESTS})
-  target_link_libraries(${target} PRIVATE fracsph_campaign GTest::gtest GTest::gtest_main fracsph_warnings)
+  target_link_libraries(${target} PRIVATE fracsph_campaign fracsph_reports GTest::gtest GTest::gtest_main fracsph_warnings)
   target_compile_definitions(${target} PRIVATE
     FRACSPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     FRACSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

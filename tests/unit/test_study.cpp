@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "campaign/job_id.hpp"
 #include "campaign/study.hpp"
@@ -83,12 +84,12 @@ TEST(Study, ZipAndRangesAndDefaults) {
   const fs::path d = temp_dir("zip");
   const auto p = write(d / "s.json",
                        R"({"study": "z", "scene": "test_fast", "series_points": 50,
-                           "fit": {"law": "x"}, "grid": {"zip": [{"value": [1, 2, 3]}, {"radius": [0.5, 0.6, 0.7]}],
+                           "fit": {"law": "ca_vs_bo_sin_alpha"}, "grid": {"zip": [{"value": [1, 2, 3]}, {"radius": [0.5, 0.6, 0.7]}],
                            "fluid.s_ff": {"from": 0.04, "to": 0.05, "count": 2}}})");
   const Study s = load_study(p.string());
   EXPECT_EQ(s.jobs.size(), 6u);
   EXPECT_EQ(s.series_points, 50);
-  EXPECT_EQ(s.fit["law"], "x");
+  EXPECT_EQ(s.fit["law"], "ca_vs_bo_sin_alpha");
   fs::remove_all(d);
 }
 
@@ -144,4 +145,57 @@ TEST(Study, BadStudyCorpus) {
   }
   EXPECT_GE(n, 20);
   fs::remove_all(work);
+}
+
+TEST(Study, CasesWithExpectationsAndTheAnalysisKeys) {
+  const fs::path d = temp_dir("cases");
+  const auto p = write(d / "s.yaml",
+                       "study: stiff\nscene: zero_gravity_droplet\ndroplet_radius_h: 1.5\n"
+                       "grid:\n  fluid.s_ff: [0.04, 0.05]\n"
+                       "cases:\n"
+                       "  - {name: thick, fluid: {viscosity: 10}, expect: {status: ok, dt_limit: viscous}}\n"
+                       "  - {name: printed, fluid.eos: van_der_waals_printed, expect: {status: unstable, guard: density}}\n"
+                       "  - {name: plain}\n"
+                       "exclude: {min_capillary_number: 0.001, require_steady: false}\n"
+                       "convergence: {quantity: surface_tension, axis: fluid.s_ff, finest: min}\n");
+  const Study s = load_study(p.string());
+  ASSERT_EQ(s.jobs.size(), 6u);  // 2 grid points x 3 cases
+  EXPECT_EQ(s.jobs[0].case_name, "thick");
+  EXPECT_EQ(std::get<double>(s.jobs[0].spec.values.at("fluid.viscosity")), 10.0);
+  EXPECT_EQ(s.jobs[0].expect.dt_limit, "viscous");
+  EXPECT_EQ(s.jobs[1].expect.guard, "density");
+  EXPECT_EQ(std::get<std::string>(s.jobs[1].spec.values.at("fluid.eos")), "van_der_waals_printed");
+  EXPECT_EQ(s.jobs[1].spec.values.count("fluid.viscosity"), 0u) << "a case leaves other keys alone";
+  EXPECT_TRUE(s.jobs[2].expect.empty());
+  auto plain = s.base.values;
+  plain["fluid.s_ff"] = 0.04;
+  EXPECT_EQ(s.jobs[2].spec.values, plain) << "a case without keys is the grid point itself";
+  EXPECT_EQ(s.exclusion.min_capillary_number, 0.001);
+  EXPECT_FALSE(s.exclusion.require_steady);
+  EXPECT_EQ(s.exclusion.max_film_fraction, ExclusionRules{}.max_film_fraction);
+  ASSERT_TRUE(s.convergence);
+  EXPECT_EQ(s.convergence->finest, "min");
+  EXPECT_FALSE(s.fit_spec);
+  // Every job is distinct, and the cases alone (no grid) are a study too.
+  std::set<std::string> ids;
+  for (const auto& j : s.jobs) ids.insert(j.id);
+  EXPECT_EQ(ids.size(), 6u);
+  const auto q = write(d / "q.yaml", "study: only-cases\nscene: zero_gravity_droplet\ncases:\n  - {droplet_radius_h: 2}\n"
+                                     "  - {droplet_radius_h: 3}\n");
+  const Study only = load_study(q.string());
+  ASSERT_EQ(only.jobs.size(), 2u);
+  EXPECT_EQ(only.jobs[1].case_name, "case2");
+  // Errors name the file, the line and the key.
+  const auto bad = write(d / "b.yaml", "study: b\nscene: zero_gravity_droplet\ncases:\n  - {name: x}\n"
+                                       "  - {name: y, expect: {dt_limit: sound}}\n");
+  try {
+    (void)load_study(bad.string());
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(bad.string() + ":5:"), std::string::npos) << m;
+    EXPECT_NE(m.find("expect.dt_limit"), std::string::npos) << m;
+    EXPECT_NE(m.find("sound_speed"), std::string::npos) << m;
+  }
+  fs::remove_all(d);
 }

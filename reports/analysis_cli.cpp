@@ -1,0 +1,96 @@
+#include "reports/analysis_cli.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fstream>
+#include <iostream>
+
+#include "campaign/document.hpp"
+#include "campaign/result_files.hpp"
+#include "db/sqlite.hpp"
+#include "reports/report.hpp"
+#include "reports/tables.hpp"
+
+namespace fracsph::reports {
+
+namespace {
+constexpr int kExitOk = 0, kExitFailed = 1, kExitBadInput = 2;
+
+// Loads the campaign and its fits; every error names the directory or file.
+template <class F>
+int with_campaign(const std::string& dir, F&& f) {
+  try {
+    const CampaignData c = load_campaign(dir);
+    return f(c, fit_scaling_law(c));
+  } catch (const campaign::InputError& e) {
+    std::cerr << "fracsph: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const db::Error& e) {
+    std::cerr << "fracsph: error: " << dir << ": " << e.what() << "\n";
+    return kExitFailed;
+  } catch (const std::exception& e) {
+    std::cerr << "fracsph: error: " << e.what() << "\n";
+    return kExitFailed;
+  }
+}
+}  // namespace
+
+struct AnalysisCommands {
+  std::string dir, format = "csv", what = "fits", out;
+  CLI::App* fit = nullptr;
+  CLI::App* exp = nullptr;
+  CLI::App* rep = nullptr;
+};
+
+std::shared_ptr<AnalysisCommands> add_analysis_commands(CLI::App& app) {
+  auto c = std::make_shared<AnalysisCommands>();
+  c->fit = app.add_subcommand("fit", "fit Ca = gamma Bo sin(alpha) - delta_theta per fluid-solid system; store and print");
+  c->fit->add_option("dir", c->dir, "campaign directory")->required();
+  c->exp = app.add_subcommand("export", "write a table of the campaign: the fits, every job's results, ...");
+  c->exp->add_option("dir", c->dir, "campaign directory")->required();
+  c->exp->add_option("--format", c->format, "csv, json or md")->check(CLI::IsMember({"csv", "json", "md"}));
+  c->exp->add_option("--what", c->what, "fits, results, contact-angles or surface-tension")
+      ->check(CLI::IsMember({"fits", "results", "contact-angles", "surface-tension", "exclusions"}));
+  c->exp->add_option("--out", c->out, "output file (default: standard output)");
+  c->rep = app.add_subcommand("report", "write DIR/report/: report.md, report.html and the plots (SVG, PNG)");
+  c->rep->add_option("dir", c->dir, "campaign directory")->required();
+  return c;
+}
+
+std::optional<int> run_analysis_command(const AnalysisCommands& a) {
+  if (*a.fit)
+    return with_campaign(a.dir, [&](const CampaignData& c, const std::vector<ScalingFit>& fits) {
+      const auto n = store_fits(a.dir, c, fits);
+      std::cout << fits_table(fits).markdown();
+      std::size_t excluded = 0;
+      for (const auto& f : fits) excluded += f.excluded.size();
+      std::cout << "\n" << n << " fit(s) stored in " << a.dir << "/campaign.db (table fits); " << excluded
+                << " job(s) excluded: fracsph export " << a.dir << " --what exclusions --format md\n";
+      return kExitOk;
+    });
+  if (*a.exp)
+    return with_campaign(a.dir, [&](const CampaignData& c, const std::vector<ScalingFit>& fits) {
+      Table t = a.what == "fits"             ? fits_table(fits)
+                : a.what == "exclusions"     ? exclusions_table(fits)
+                : a.what == "results"        ? results_table(c)
+                : a.what == "contact-angles" ? contact_angles_table(c)
+                                             : surface_tension_table(c);
+      const std::string text = render(t, a.format);
+      if (a.out.empty()) std::cout << text;
+      else campaign::write_file_atomically(a.out, text);
+      return kExitOk;
+    });
+  if (*a.rep)
+    return with_campaign(a.dir, [&](const CampaignData& c, const std::vector<ScalingFit>& fits) {
+      if (!fits.empty() && std::any_of(fits.begin(), fits.end(), [](const ScalingFit& f) { return !f.points.empty(); }))
+        store_fits(a.dir, c, fits);
+      const auto out = write_report(c, fits);
+      for (const auto& w : out.warnings) std::cerr << "fracsph: warning: " << w << "\n";
+      std::cout << "report: " << out.dir << "/report.html (and report.md, " << out.plots.size() << " plot(s))\n";
+      if (out.expectations_failed > 0)
+        std::cout << out.expectations_failed << " case(s) did not get the verdict their study states (see Stability)\n";
+      return kExitOk;
+    });
+  return std::nullopt;
+}
+
+}  // namespace fracsph::reports

@@ -1,0 +1,47 @@
+#pragma once
+// A campaign as the analysis sees it: its study (re-read from the campaign directory, so the
+// fit spec, exclusion rules and case expectations are the ones the campaign ran with) and, per
+// job, its parameters (given and defaulted), state, every stored result and its provenance.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "campaign/study.hpp"
+
+namespace fracsph::reports {
+
+struct JobRecord {
+  std::string id, scene, state, reason;
+  std::size_t seq = 0;
+  std::map<std::string, solver::ParamValue> given;  // the job's values as written in the study
+  solver::Params params;                           // every key of the scene, defaults filled in
+  std::map<std::string, double> scalars;           // numeric results
+  std::map<std::string, std::string> texts;        // textual results
+  std::string case_name;
+  campaign::Expectation expect;
+  std::string code_version;
+  double wall_seconds = 0;
+
+  [[nodiscard]] std::optional<double> scalar(const std::string& name) const;
+  [[nodiscard]] std::optional<std::string> text(const std::string& name) const;
+  // A parameter as a number (Real, Integer, Boolean); nullopt for choices or unknown keys.
+  [[nodiscard]] std::optional<double> number(const std::string& key) const;
+  // A parameter as text, whatever its type ("0.03", "true", "zero").
+  [[nodiscard]] std::string value_text(const std::string& key) const;
+};
+
+struct CampaignData {
+  std::string dir;
+  campaign::Study study;
+  std::string created;  // when the study was stored
+  std::vector<JobRecord> jobs;  // in grid order
+  // The keys that vary across the study's jobs (grid axes and case keys), in file order.
+  [[nodiscard]] std::vector<std::string> varying_keys() const;
+};
+
+// Reads DIR/campaign.db (read-only) and DIR/study.yaml|json. Throws std::runtime_error with
+// the path when DIR is not a campaign.
+CampaignData load_campaign(const std::string& dir);
+
+}  // namespace fracsph::reports

@@ -1,0 +1,235 @@
+#include "reports/tables.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <stdexcept>
+
+#include "solver/params.hpp"
+
+namespace fracsph::reports {
+
+namespace {
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"') out += '"';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+std::string exact(const Cell& c) {
+  if (std::holds_alternative<double>(c)) return solver::format_number(std::get<double>(c));
+  if (std::holds_alternative<std::string>(c)) return std::get<std::string>(c);
+  return "";
+}
+
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string escape_md(const std::string& s) {
+  std::string out;
+  for (char ch : s) {
+    if (ch == '|') out += "\\|";
+    else if (ch == '\n' || ch == '\r') out += ' ';
+    else out += ch;
+  }
+  return out;
+}
+
+std::string escape_html(const std::string& s) {
+  std::string out;
+  for (char ch : s) {
+    if (ch == '<') out += "&lt;";
+    else if (ch == '>') out += "&gt;";
+    else if (ch == '&') out += "&amp;";
+    else if (ch == '"') out += "&quot;";
+    else out += ch;
+  }
+  return out;
+}
+
+std::string display(const Cell& c) {
+  if (std::holds_alternative<double>(c)) return short_number(std::get<double>(c));
+  return exact(c);
+}
+
+Cell text_cell(const std::optional<std::string>& s) { return s ? Cell{*s} : Cell{}; }
+
+}  // namespace
+
+Cell number_cell(const std::optional<double>& v) {
+  if (!v || !std::isfinite(*v)) return Cell{};
+  return Cell{*v};
+}
+
+void Table::add_row(std::vector<Cell> row) {
+  if (row.size() > columns.size()) throw std::invalid_argument("table '" + title + "': row wider than the columns");
+  row.resize(columns.size());
+  rows.push_back(std::move(row));
+}
+
+std::string Table::csv() const {
+  std::string out;
+  for (std::size_t i = 0; i < columns.size(); ++i) out += (i ? "," : "") + csv_field(columns[i]);
+  out += "\r\n";
+  for (const auto& r : rows) {
+    for (std::size_t i = 0; i < r.size(); ++i) out += (i ? "," : "") + csv_field(exact(r[i]));
+    out += "\r\n";
+  }
+  return out;
+}
+
+nlohmann::json Table::json() const {
+  auto arr = nlohmann::json::array();
+  for (const auto& r : rows) {
+    nlohmann::json o = nlohmann::json::object();
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (std::holds_alternative<double>(r[i])) o[columns[i]] = std::get<double>(r[i]);
+      else if (std::holds_alternative<std::string>(r[i])) o[columns[i]] = std::get<std::string>(r[i]);
+      else o[columns[i]] = nullptr;
+    }
+    arr.push_back(std::move(o));
+  }
+  return arr;
+}
+
+std::string Table::markdown() const {
+  std::string out = "|";
+  for (const auto& c : columns) out += " " + escape_md(c) + " |";
+  out += "\n|";
+  for (std::size_t i = 0; i < columns.size(); ++i) out += "---|";
+  out += "\n";
+  for (const auto& r : rows) {
+    out += "|";
+    for (const auto& c : r) out += " " + escape_md(display(c)) + " |";
+    out += "\n";
+  }
+  return out;
+}
+
+std::string Table::html() const {
+  std::string out = "<table>\n<tr>";
+  for (const auto& c : columns) out += "<th>" + escape_html(c) + "</th>";
+  out += "</tr>\n";
+  for (const auto& r : rows) {
+    out += "<tr>";
+    for (const auto& c : r) out += "<td>" + escape_html(display(c)) + "</td>";
+    out += "</tr>\n";
+  }
+  return out + "</table>\n";
+}
+
+std::string render(const Table& t, const std::string& format) {
+  if (format == "csv") return t.csv();
+  if (format == "json") return t.json().dump(2) + "\n";
+  if (format == "md") return t.markdown();
+  throw std::invalid_argument("unknown format '" + format + "' (allowed: csv, json, md)");
+}
+
+Table fits_table(const std::vector<ScalingFit>& fits) {
+  Table t;
+  t.title = "Scaling-law fits: Ca = gamma Bo sin(alpha) - delta_theta (paper eq. 10)";
+  const std::string g = fits.empty() ? "group" : fits.front().group_key;
+  t.columns = {g,          "static_contact_angle_deg", "static_contact_angle_stderr", "gamma", "gamma_stderr",
+               "gamma_ci95", "delta_theta", "delta_theta_stderr", "delta_theta_ci95", "r_squared", "n", "n_excluded",
+               "status"};
+  for (const auto& f : fits) {
+    const auto* l = f.line ? &*f.line : nullptr;
+    t.add_row({f.group_value, number_cell(f.static_contact_angle_deg), number_cell(f.static_contact_angle_stderr),
+               number_cell(f.gamma()), number_cell(l ? l->slope_stderr : std::nullopt),
+               number_cell(l ? l->slope_ci95 : std::nullopt), number_cell(f.delta_theta()),
+               number_cell(l ? l->intercept_stderr : std::nullopt), number_cell(l ? l->intercept_ci95 : std::nullopt),
+               number_cell(l ? std::optional(l->r_squared) : std::nullopt),
+               Cell{static_cast<double>(f.points.size())}, Cell{static_cast<double>(f.excluded.size())}, f.status});
+  }
+  return t;
+}
+
+Table exclusions_table(const std::vector<ScalingFit>& fits) {
+  Table t;
+  t.title = "Jobs left out of the fits";
+  t.columns = {fits.empty() ? "group" : fits.front().group_key, "job", "reason"};
+  for (const auto& f : fits)
+    for (const auto& e : f.excluded) t.add_row({f.group_value, e.job, e.reason});
+  return t;
+}
+
+Table results_table(const CampaignData& c) {
+  Table t;
+  t.title = "Per-job results";
+  std::vector<std::string> keys = c.varying_keys();
+  std::set<std::string> seen(keys.begin(), keys.end());
+  for (const auto& j : c.jobs)
+    for (const auto& [k, v] : j.given)
+      if (seen.insert(k).second) keys.push_back(k);
+  std::set<std::string> scalars, texts;
+  for (const auto& j : c.jobs) {
+    for (const auto& [k, v] : j.scalars) scalars.insert(k);
+    for (const auto& [k, v] : j.texts) texts.insert(k);
+  }
+  for (const auto& k : keys) scalars.erase(k), texts.erase(k);
+  t.columns = {"job", "seq", "case", "state", "reason"};
+  for (const auto& k : keys) t.columns.push_back(k);
+  t.columns.push_back("provenance_wall_seconds");
+  t.columns.push_back("provenance_code_version");
+  for (const auto& k : scalars) t.columns.push_back(k);
+  for (const auto& k : texts) t.columns.push_back(k);
+  for (const auto& j : c.jobs) {
+    std::vector<Cell> row = {j.id, static_cast<double>(j.seq), j.case_name, j.state, j.reason};
+    for (const auto& k : keys) {
+      if (auto v = j.number(k)) row.emplace_back(*v);
+      else row.emplace_back(j.value_text(k));
+    }
+    row.emplace_back(number_cell(j.wall_seconds > 0 ? std::optional(j.wall_seconds) : std::nullopt));
+    row.emplace_back(j.code_version);
+    for (const auto& k : scalars) row.emplace_back(number_cell(j.scalar(k)));
+    for (const auto& k : texts) row.emplace_back(text_cell(j.text(k)));
+    t.add_row(std::move(row));
+  }
+  return t;
+}
+
+Table contact_angles_table(const CampaignData& c) {
+  Table t;
+  t.title = "Static contact angles";
+  t.columns = {"job",     "state", "wall.s_fs", "droplet_radius_h", "bond", "contact_angle_deg",
+               "fit_deg", "cap_deg", "spread_deg"};
+  for (const auto& j : c.jobs) {
+    if (!j.number("wall.s_fs")) continue;
+    const bool inclined = j.scalar("static_contact_angle_fit_deg").has_value();
+    auto fit = j.scalar(inclined ? "static_contact_angle_fit_deg" : "contact_angle_fit_deg");
+    auto cap = j.scalar(inclined ? "static_contact_angle_cap_deg" : "contact_angle_cap_deg");
+    std::optional<double> theta = inclined ? (fit && std::isfinite(*fit) ? fit : cap) : j.scalar("contact_angle_deg");
+    std::optional<double> spread = j.scalar("contact_angle_spread_deg");
+    if (!spread && fit && cap && std::isfinite(*fit) && std::isfinite(*cap)) spread = std::abs(*fit - *cap);
+    t.add_row({j.id, j.state, number_cell(j.number("wall.s_fs")), number_cell(j.number("droplet_radius_h")),
+               number_cell(j.number("bond")), number_cell(theta), number_cell(fit), number_cell(cap),
+               number_cell(spread)});
+  }
+  return t;
+}
+
+Table surface_tension_table(const CampaignData& c) {
+  Table t;
+  t.title = "Surface tension from the virial pressure (Young-Laplace, eqs. 6-7)";
+  t.columns = {"job", "state", "droplet_radius_h", "fluid.s_ff", "droplet_radius", "virial_pressure",
+               "virial_pressure_stderr", "surface_tension", "surface_tension_stderr", "wall_seconds"};
+  for (const auto& j : c.jobs) {
+    if (j.scene != "zero_gravity_droplet") continue;
+    t.add_row({j.id, j.state, number_cell(j.number("droplet_radius_h")), number_cell(j.number("fluid.s_ff")),
+               number_cell(j.scalar("droplet_radius")), number_cell(j.scalar("virial_pressure")),
+               number_cell(j.scalar("virial_pressure_stderr")), number_cell(j.scalar("surface_tension")),
+               number_cell(j.scalar("surface_tension_stderr")),
+               number_cell(j.wall_seconds > 0 ? std::optional(j.wall_seconds) : std::nullopt)});
+  }
+  return t;
+}
+
+}  // namespace fracsph::reports

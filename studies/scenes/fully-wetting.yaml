@@ -1,0 +1,10 @@
+# The stiff-extreme study's fully wetting case as a single scene (s_fs = 0.1 > s_ff = 0.05).
+scene: inclined_wall
+droplet_radius_h: 1.5
+bond: 1.0
+inclination_deg: 45
+fluid: {s_ff: 0.05, viscosity: 0.03}
+wall: {s_fs: 0.1}
+relax: {time: 60}
+ramp: {s_fs_time: 40, gravity_time: 40}
+stop: {end_time: 300, terminal_velocity_rel_tol: 0.02}

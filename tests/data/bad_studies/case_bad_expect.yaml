@@ -1,0 +1,4 @@
+study: bad-expect
+scene: zero_gravity_droplet
+cases:
+  - {name: a, droplet_radius_h: 2, expect: {status: exploded}}

@@ -1,0 +1,348 @@
+// The analysis layer: least squares and the scaling-law fit against known lines, exclusions,
+// exports that parse back to the same numbers, Richardson extrapolation, and reports whose
+// plots hold one marker per done job and the fitted lines.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <random>
+#include <regex>
+#include <sstream>
+
+#include "campaign/store.hpp"
+#include "campaign/study.hpp"
+#include "reports/report.hpp"
+#include "reports/scaling_fit.hpp"
+#include "reports/tables.hpp"
+#include "tests/support/run_fracsph.hpp"
+
+namespace fs = std::filesystem;
+using namespace fracsph;
+using namespace fracsph::reports;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// RFC 4180 reader, enough for the round trip: quoted fields with "" and commas, CRLF rows.
+std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows(1);
+  std::string field;
+  bool quoted = false, in_field = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
+    if (quoted) {
+      if (ch == '"' && i + 1 < text.size() && text[i + 1] == '"') field += '"', ++i;
+      else if (ch == '"') quoted = false;
+      else field += ch;
+    } else if (ch == '"') {
+      quoted = in_field = true;
+    } else if (ch == ',') {
+      rows.back().push_back(field), field.clear();
+    } else if (ch == '\r') {
+    } else if (ch == '\n') {
+      rows.back().push_back(field), field.clear();
+      rows.emplace_back();
+    } else {
+      field += ch, in_field = true;
+    }
+  }
+  if (rows.back().empty()) rows.pop_back();
+  return rows;
+}
+
+// Markers gnuplot drew: each point and each key sample of a marker series is one coloured
+// <use> (with error bars gnuplot first paints a white one under it, not counted).
+int svg_markers(const std::string& svg) {
+  const std::regex re("<use xlink:href='#gpPt[0-9]+' transform='translate\\([^']*\\) scale\\([^']*\\)' color='([^']*)'");
+  int n = 0;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), re); it != std::sregex_iterator(); ++it)
+    n += (*it)[1].str() != "#FFFFFF";
+  return n;
+}
+// Plot groups gnuplot wrote (one per series drawn).
+int svg_series(const std::string& svg) {
+  const std::regex re("<g id=\"gnuplot_plot_[0-9]+\"");
+  return static_cast<int>(std::distance(std::sregex_iterator(svg.begin(), svg.end(), re), std::sregex_iterator()));
+}
+
+constexpr double kGamma1 = 0.0357, kDelta1 = 0.0021;  // s_fs = 0.01
+constexpr double kGamma3 = 0.0210, kDelta3 = 0.0010;  // s_fs = 0.03
+
+// A sliding-drop campaign whose results are written from known lines with noise: the store,
+// the study copy and one result per job, as a worker would leave them. Two jobs are special:
+// one unstable, one that never moved.
+fs::path synthetic_sliding_campaign(const std::string& name, double noise) {
+  const fs::path dir = fracsph::testing::scratch_dir("fracsph_analysis", name);
+  const std::string text =
+      "study: synthetic-fig5\nscene: inclined_wall\ndroplet_radius_h: 1.5\n"
+      "grid:\n  bond: [0.3, 0.6, 0.9, 1.2]\n  inclination_deg: [20, 45, 70]\n  wall.s_fs: [0.01, 0.03]\n"
+      "fit: {law: ca_vs_bo_sin_alpha, group_by: wall.s_fs}\nexclude: {min_capillary_number: 1e-4}\n";
+  { std::ofstream(dir / "study.yaml") << text; }
+  const auto study = campaign::load_study((dir / "study.yaml").string());
+  campaign::Store store((dir / "campaign.db").string());
+  store.add_study_version(study);
+  store.insert_jobs(study);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  std::size_t k = 0;
+  while (auto claim = store.claim_next(60)) {
+    const auto job = store.job(claim->id);
+    const double bo = job->params.at("bond").get<double>(), alpha = job->params.at("inclination_deg").get<double>();
+    const double sfs = job->params.at("wall.s_fs").get<double>();
+    const double x = bo * std::sin(alpha * std::numbers::pi / 180.0);
+    double ca = (sfs < 0.02 ? kGamma1 : kGamma3) * x - (sfs < 0.02 ? kDelta1 : kDelta3) + noise * n01(rng);
+    std::string status = "ok", reason;
+    if (k == 3) status = "unstable", reason = "density diverged at step 10, t = 0.5: synthetic";
+    if (k == 5) ca = 1e-6;  // never moved
+    nlohmann::json result = {{"status", status},
+                             {"reason", reason},
+                             {"capillary_number", ca},
+                             {"bond_sin_alpha", x},
+                             {"bond_number", bo},
+                             {"steady", 1.0},
+                             {"film_fraction", 0.0},
+                             {"static_contact_angle_fit_deg", sfs < 0.02 ? 120.0 : 77.0},
+                             {"dt_limit", "sound_speed"},
+                             {"code_version", "synthetic"}};
+    nlohmann::json file = {{"token", claim->token}, {"result", result}, {"wall_seconds", 1.0 + static_cast<double>(k)}};
+    EXPECT_TRUE(store.ingest(claim->id, file, 1));
+    ++k;
+  }
+  return dir;
+}
+
+}  // namespace
+
+TEST(StudentT, QuantilesMatchTables) {
+  EXPECT_NEAR(student_t_975(1), 12.706, 1e-3);
+  EXPECT_NEAR(student_t_975(10), 2.228, 1e-3);
+  EXPECT_NEAR(student_t_975(40), 2.021, 1e-3);
+  EXPECT_NEAR(student_t_975(100), 1.984, 1e-3);
+  EXPECT_THROW(student_t_975(0), std::invalid_argument);
+}
+
+TEST(LeastSquares, RecoversAKnownLineWithinTwoStandardErrors) {
+  // 40 noisy points of y = 0.5 x - 0.2; the estimate lies within 2 standard errors of the truth
+  // and the standard error matches sigma / sqrt(sum (x - mean)^2) within 25%.
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  std::vector<double> x, y;
+  for (int i = 0; i < 40; ++i) {
+    x.push_back(0.05 * i);
+    y.push_back(0.5 * x.back() - 0.2 + noise(rng));
+  }
+  const auto f = least_squares_line(x, y);
+  ASSERT_TRUE(f.slope_stderr && f.intercept_stderr);
+  EXPECT_LT(std::abs(f.slope - 0.5), 2 * *f.slope_stderr);
+  EXPECT_LT(std::abs(f.intercept + 0.2), 2 * *f.intercept_stderr);
+  double mx = 0, sxx = 0;
+  for (double v : x) mx += v / 40;
+  for (double v : x) sxx += (v - mx) * (v - mx);
+  EXPECT_NEAR(*f.slope_stderr, 0.05 / std::sqrt(sxx), 0.25 * 0.05 / std::sqrt(sxx));
+  EXPECT_NEAR(*f.slope_ci95, student_t_975(38) * *f.slope_stderr, 1e-12);
+  EXPECT_GT(f.r_squared, 0.9);
+  EXPECT_EQ(f.residuals.size(), 40u);
+  // An exact line: zero residuals, R^2 = 1; two points: no uncertainties; all x equal: refused.
+  const auto exact = least_squares_line({1, 2, 3}, {1, 3, 5});
+  EXPECT_NEAR(exact.slope, 2, 1e-12);
+  EXPECT_NEAR(exact.intercept, -1, 1e-12);
+  EXPECT_NEAR(exact.r_squared, 1, 1e-12);
+  EXPECT_FALSE(least_squares_line({1, 2}, {1, 3}).slope_stderr);
+  EXPECT_THROW(least_squares_line({1, 1, 1}, {1, 2, 3}), std::invalid_argument);
+  EXPECT_THROW(least_squares_line({1}, {1}), std::invalid_argument);
+}
+
+TEST(ScalingFit, RecoversGammaAndDeltaThetaPerSystemAndListsExclusions) {
+  const auto dir = synthetic_sliding_campaign("fit", 2e-4);
+  const auto c = load_campaign(dir.string());
+  ASSERT_EQ(c.jobs.size(), 24u);
+  const auto fits = fit_scaling_law(c);
+  ASSERT_EQ(fits.size(), 2u);
+  EXPECT_EQ(fits[0].group_value, "0.01");
+  EXPECT_EQ(fits[1].group_value, "0.03");
+  const double gammas[] = {kGamma1, kGamma3}, deltas[] = {kDelta1, kDelta3};
+  std::size_t excluded = 0, used = 0;
+  for (int g = 0; g < 2; ++g) {
+    const auto& f = fits[static_cast<std::size_t>(g)];
+    ASSERT_TRUE(f.line && f.line->slope_stderr) << f.status;
+    EXPECT_LT(std::abs(*f.gamma() - gammas[g]), 2 * *f.line->slope_stderr) << f.group_value;
+    EXPECT_LT(std::abs(*f.delta_theta() - deltas[g]), 2 * *f.line->intercept_stderr) << f.group_value;
+    EXPECT_EQ(f.status, "ok");
+    ASSERT_TRUE(f.static_contact_angle_deg);
+    EXPECT_NEAR(*f.static_contact_angle_deg, g == 0 ? 120.0 : 77.0, 1e-9);
+    excluded += f.excluded.size();
+    used += f.points.size();
+    for (const auto& e : f.excluded) {
+      const bool known = e.reason.rfind("state unstable: density diverged", 0) == 0 ||
+                         e.reason.rfind("never moved (below onset)", 0) == 0;
+      EXPECT_TRUE(known) << e.reason;
+    }
+  }
+  EXPECT_EQ(excluded, 2u);
+  EXPECT_EQ(used, 22u);
+
+  // `fracsph fit` stores one row per system; a second fit replaces them.
+  ASSERT_EQ(fracsph::testing::run_fracsph("fit " + dir.string()).code, 0);
+  const auto again = fracsph::testing::run_fracsph("fit " + dir.string());
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_NE(again.output.find("2 job(s) excluded"), std::string::npos) << again.output;
+  campaign::Store store((dir / "campaign.db").string(), true);
+  auto q = store.db().prepare("SELECT COUNT(*), MIN(group_key) FROM fits WHERE study = 'synthetic-fig5'");
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.int64(0), 2);
+  EXPECT_EQ(q.text(1), "wall.s_fs=0.01");
+  fs::remove_all(dir);
+}
+
+TEST(ScalingFit, StrictRulesExcludeUnsteadyAndTailedDrops) {
+  const auto dir = synthetic_sliding_campaign("rules", 0.0);
+  auto c = load_campaign(dir.string());
+  c.jobs[0].scalars["steady"] = 0.0;
+  c.jobs[1].scalars["film_fraction"] = 0.5;
+  const auto fits = fit_scaling_law(c);
+  std::vector<std::string> reasons;
+  for (const auto& f : fits)
+    for (const auto& e : f.excluded) reasons.push_back(e.reason);
+  ASSERT_EQ(reasons.size(), 4u);
+  EXPECT_EQ(std::count_if(reasons.begin(), reasons.end(),
+                          [](const std::string& r) { return r.rfind("terminal velocity not converged", 0) == 0; }),
+            1);
+  EXPECT_EQ(std::count_if(reasons.begin(), reasons.end(),
+                          [](const std::string& r) { return r.rfind("left a tail or broke up", 0) == 0; }),
+            1);
+  // Without noise the line is exact.
+  EXPECT_NEAR(*fits[1].gamma(), kGamma3, 1e-12);
+  fs::remove_all(dir);
+}
+
+TEST(Export, CsvJsonAndMarkdownParseBackToTheSameNumbers) {
+  const auto dir = synthetic_sliding_campaign("export", 2e-4);
+  const auto c = load_campaign(dir.string());
+  const auto fits = fit_scaling_law(c);
+  for (const auto& table : {fits_table(fits), results_table(c)}) {
+    const auto rows = parse_csv(table.csv());
+    ASSERT_EQ(rows.size(), table.rows.size() + 1) << table.title;
+    EXPECT_EQ(rows[0], table.columns);
+    const auto json = nlohmann::json::parse(table.json().dump());
+    ASSERT_EQ(json.size(), table.rows.size());
+    const std::string md = table.markdown();
+    std::vector<std::string> md_lines;
+    std::stringstream ms(md);
+    for (std::string line; std::getline(ms, line);) md_lines.push_back(line);
+    ASSERT_EQ(md_lines.size(), table.rows.size() + 2);
+    int numbers = 0;
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+      std::vector<std::string> md_cells;
+      std::stringstream ls(md_lines[r + 2].substr(1));
+      for (std::string cell; std::getline(ls, cell, '|');) md_cells.push_back(cell.substr(1, cell.size() - 2));
+      ASSERT_EQ(md_cells.size(), table.columns.size());
+      for (std::size_t k = 0; k < table.columns.size(); ++k) {
+        const auto& cell = table.rows[r][k];
+        const auto& js = json[r][table.columns[k]];
+        if (std::holds_alternative<double>(cell)) {
+          const double v = std::get<double>(cell);
+          EXPECT_EQ(std::stod(rows[r + 1][k]), v) << table.columns[k];       // CSV: exact
+          EXPECT_EQ(js.get<double>(), v) << table.columns[k];                // JSON: exact
+          EXPECT_NEAR(std::stod(md_cells[k]), v, 1e-5 * std::abs(v)) << table.columns[k];  // 6 digits
+          ++numbers;
+        } else if (std::holds_alternative<std::string>(cell)) {
+          EXPECT_EQ(rows[r + 1][k], std::get<std::string>(cell));
+          EXPECT_EQ(js.get<std::string>(), std::get<std::string>(cell));
+        } else {
+          EXPECT_EQ(rows[r + 1][k], "");
+          EXPECT_TRUE(js.is_null());
+        }
+      }
+    }
+    EXPECT_GT(numbers, 10) << table.title;
+  }
+  // The command line writes the same table, to a file.
+  const auto out = dir / "fits.json";
+  ASSERT_EQ(fracsph::testing::run_fracsph("export " + dir.string() + " --what fits --format json --out " + out.string()).code, 0);
+  const auto j = nlohmann::json::parse(slurp(out));
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[1]["gamma"].get<double>(), *fits[1].gamma());
+  EXPECT_EQ(fracsph::testing::run_fracsph("export " + dir.string() + " --format xml").code, 2);
+  const auto bad = fracsph::testing::run_fracsph("export " + (dir / "nothing").string());
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.output.find("not a campaign directory"), std::string::npos) << bad.output;
+  fs::remove_all(dir);
+}
+
+TEST(Report, SlidingPlotHasOneMarkerPerDoneJobAndTheFittedLines) {
+  const auto dir = synthetic_sliding_campaign("report", 2e-4);
+  const auto r = fracsph::testing::run_fracsph("report " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto svg = slurp(dir / "report" / "fig5_scaling.svg");
+  ASSERT_FALSE(svg.empty());
+  EXPECT_TRUE(fs::exists(dir / "report" / "fig5_scaling.png"));
+  // 23 done jobs (one unstable): 22 fitted + 1 excluded (never moved) as markers, one key sample
+  // per marker series (2 systems + the excluded series), and two fitted lines.
+  EXPECT_EQ(svg_markers(svg), 23 + 3);
+  EXPECT_EQ(svg_series(svg), 3 + 2);
+  const auto html = slurp(dir / "report" / "report.html");
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+  EXPECT_EQ(html.find("<?xml"), std::string::npos);
+  const auto md = slurp(dir / "report" / "report.md");
+  EXPECT_NE(md.find("![fig5_scaling](fig5_scaling.png)"), std::string::npos);
+  EXPECT_NE(md.find("| 0.03 |"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(Report, BuildsFromARealCampaignWithOneMarkerPerDoneJob) {
+  const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "real");
+  {
+    std::ofstream(dir / "tiny.yaml") << "study: tiny-fig2\nscene: zero_gravity_droplet\nrelax: {time: 4}\n"
+                                        "stop: {end_time: 8}\ngrid:\n  droplet_radius_h: [1.2, 1.4, 1.6]\n";
+  }
+  const auto run = fracsph::testing::run_fracsph("run " + (dir / "tiny.yaml").string() + " -j 2 --quiet --dir " +
+                                        (dir / "c").string());
+  ASSERT_EQ(run.code, 0) << run.output;
+  const auto rep = fracsph::testing::run_fracsph("report " + (dir / "c").string());
+  ASSERT_EQ(rep.code, 0) << rep.output;
+  const auto svg = slurp(dir / "c" / "report" / "fig2_surface_tension.svg");
+  // Three done jobs with error bars plus the series' key sample; the paper's line has none.
+  EXPECT_EQ(svg_markers(svg), 3 + 1);
+  EXPECT_EQ(svg_series(svg), 2);
+  const auto md = slurp(dir / "c" / "report" / "report.md");
+  EXPECT_NE(md.find("3 done"), std::string::npos) << md.substr(0, 600);
+  fs::remove_all(dir);
+}
+
+TEST(Convergence, RichardsonRecoversOrderAndLimitOfAKnownSeries) {
+  // q(R) = 0.25 - 0.4 (1/R)^2 on R = 2, 3, 4.5 (unequal ratios): order 2 and the limit 0.25.
+  const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "conv");
+  {
+    std::ofstream(dir / "study.yaml") << "study: conv\nscene: zero_gravity_droplet\n"
+                                         "grid:\n  droplet_radius_h: [2, 3, 4.5]\n"
+                                         "convergence: {quantity: surface_tension, axis: droplet_radius_h, finest: max}\n";
+  }
+  const auto study = campaign::load_study((dir / "study.yaml").string());
+  ASSERT_TRUE(study.convergence);
+  campaign::Store store((dir / "campaign.db").string());
+  store.add_study_version(study);
+  store.insert_jobs(study);
+  while (auto claim = store.claim_next(60)) {
+    const double r = store.job(claim->id)->params.at("droplet_radius_h").get<double>();
+    nlohmann::json file = {{"token", claim->token},
+                           {"result", {{"status", "ok"}, {"surface_tension", 0.25 - 0.4 / (r * r)}}},
+                           {"wall_seconds", r * r * r}};
+    ASSERT_TRUE(store.ingest(claim->id, file, 1));
+  }
+  const auto cs = convergence_series(load_campaign(dir.string()));
+  ASSERT_TRUE(cs);
+  ASSERT_EQ(cs->levels.size(), 3u);
+  EXPECT_EQ(cs->levels.back().axis_value, 4.5);
+  EXPECT_EQ(cs->levels.back().relative_error, 0.0);
+  ASSERT_TRUE(cs->observed_order && cs->extrapolated);
+  EXPECT_NEAR(*cs->observed_order, 2.0, 1e-6);
+  EXPECT_NEAR(*cs->extrapolated, 0.25, 1e-9);
+  fs::remove_all(dir);
+}
