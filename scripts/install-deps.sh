@@ -5,6 +5,7 @@ set -euo pipefail
 packages=(g++ cmake make git pkg-config
   libeigen3-dev libsqlite3-dev sqlite3 libhdf5-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  gnuplot-nox  # renders the report plots (SVG, PNG)
   clang libclang-rt-14-dev)  # clang + its runtime: the libFuzzer run of scripts/test.sh
 missing=()
 for p in "${packages[@]}"; do

@@ -91,4 +91,6 @@ WindowStats window_stats(const TimeSeries& series, const std::string& col, doubl
   return w;
 }
 
+double Scene::energy_conserved_from(const Params& prm) const { return prm.real("relax.time"); }
+
 }  // namespace fracsph::solver

@@ -31,6 +31,9 @@ class Scene {
   [[nodiscard]] virtual std::optional<std::string> stop_reason(const Params&, const SimulationState&) const {
     return std::nullopt;
   }
+  // From when on the schedules are constant (no damping, no ramp), so the energy budget must
+  // balance: the window of the energy drift (energy.hpp). Infinity when it never holds.
+  [[nodiscard]] virtual double energy_conserved_from(const Params& prm) const;
   // Final measurements into the result.
   virtual void finish(const Params& prm, const SimulationState& s, RunResult& out) const = 0;
 };

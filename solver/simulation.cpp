@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "solver/diagnostics.hpp"
+#include "solver/energy.hpp"
 #include "solver/integrator.hpp"
 #include "solver/io_hdf5.hpp"
 #include "solver/scene.hpp"
@@ -30,8 +31,9 @@ const Scene& scene_or_throw(const std::string& name) {
 }
 
 // Common columns of every series row, before the scene's own.
-const std::vector<std::string> kCommonColumns = {"time", "step", "dt", "kinetic_energy", "density_min",
-                                                 "density_max", "mach"};
+const std::vector<std::string> kCommonColumns = {"time",        "step",        "dt",   "kinetic_energy",
+                                                 "density_min", "density_max", "mach", "energy",
+                                                 "energy_pair", "viscous_work"};
 const std::vector<std::string> kTimeStepLimits = {"sound_speed", "viscous", "acceleration", "fixed"};
 
 void configure(const Params& prm, SimulationState& s) {
@@ -61,13 +63,25 @@ void set_time_step(SimulationState& s) {
 void sample(const Scene& scene, const Params& prm, SimulationState& s) {
   const TimeStepChoice c = choose_time_step(s);
   const DensityRange dr = fluid_density_range(s.particles);
+  // Energy budget (energy.hpp): the dissipated energy −∫ P_visc dt by the trapezoid rule over
+  // samples, kept in scene_state so a restarted run continues the same integral.
+  const EnergyBudget e = energy_budget(s);
+  const double power = viscous_power(s);
+  auto& work = s.scene_state["energy.viscous_work"];
+  if (s.scene_state.count("energy.time_last"))
+    work -= 0.5 * (power + s.scene_state["energy.power_last"]) * (s.time - s.scene_state["energy.time_last"]);
+  s.scene_state["energy.power_last"] = power;
+  s.scene_state["energy.time_last"] = s.time;
   std::vector<double> row = {s.time,
                              static_cast<double>(s.step),
                              s.dt,
-                             kinetic_energy(s.particles),
+                             e.kinetic,
                              dr.min,
                              dr.max,
-                             c.c_max > 0.0 ? c.v_max / c.c_max : 0.0};
+                             c.c_max > 0.0 ? c.v_max / c.c_max : 0.0,
+                             e.total(),
+                             e.pair,
+                             work};
   scene.sample(prm, s, row);
   s.series.rows.push_back(std::move(row));
 }
@@ -140,6 +154,36 @@ void restore(const std::string& path, const std::string& scene, const Params& pr
   s.series = std::move(m.series);
   // The lists of the run that wrote the checkpoint, rebuilt from its reference positions.
   build_lists_from_reference(s.particles, s.neighbors, s.threads);
+}
+
+// Energy drift over the window where the schedules are constant: the change of E + the
+// dissipated work, relative to the drop's cohesive (pair) energy at the window's start.
+void energy_drift(const SimulationState& s, double from, RunResult& r) {
+  const int ct = s.series.column("time"), ce = s.series.column("energy"), cp = s.series.column("energy_pair"),
+            cw = s.series.column("viscous_work");
+  if (ct < 0 || ce < 0 || cp < 0 || cw < 0) return;
+  const std::vector<double>* first = nullptr;
+  for (const auto& row : s.series.rows)
+    if (row[static_cast<std::size_t>(ct)] >= from) {
+      first = &row;
+      break;
+    }
+  if (!first || first == &s.series.rows.back()) {
+    r.texts["energy_drift_method"] = "not measured: no samples after the schedules settle (t >= " + format_number(from) + ")";
+    return;
+  }
+  const auto& last = s.series.rows.back();
+  auto at = [](const std::vector<double>& row, int c) { return row[static_cast<std::size_t>(c)]; };
+  const double balance0 = at(*first, ce) + at(*first, cw), balance1 = at(last, ce) + at(last, cw);
+  const double scale = std::abs(at(*first, cp));
+  if (!(scale > 0.0) || !std::isfinite(balance1 - balance0)) return;
+  r.scalars["energy_drift"] = (balance1 - balance0) / scale;
+  r.scalars["energy_drift_from_time"] = at(*first, ct);
+  r.scalars["viscous_dissipation"] = at(last, cw) - at(*first, cw);
+  r.texts["energy_drift_method"] =
+      "(E + W_visc)(end) - (E + W_visc)(start) over |pair energy(start)|, E = kinetic + EOS internal + pair + "
+      "gravity potential, W_visc = -integral of the viscous power (trapezoid over samples), from t = " +
+      format_number(at(*first, ct));
 }
 
 void finish_common(const SimulationState& s, double wall_seconds, RunResult& r) {
@@ -292,6 +336,7 @@ RunResult run_scene(const SceneSpec& spec, const RunOptions& opt) {
         result.texts["unstable_quantity"] = bad->quantity;
         result.texts["stop_reason"] = "unstable";
         finish_common(s, wall(), result);
+        energy_drift(s, scene.energy_conserved_from(prm), result);
         result.series = s.series;
         return result;
       }
@@ -315,6 +360,7 @@ RunResult run_scene(const SceneSpec& spec, const RunOptions& opt) {
   result.status = "ok";
   result.texts["stop_reason"] = stop_reason;
   finish_common(s, wall(), result);
+  energy_drift(s, scene.energy_conserved_from(prm), result);
   result.series = std::move(s.series);
   return result;
 }

@@ -3,6 +3,7 @@
 // periodic along the slope, so the domain does not grow with the distance travelled. The static
 // contact angle is measured before gravity; then the front is tracked and the terminal
 // velocity found by the exponential fit of velocity_fit.hpp.
+#include <limits>
 #include <cmath>
 #include <numbers>
 
@@ -86,6 +87,10 @@ class InclinedWall final : public Scene {
     return std::nullopt;
   }
 
+  [[nodiscard]] double energy_conserved_from(const Params& prm) const override {
+    // After the set-up (damping, s_fs ramp) and the gravity ramp.
+    return std::max(drop_on_wall_settled_time(prm), prm.real("ramp.s_fs_time"));
+  }
   void finish(const Params& prm, const SimulationState& s, RunResult& out) const override {
     const double mu = prm.real("fluid.viscosity"), sigma = prm.real("fluid.surface_tension");
     const double rho = prm.real("fluid.density"), volume = s.scene_state.at("volume");

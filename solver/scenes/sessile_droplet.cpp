@@ -1,6 +1,7 @@
 // Scene sessile_droplet (paper Sec. III.A, Fig. 3–4): an equilibrated drop on a flat wall;
 // s_fs and gravity ramped up as the paper does; static contact angle once the drop is stationary.
 #include <cmath>
+#include <limits>
 
 #include "solver/diagnostics.hpp"
 #include "solver/scene.hpp"
@@ -78,6 +79,11 @@ class SessileDroplet final : public Scene {
     return std::nullopt;
   }
 
+  [[nodiscard]] double energy_conserved_from(const Params& prm) const override {
+    // After the set-up (damping, s_fs ramp) and the gravity ramp; never while s_fs is swept.
+    if (sweeping(prm)) return std::numeric_limits<double>::infinity();
+    return std::max(drop_on_wall_settled_time(prm), prm.real("ramp.s_fs_time"));
+  }
   void finish(const Params& prm, const SimulationState& s, RunResult& out) const override {
     // Averages over the last stop.window (the stationary state), each estimate reported.
     const double from = std::max(drop_on_wall_settled_time(prm), s.time - prm.real("stop.window"));

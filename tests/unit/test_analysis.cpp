@@ -7,7 +7,6 @@
 #include <fstream>
 #include <numbers>
 #include <random>
-#include <regex>
 #include <sstream>
 
 #include "campaign/store.hpp"
@@ -58,18 +57,28 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
 }
 
 // Markers gnuplot drew: each point and each key sample of a marker series is one coloured
-// <use> (with error bars gnuplot first paints a white one under it, not counted).
+// <use xlink:href='#gpPtN' transform='translate(...) ...' color='...'/> (with error bars gnuplot
+// first paints a white one under it, not counted). Plain string search: std::regex trips GCC 12's
+// maybe-uninitialized warning in the sanitizer build.
 int svg_markers(const std::string& svg) {
-  const std::regex re("<use xlink:href='#gpPt[0-9]+' transform='translate\\([^']*\\) scale\\([^']*\\)' color='([^']*)'");
   int n = 0;
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), re); it != std::sregex_iterator(); ++it)
-    n += (*it)[1].str() != "#FFFFFF";
+  for (std::size_t at = svg.find("<use xlink:href='#gpPt"); at != std::string::npos;
+       at = svg.find("<use xlink:href='#gpPt", at + 1)) {
+    const std::size_t end = svg.find("/>", at);
+    const std::string tag = svg.substr(at, end - at);
+    if (tag.find("transform='translate(") == std::string::npos) continue;  // a definition, not a marker
+    if (tag.find("color='#FFFFFF'") != std::string::npos) continue;
+    ++n;
+  }
   return n;
 }
 // Plot groups gnuplot wrote (one per series drawn).
 int svg_series(const std::string& svg) {
-  const std::regex re("<g id=\"gnuplot_plot_[0-9]+\"");
-  return static_cast<int>(std::distance(std::sregex_iterator(svg.begin(), svg.end(), re), std::sregex_iterator()));
+  int n = 0;
+  for (std::size_t at = svg.find("<g id=\"gnuplot_plot_"); at != std::string::npos;
+       at = svg.find("<g id=\"gnuplot_plot_", at + 1))
+    ++n;
+  return n;
 }
 
 constexpr double kGamma1 = 0.0357, kDelta1 = 0.0021;  // s_fs = 0.01

@@ -10,7 +10,7 @@ namespace fs = std::filesystem;
 using namespace fracsph::campaign;
 
 TEST(ShippedStudies, AllValidWithTheirJobCounts) {
-  const std::map<std::string, std::size_t> expected = {{"quick-demo.yaml", 4},
+  const std::map<std::string, std::size_t> expected = {{"quick-demo.yaml", 6},
                                                        {"fig2-surface-tension.yaml", 7},
                                                        {"fig4-contact-angles.yaml", 21},
                                                        {"fig5-sliding-drops.yaml", 405}};
