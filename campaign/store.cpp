@@ -207,7 +207,8 @@ int attempts_of(db::Database& db, const std::string& id) {
 }
 }  // namespace
 
-bool Store::ingest(const std::string& id, const nlohmann::json& file, int max_attempts, std::string* new_state) {
+bool Store::ingest(const std::string& id, const nlohmann::json& file, int max_attempts, std::string* new_state,
+                   const InTransaction& also) {
   const std::string token = file.value("token", "");
   const nlohmann::json& result = file.at("result");
   const std::string status = result.value("status", "failed");
@@ -257,24 +258,28 @@ bool Store::ingest(const std::string& id, const nlohmann::json& file, int max_at
         .bind(8, file.value("wall_seconds", 0.0))
         .run();
   }
+  if (also) also(db_, state);
   t.commit();
   if (new_state) *new_state = state;
   return true;
 }
 
 bool Store::record_failure(const std::string& id, const std::string& token, const std::string& reason,
-                           int max_attempts, std::string* new_state) {
+                           int max_attempts, std::string* new_state, const InTransaction& also) {
   db::Transaction t(db_);
   const std::string state = attempts_of(db_, id) < max_attempts ? "pending" : "failed";
   if (!transition(db_, id, token, state, reason, false)) return false;
+  if (also) also(db_, state);
   t.commit();
   if (new_state) *new_state = state;
   return true;
 }
 
-bool Store::return_to_pending(const std::string& id, const std::string& token, const std::string& reason) {
+bool Store::return_to_pending(const std::string& id, const std::string& token, const std::string& reason,
+                              const InTransaction& also) {
   db::Transaction t(db_);
   if (!transition(db_, id, token, "pending", reason, true)) return false;
+  if (also) also(db_, "pending");
   t.commit();
   return true;
 }

@@ -73,13 +73,18 @@ class Store {
   // A worker's result file (see worker_pool.cpp). Returns false (and writes nothing) when the
   // token is not the job's current attempt or the job is not running. max_attempts decides
   // whether a failed result is retried.
-  bool ingest(const std::string& id, const nlohmann::json& file, int max_attempts, std::string* new_state = nullptr);
+  // ALSO (if given) runs inside the same transaction once the transition succeeded, with the new
+  // state: bookkeeping that must commit together with it (e.g. campaign/slurm.cpp's task outcome).
+  using InTransaction = std::function<void(db::Database&, const std::string& new_state)>;
+  bool ingest(const std::string& id, const nlohmann::json& file, int max_attempts, std::string* new_state = nullptr,
+              const InTransaction& also = {});
   // A run that ended without a result (crash, timeout, missing file): failed, or pending again
   // while attempts < max_attempts. False if the token is stale.
   bool record_failure(const std::string& id, const std::string& token, const std::string& reason, int max_attempts,
-                      std::string* new_state = nullptr);
+                      std::string* new_state = nullptr, const InTransaction& also = {});
   // Back to pending without counting the attempt (interrupted, coordinator died).
-  bool return_to_pending(const std::string& id, const std::string& token, const std::string& reason);
+  bool return_to_pending(const std::string& id, const std::string& token, const std::string& reason,
+                         const InTransaction& also = {});
 
   Counts counts();
   // Mean wall seconds of finished jobs (0 if none).

@@ -23,6 +23,7 @@
 
 #include "campaign/cli.hpp"
 #include "campaign/result_files.hpp"
+#include "solver/io_hdf5.hpp"
 #include "solver/version.hpp"
 
 namespace fs = std::filesystem;
@@ -361,8 +362,11 @@ int run_pool(Store& store, const PoolOptions& o) {
 int run_job_main(const std::string& dir, const std::string& id, const std::string& token, long checkpoint_every) {
   ::prctl(PR_SET_PDEATHSIG, SIGTERM);
   install_stop_handlers();
-  solver::SceneSpec spec;
-  int series_points = 200;
+  JobTask task;
+  task.dir = dir;
+  task.id = id;
+  task.token = token;
+  task.checkpoint_every = checkpoint_every;
   try {
     Store store(dir + "/campaign.db", true);
     auto job = store.job(id);
@@ -374,28 +378,49 @@ int run_job_main(const std::string& dir, const std::string& id, const std::strin
       std::cerr << "fracsph run-job: attempt " << token << " is not the current attempt of job " << id << "\n";
       return kExitBadInput;
     }
-    spec.scene = job->scene;
-    spec.values = values_from_json(job->params);
-    if (auto sp = store.meta("series_points")) series_points = std::stoi(*sp);
+    task.spec.scene = job->scene;
+    task.spec.values = values_from_json(job->params);
+    if (auto sp = store.meta("series_points")) task.series_points = std::stoi(*sp);
   } catch (const std::exception& e) {
     std::cerr << "fracsph run-job: " << e.what() << "\n";
     return kExitFailed;
   }
+  return run_job_task(task, "fracsph run-job");
+}
+
+int run_job_task(const JobTask& task, const std::string& who) {
+  const std::string& dir = task.dir;
+  const std::string& id = task.id;
+  const std::string& token = task.token;
+  const solver::SceneSpec& spec = task.spec;
   const double t0 = unix_now();
   solver::RunOptions opt;
   opt.checkpoint_path = checkpoint_path(dir, id);
-  opt.checkpoint_every_steps = checkpoint_every;
+  opt.checkpoint_every_steps = task.checkpoint_every;
   opt.interrupt = &stop_requested();
   solver::RunResult r;
+  bool restarted = false;
+  double resumed_at_step = -1;
   try {
     if (fs::exists(opt.checkpoint_path)) {
       opt.restart_from = opt.checkpoint_path;
+      try {  // only to report where the run continues; run_scene validates the checkpoint itself
+        solver::Particles p;
+        solver::CheckpointMeta meta;
+        solver::read_checkpoint(opt.checkpoint_path, p, meta);
+        if (auto it = meta.scalars.find("run.step"); it != meta.scalars.end()) resumed_at_step = it->second;
+        std::cerr << who << ": job " << id << ": continuing from checkpoint " << opt.checkpoint_path << " at step "
+                  << static_cast<long>(resumed_at_step) << "\n";
+      } catch (const std::exception&) {
+      }
       r = solver::run_scene(spec, opt);
+      restarted = true;
       if (r.status == "failed" && r.scalars.empty()) {  // the checkpoint could not be restored
-        std::cerr << "fracsph run-job: checkpoint not usable (" << r.reason << "); starting afresh\n";
+        std::cerr << who << ": checkpoint not usable (" << r.reason << "); starting afresh\n";
         std::error_code ec;
         fs::remove(opt.checkpoint_path, ec);
         opt.restart_from.clear();
+        restarted = false;
         r = solver::run_scene(spec, opt);
       }
     } else {
@@ -412,7 +437,7 @@ int run_job_main(const std::string& dir, const std::string& id, const std::strin
       r.reason = "memory limit exceeded (" + std::to_string(limit.rlim_cur >> 20) + " MB): " + r.reason;
   }
   const double t1 = unix_now();
-  const solver::TimeSeries s = downsample(r.series, series_points);
+  const solver::TimeSeries s = downsample(r.series, task.series_points);
   nlohmann::json file;
   file["job"] = id;
   file["token"] = token;
@@ -420,6 +445,8 @@ int run_job_main(const std::string& dir, const std::string& id, const std::strin
   file["started"] = iso_time(t0);
   file["finished"] = iso_time(t1);
   file["wall_seconds"] = t1 - t0;
+  if (restarted && resumed_at_step >= 0) file["resumed_at_step"] = resumed_at_step;
+  for (const auto& [k, v] : task.extra.items()) file[k] = v;
   file["result"] = result_to_json(spec, r);
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& row : s.rows) {
@@ -431,7 +458,7 @@ int run_job_main(const std::string& dir, const std::string& id, const std::strin
   try {
     write_file_atomically(result_path(dir, id, token), file.dump() + "\n");
   } catch (const std::exception& e) {
-    std::cerr << "fracsph run-job: " << e.what() << "\n";
+    std::cerr << who << ": " << e.what() << "\n";
     return kExitFailed;
   }
   std::cerr << "job " << id << ": " << r.status << (r.reason.empty() ? "" : " (" + r.reason + ")") << "\n";

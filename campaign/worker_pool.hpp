@@ -29,8 +29,22 @@ int run_pool(Store& store, const PoolOptions& options);
 // (or whose lease expired) go back to pending.
 void recover(Store& store, const PoolOptions& options);
 
-// The hidden `fracsph run-job DIR JOB TOKEN` subcommand (the worker process).
+// The hidden `fracsph run-job DIR JOB TOKEN` subcommand (the worker process): reads its job from
+// the store (read-only) and calls run_job_task.
 int run_job_main(const std::string& dir, const std::string& id, const std::string& token, long checkpoint_every);
+
+// One attempt of one job, however its spec was obtained (the store, or a Slurm manifest).
+struct JobTask {
+  std::string dir, id, token;
+  solver::SceneSpec spec;
+  int series_points = 200;
+  long checkpoint_every = 0;
+  nlohmann::json extra = nlohmann::json::object();  // more top-level keys for the result file
+};
+// Runs the job (continuing from DIR/checkpoints/JOB.h5 if present; the result file then says
+// "resumed_at_step") and writes DIR/results/JOB.TOKEN.json atomically; never opens the store. Returns the exit code
+// (0 ok, 1 failed, 3 interrupted, 4 unstable). WHO prefixes messages.
+int run_job_task(const JobTask& task, const std::string& who);
 
 // Evenly spaced rows of SERIES (first and last included), at most N.
 solver::TimeSeries downsample(const solver::TimeSeries& series, int n);
