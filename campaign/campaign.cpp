@@ -12,6 +12,7 @@
 
 #include "campaign/cli.hpp"
 #include "campaign/result_files.hpp"
+#include "campaign/slurm.hpp"
 #include "campaign/store.hpp"
 #include "campaign/study.hpp"
 #include "campaign/worker_pool.hpp"
@@ -200,6 +201,7 @@ int campaign_status(const std::string& dir, bool as_json) {
       j["failures"] = nlohmann::json::array();
       for (const auto& f : failed)
         j["failures"].push_back({{"job", f.id}, {"params", f.params}, {"attempts", f.attempts}, {"reason", f.reason}});
+      if (auto sl = slurm::status_json(store)) j["slurm"] = *sl;
       std::cout << j.dump(2) << "\n";
       return kExitOk;
     }
@@ -212,6 +214,7 @@ int campaign_status(const std::string& dir, bool as_json) {
     for (const auto& f : failed)
       std::cout << "  " << f.id.substr(0, 12) << " " << f.params.dump() << " (" << f.attempts
                 << " attempts): " << f.reason << "\n";
+    if (auto sl = slurm::status_json(store)) slurm::print_status(*sl, std::cout);
     return kExitOk;
   } catch (const std::exception& e) {
     std::cerr << "fracsph: error: " << e.what() << "\n";

@@ -11,6 +11,7 @@
 #include "campaign/document.hpp"
 #include "campaign/result_files.hpp"
 #include "campaign/scene_file.hpp"
+#include "campaign/slurm_cli.hpp"
 #include "campaign/stop_signal.hpp"
 #include "solver/simulation.hpp"
 #include "solver/version.hpp"
@@ -134,6 +135,7 @@ int run_cli(int argc, char** argv) {
 
   auto* cmd_scenes = app.add_subcommand("scenes", "list the scenes and every key each accepts");
   const auto campaign_cmds = add_campaign_commands(app);
+  const auto slurm_cmds = add_slurm_commands(app);
 
   try {
     app.parse(argc, argv);
@@ -144,6 +146,7 @@ int run_cli(int argc, char** argv) {
   if (*cmd_sim) return simulate(sim);
   if (*cmd_scenes) return list_scenes();
   if (auto code = run_campaign_command(*campaign_cmds)) return *code;
+  if (auto code = run_slurm_command(*slurm_cmds)) return *code;
   return kExitBadInput;
 }
 

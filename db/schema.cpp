@@ -76,6 +76,35 @@ CREATE TABLE meta (
   value  TEXT
 );
 )SQL",
+      // 1 -> 2: Slurm submissions (fracsph slurm submit/collect). A job handed to Slurm is
+      // 'running' in jobs with host 'slurm' and its attempt token; slurm_tasks says where it went.
+      R"SQL(
+CREATE TABLE slurm_submissions (
+  id          INTEGER PRIMARY KEY,
+  created     TEXT NOT NULL,         -- ISO 8601 UTC
+  manifest    TEXT NOT NULL,         -- path relative to the campaign directory
+  script      TEXT NOT NULL,         -- the sbatch script, relative to the campaign directory
+  options     TEXT NOT NULL,         -- JSON: partition, time, cpus_per_task, max_parallel, max_array_size
+  jobs        INTEGER NOT NULL
+);
+CREATE TABLE slurm_arrays (
+  submission    INTEGER NOT NULL REFERENCES slurm_submissions(id),
+  array_offset  INTEGER NOT NULL,    -- manifest index of array task 0
+  count         INTEGER NOT NULL,
+  slurm_job_id  TEXT,                -- NULL until sbatch answered
+  PRIMARY KEY (submission, array_offset)
+);
+CREATE TABLE slurm_tasks (
+  job           TEXT NOT NULL REFERENCES jobs(id),
+  token         TEXT NOT NULL,       -- the attempt token written into the manifest
+  submission    INTEGER NOT NULL REFERENCES slurm_submissions(id),
+  manifest_index INTEGER NOT NULL,
+  array_offset  INTEGER NOT NULL,
+  outcome       TEXT,                -- NULL while in Slurm; then ok/unstable/failed/interrupted/vanished/...
+  PRIMARY KEY (job, token)
+);
+CREATE INDEX slurm_tasks_submission ON slurm_tasks(submission, array_offset);
+)SQL",
   };
   return steps;
 }

@@ -6,7 +6,7 @@
 
 namespace fracsph::db {
 
-inline constexpr int kSchemaVersion = 1;
+inline constexpr int kSchemaVersion = 2;
 
 // Creates or upgrades the schema. Throws Error for a database newer than this program.
 void migrate(Database& db);
