@@ -5,7 +5,8 @@ set -euo pipefail
 packages=(g++ cmake make git pkg-config
   libeigen3-dev libsqlite3-dev sqlite3 libhdf5-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  clang libclang-rt-14-dev)  # clang + its runtime: the libFuzzer run of scripts/test.sh
+  clang libclang-rt-14-dev  # clang + its runtime: the libFuzzer run of scripts/test.sh
+  slurmctld slurmd slurm-client munge)  # the one-node Slurm cluster of the Slurm tests
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, builds, and runs the whole test suite —
-# every test (unit and physics) in the Release build, then the fast unit tests again under
-# AddressSanitizer + UndefinedBehaviorSanitizer.
+# every test (unit and physics) in the Release build, then the Slurm tests against a one-node
+# cluster started on this machine, then the fast unit tests again under AddressSanitizer +
+# UndefinedBehaviorSanitizer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -10,7 +11,9 @@ jobs=$(nproc)
 echo "== Release build"
 scripts/build.sh build
 echo "== Tests (Release: unit + physics)"
-ctest --test-dir build --output-on-failure -j"$jobs" --timeout 1500
+ctest --test-dir build --output-on-failure -j"$jobs" --timeout 1500 -LE slurm
+echo "== Slurm tests (a one-node cluster: scripts/slurm-one-node.sh; with CI=true they fail if it cannot start)"
+ctest --test-dir build --output-on-failure -L slurm --timeout 300
 
 echo "== Sanitizer build (ASan + UBSan), unit tests"
 scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFRACSPH_SANITIZE=ON -DFRACSPH_BUILD_BENCH=OFF

@@ -3,10 +3,19 @@ include(GoogleTest)
 
 # unit: fast (seconds), also built and run under ASan+UBSan in CI.
 # physics: validation against analytic or published values (minutes), Release build only.
+# slurm: against a real one-node Slurm cluster (scripts/slurm-one-node.sh, a CTest fixture),
+#        Release build only; run by scripts/test.sh after the other Release tests.
 file(GLOB FRACSPH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 file(GLOB FRACSPH_PHYSICS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/physics/*.cpp)
+file(GLOB FRACSPH_SLURM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/slurm/*.cpp)
 
-foreach(suite unit physics)
+set(FRACSPH_SLURM_CLUSTER_DIR ${CMAKE_BINARY_DIR}/slurm-cluster)
+set(suites unit physics)
+if(NOT FRACSPH_SANITIZE)
+  list(APPEND suites slurm)
+endif()
+
+foreach(suite ${suites})
   set(target fracsph_${suite}_tests)
   string(TOUPPER ${suite} SUITE)
   add_executable(${target} ${FRACSPH_${SUITE}_TESTS})
@@ -14,7 +23,25 @@ foreach(suite unit physics)
   target_compile_definitions(${target} PRIVATE
     FRACSPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     FRACSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    FRACSPH_BINARY="$<TARGET_FILE:fracsph>")
+    FRACSPH_BINARY="$<TARGET_FILE:fracsph>"
+    FRACSPH_SLURM_CLUSTER_DIR="${FRACSPH_SLURM_CLUSTER_DIR}")
   add_dependencies(${target} fracsph)
-  gtest_discover_tests(${target} PROPERTIES LABELS ${suite} DISCOVERY_TIMEOUT 60)
+  if(suite STREQUAL "slurm")
+    gtest_discover_tests(${target} PROPERTIES LABELS slurm FIXTURES_REQUIRED slurm_cluster
+                         RESOURCE_LOCK slurm_cluster TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${target} PROPERTIES LABELS ${suite} DISCOVERY_TIMEOUT 60)
+  endif()
 endforeach()
+
+if(NOT FRACSPH_SANITIZE)
+  # The cluster: started once before the Slurm tests, stopped (by its pids) after them. MaxArraySize
+  # is 4 so that a small study is split into several arrays with index offsets, as on a real cluster
+  # with a large one.
+  add_test(NAME slurm_cluster_start COMMAND ${CMAKE_COMMAND} -E env SLURM_ONE_NODE_MAX_ARRAY_SIZE=4
+           ${PROJECT_SOURCE_DIR}/scripts/slurm-one-node.sh start ${FRACSPH_SLURM_CLUSTER_DIR} --or-skip)
+  add_test(NAME slurm_cluster_stop COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm-one-node.sh stop
+           ${FRACSPH_SLURM_CLUSTER_DIR})
+  set_tests_properties(slurm_cluster_start PROPERTIES FIXTURES_SETUP slurm_cluster LABELS slurm TIMEOUT 120)
+  set_tests_properties(slurm_cluster_stop PROPERTIES FIXTURES_CLEANUP slurm_cluster LABELS slurm TIMEOUT 60)
+endif()
