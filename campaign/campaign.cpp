@@ -214,7 +214,7 @@ int campaign_status(const std::string& dir, bool as_json) {
     for (const auto& f : failed)
       std::cout << "  " << f.id.substr(0, 12) << " " << f.params.dump() << " (" << f.attempts
                 << " attempts): " << f.reason << "\n";
-    if (auto sl = slurm::status_json(store)) slurm::print_status(*sl, std::cout);
+    if (auto sl = slurm::status_json(store)) slurm::print_status(*sl, dir, std::cout);
     return kExitOk;
   } catch (const std::exception& e) {
     std::cerr << "fracsph: error: " << e.what() << "\n";

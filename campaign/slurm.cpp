@@ -346,7 +346,7 @@ Report collect_once(Store& store, const std::string& dir) {
     const std::string how = it == tasks->end() ? "left Slurm's queue" : "ended " + it->second;
     const std::string reason = "vanished: Slurm task " + slurm_name + " " + how +
                                " without a result (time limit, node failure or cancelled); "
-                               "`fracsph slurm submit DIR --resubmit-failed` runs it again from its checkpoint";
+                               "`fracsph slurm submit " + dir + " --resubmit-failed` runs it again from its checkpoint";
     if (store.record_failure(r.job, r.token, reason, 0, nullptr, set_outcome(r.job, r.token, "vanished")))
       rep.vanished.push_back("job " + short_id(r.job) + " (Slurm task " + slurm_name + ", " + how + ")");
   }
@@ -825,7 +825,7 @@ std::optional<nlohmann::json> status_json(Store& store) {
   return j;
 }
 
-void print_status(const nlohmann::json& j, std::ostream& out) {
+void print_status(const nlohmann::json& j, const std::string& dir, std::ostream& out) {
   out << "slurm: " << j.value("submissions", 0) << " submission(s), arrays";
   for (const auto& a : j["arrays"]) out << " " << (a["slurm_job_id"].get<std::string>().empty() ? "?" : a["slurm_job_id"].get<std::string>());
   out << "\n  " << j.value("not_collected", 0) << " task(s) not collected yet";
@@ -839,10 +839,10 @@ void print_status(const nlohmann::json& j, std::ostream& out) {
     }
     out << "\n";
   }
-  if (j.value("not_collected", 0) > 0) out << "  `fracsph slurm collect DIR` ingests the finished ones\n";
+  if (j.value("not_collected", 0) > 0) out << "  `fracsph slurm collect " << dir << "` ingests the finished ones\n";
   if (j.value("vanished", 0) > 0)
     out << "  " << j["vanished"].get<int>()
-        << " vanished without a result; `fracsph slurm submit DIR --resubmit-failed` reruns them\n";
+        << " vanished without a result; `fracsph slurm submit " << dir << " --resubmit-failed` reruns them\n";
 }
 
 }  // namespace fracsph::campaign::slurm

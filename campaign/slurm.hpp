@@ -98,6 +98,6 @@ int run_task(const std::string& dir, const std::string& manifest, std::int64_t o
 
 // The Slurm part of `fracsph status` (nothing when the campaign was never submitted to Slurm).
 std::optional<nlohmann::json> status_json(Store& store);
-void print_status(const nlohmann::json& status, std::ostream& out);
+void print_status(const nlohmann::json& status, const std::string& dir, std::ostream& out);
 
 }  // namespace fracsph::campaign::slurm

@@ -56,6 +56,8 @@ start() {
 
   # 1. munged, as the munge user, on a socket of its own.
   local sock="$dir/munge/munge.socket"
+  # Unix socket paths (munged's, slurmd's step sockets in the spool) must fit in 108 bytes.
+  [ ${#dir} -le 70 ] || { log "DIR is too long for Unix sockets (${#dir} > 70 characters): $dir"; return 1; }
   setsid setpriv --reuid=munge --regid=munge --init-groups /usr/sbin/munged --foreground \
     --socket="$sock" --pid-file="$dir/munge/munged.pid" --log-file="$dir/munge/munged.log" \
     --seed-file="$dir/munge/munged.seed" </dev/null >"$dir/log/munged.out" 2>&1 &
@@ -72,10 +74,12 @@ start() {
   host=$(hostname -s)
   while ! port_free "$ctld_port" || ! port_free $((ctld_port + 1)); do ctld_port=$((ctld_port + 2)); done
   cpus=$(nproc)
+  [ "$cpus" -ge 2 ] || cpus=2  # the tests run two tasks at once; config_overrides lets one core pass as two
   mem=$(awk '/MemTotal/ {print int($2 / 1024 * 0.8)}' /proc/meminfo)
   cat >"$dir/slurm.conf" <<CONF
 ClusterName=fracsph-test
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
+SlurmdParameters=config_overrides
 SlurmctldPort=$ctld_port
 SlurmdPort=$((ctld_port + 1))
 SlurmUser=root
@@ -102,7 +106,7 @@ MpiDefault=none
 ReturnToService=2
 KillWait=5
 MaxArraySize=${SLURM_ONE_NODE_MAX_ARRAY_SIZE:-1001}
-NodeName=$host CPUs=$cpus RealMemory=$mem State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$mem State=UNKNOWN
 PartitionName=debug Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
   export SLURM_CONF="$dir/slurm.conf"
