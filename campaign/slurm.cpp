@@ -17,7 +17,6 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -113,6 +112,10 @@ std::string trim(std::string s) {
   std::size_t i = 0;
   while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
   return s.substr(i);
+}
+
+bool all_digits(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
 std::string command_text(const std::vector<std::string>& argv) {
@@ -308,17 +311,21 @@ Report collect_once(Store& store, const std::string& dir) {
   std::map<std::string, std::map<std::int64_t, std::string>> queue;  // squeue answers, one call per array
   for (const auto& r : open) {
     const std::string rpath = result_path(dir, r.job, r.token);
-    auto file = read_result(rpath);
+    auto read_own = [&]() -> std::optional<nlohmann::json> {  // a file of this attempt, or nothing
+      auto f = read_result(rpath);
+      if (f && (f->value("token", "") != r.token || f->value("job", "") != r.job)) return std::nullopt;
+      return f;
+    };
+    auto file = read_own();
     std::map<std::int64_t, std::string>* tasks = nullptr;
     if (!file && !r.slurm_job_id.empty()) {
       // No result yet: ask Slurm, then look again, so that a task ending in between is not
       // taken for vanished (its file is renamed into place before it exits).
       if (!queue.count(r.slurm_job_id)) queue[r.slurm_job_id] = squeue_array(r.slurm_job_id);
       tasks = &queue[r.slurm_job_id];
-      file = read_result(rpath);
+      file = read_own();
     }
     if (file) {
-      if (file->value("token", "") != r.token || file->value("job", "") != r.job) continue;  // not this attempt's
       const std::string status = (*file)["result"].value("status", "failed");
       std::string state;
       if (store.ingest(r.job, *file, 0, &state, set_outcome(r.job, r.token, status))) {
@@ -424,10 +431,14 @@ std::vector<ArraySpec> split_arrays(std::int64_t n_jobs, std::int64_t max_array_
 std::optional<std::int64_t> parse_max_array_size(const std::string& text) {
   std::istringstream in(text);
   std::string line;
-  static const std::regex re(R"(^\s*MaxArraySize\s*=\s*(\d+)\s*$)");
-  while (std::getline(in, line)) {
-    std::smatch m;
-    if (std::regex_match(line, m, re)) return std::stoll(m[1].str());
+  while (std::getline(in, line)) {  // "MaxArraySize            = 1001"
+    const std::string t = trim(line);
+    if (t.rfind("MaxArraySize", 0) != 0) continue;
+    std::string rest = trim(t.substr(12));
+    if (rest.empty() || rest[0] != '=') continue;
+    rest = trim(rest.substr(1));
+    if (rest.empty() || rest.size() > 18 || !all_digits(rest)) continue;
+    return std::stoll(rest);
   }
   return std::nullopt;
 }
@@ -441,17 +452,50 @@ std::string shell_quote(const std::string& text) {
   return s + "'";
 }
 
+std::optional<long> time_limit_seconds(const std::string& t) {
+  // [DAYS-]A[:B[:C]]: with DAYS, A:B:C are hours, minutes, seconds; without, A = minutes,
+  // A:B = minutes:seconds, A:B:C = hours:minutes:seconds.
+  if (t.empty() || t.size() > 20) return std::nullopt;
+  long days = -1;
+  std::string rest = t;
+  if (const auto dash = t.find('-'); dash != std::string::npos) {
+    const std::string d = t.substr(0, dash);
+    if (d.empty() || !all_digits(d)) return std::nullopt;
+    days = std::stol(d);
+    rest = t.substr(dash + 1);
+  }
+  std::vector<long> f;
+  std::size_t pos = 0;
+  while (true) {
+    const auto colon = rest.find(':', pos);
+    const std::string part = rest.substr(pos, colon == std::string::npos ? std::string::npos : colon - pos);
+    if (part.empty() || !all_digits(part) || (!f.empty() && part.size() > 2)) return std::nullopt;
+    f.push_back(std::stol(part));
+    if (colon == std::string::npos) break;
+    pos = colon + 1;
+  }
+  if (f.size() > 3) return std::nullopt;
+  if (days >= 0) {
+    while (f.size() < 3) f.push_back(0);
+    return ((days * 24 + f[0]) * 60 + f[1]) * 60 + f[2];
+  }
+  if (f.size() == 1) return f[0] * 60;
+  if (f.size() == 2) return f[0] * 60 + f[1];
+  return (f[0] * 60 + f[1]) * 60 + f[2];
+}
+
 std::string check_time_limit(const std::string& t) {
-  static const std::regex re(R"(^(\d+-)?\d+(:\d{1,2}){0,2}$)");
-  if (t.empty() || t == "UNLIMITED" || t == "INFINITE" || std::regex_match(t, re)) return {};
+  if (t.empty() || t == "UNLIMITED" || t == "INFINITE" || time_limit_seconds(t)) return {};
   return "--time '" + t +
          "': expected one of Slurm's formats MINUTES, MINUTES:SECONDS, HOURS:MINUTES:SECONDS, DAYS-HOURS, "
          "DAYS-HOURS:MINUTES, DAYS-HOURS:MINUTES:SECONDS (e.g. 02:00:00) or UNLIMITED";
 }
 
 std::string check_partition(const std::string& p) {
-  static const std::regex re(R"(^[A-Za-z0-9_.-]+(,[A-Za-z0-9_.-]+)*$)");
-  if (p.empty() || std::regex_match(p, re)) return {};
+  bool ok = p.empty() || (p.front() != ',' && p.back() != ',' && p.find(",,") == std::string::npos);
+  for (char c : p)
+    ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-' || c == ',');
+  if (ok) return {};
   return "--partition '" + p + "': expected partition names of letters, digits, '_', '.', '-', separated by ','";
 }
 
@@ -622,6 +666,14 @@ int submit(const SubmitArgs& a) {
       so.time = a.time;
       so.cpus_per_task = a.cpus_per_task;
       so.checkpoint_every = a.checkpoint_every;
+      // The warning must leave the task time to run: with a limit of 4 minutes or less it comes
+      // at half the limit instead of 120 s before it (else every attempt would stop at once).
+      if (const auto limit = time_limit_seconds(a.time); limit && *limit <= 2 * so.warning_seconds) {
+        so.warning_seconds = static_cast<int>(std::max(1L, *limit / 2));
+        if (!a.quiet)
+          std::cerr << "note: --time " << a.time << " is short: the tasks are warned " << so.warning_seconds
+                    << " s before it, not 120 s\n";
+      }
       write_file_atomically(dir + "/" + script_rel, sbatch_script(so));
       ::chmod((dir + "/" + script_rel).c_str(), 0755);
       t.commit();

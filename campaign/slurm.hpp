@@ -69,6 +69,9 @@ std::vector<std::string> sbatch_command(const std::string& script_path, const st
 // Checks of the user's options; an empty string when valid, else the message.
 std::string check_time_limit(const std::string& time);
 std::string check_partition(const std::string& partition);
+// Seconds of a Slurm time limit (MINUTES, MINUTES:SECONDS, HOURS:MINUTES:SECONDS, DAYS-HOURS,
+// DAYS-HOURS:MINUTES, DAYS-HOURS:MINUTES:SECONDS); nothing for UNLIMITED, empty or malformed.
+std::optional<long> time_limit_seconds(const std::string& time);
 
 struct SubmitArgs {
   std::string target;  // a study file or a campaign directory

@@ -108,6 +108,14 @@ TEST(SlurmArrays, BadOptionsNameTheOptionAndTheFormat) {
   EXPECT_EQ(check_time_limit("90"), "");
   EXPECT_NE(check_time_limit("2h").find("--time '2h'"), std::string::npos);
   EXPECT_NE(check_time_limit("2h").find("HOURS:MINUTES:SECONDS"), std::string::npos);
+  EXPECT_EQ(time_limit_seconds("90"), 90 * 60);
+  EXPECT_EQ(time_limit_seconds("5:30"), 5 * 60 + 30);
+  EXPECT_EQ(time_limit_seconds("02:00:00"), 7200);
+  EXPECT_EQ(time_limit_seconds("1-12"), 36 * 3600);
+  EXPECT_EQ(time_limit_seconds("1-00:30"), 24 * 3600 + 30 * 60);
+  EXPECT_EQ(time_limit_seconds("2-01:02:03"), 2 * 86400 + 3600 + 2 * 60 + 3);
+  EXPECT_EQ(time_limit_seconds("UNLIMITED"), std::nullopt);
+  EXPECT_EQ(time_limit_seconds("2h"), std::nullopt);
   EXPECT_EQ(check_partition("short,long"), "");
   EXPECT_NE(check_partition("a;rm -rf /").find("--partition 'a;rm -rf /'"), std::string::npos);
   // Through the command line: refused (exit 2) before Slurm is asked anything.

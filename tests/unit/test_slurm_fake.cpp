@@ -1,0 +1,154 @@
+// submit/collect against stand-ins for sbatch, squeue and scontrol (shell scripts put first on
+// PATH): what a real cluster rarely does on demand. sbatch refusing the second array, a task
+// vanishing from the queue, its result turning up late, and the tasks run by hand in between.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "campaign/store.hpp"
+#include "tests/support/run_fracsph.hpp"
+
+namespace fs = std::filesystem;
+using fracsph::campaign::Store;
+using fracsph::testing::CliRun;
+using fracsph::testing::run_fracsph;
+
+namespace {
+
+void script(const fs::path& p, const std::string& body) {
+  std::ofstream(p) << "#!/bin/sh\n" << body;
+  ::chmod(p.c_str(), 0755);
+}
+
+// Puts fake Slurm commands first on PATH for the lifetime of the object.
+class FakeSlurm {
+ public:
+  explicit FakeSlurm(const fs::path& dir) : dir_(dir) {
+    fs::create_directories(dir / "bin");
+    script(dir / "bin" / "scontrol", "echo 'MaxJobCount = 10000'\necho 'MaxArraySize            = 2'\n");
+    // sbatch: accepts the first FAKE_SBATCH_ACCEPT calls (job ids 101, 102, ...), then refuses.
+    script(dir / "bin" / "sbatch",
+           "n=$(cat \"$FAKE_SLURM/calls\" 2>/dev/null || echo 0); n=$((n + 1)); echo $n > \"$FAKE_SLURM/calls\"\n"
+           "echo \"$*\" >> \"$FAKE_SLURM/sbatch.log\"\n"
+           "if [ $n -gt \"${FAKE_SBATCH_ACCEPT:-99}\" ]; then echo 'sbatch: error: fake refusal' >&2; exit 1; fi\n"
+           "echo $((100 + n))\n");
+    // squeue -h -r -t all -j ID -o FMT: the lines of $FAKE_SLURM/queue-ID, or "Invalid job id".
+    script(dir / "bin" / "squeue",
+           "id=$6\nif [ -f \"$FAKE_SLURM/queue-$id\" ]; then cat \"$FAKE_SLURM/queue-$id\"; exit 0; fi\n"
+           "echo 'slurm_load_jobs error: Invalid job id specified' >&2; exit 1\n");
+    old_path_ = std::getenv("PATH") ? std::getenv("PATH") : "";
+    ::setenv("PATH", ((dir / "bin").string() + ":" + old_path_).c_str(), 1);
+    ::setenv("FAKE_SLURM", dir.c_str(), 1);
+  }
+  ~FakeSlurm() {
+    ::setenv("PATH", old_path_.c_str(), 1);
+    ::unsetenv("FAKE_SLURM");
+    ::unsetenv("FAKE_SBATCH_ACCEPT");
+  }
+  void queue(const std::string& id, const std::string& lines) const { std::ofstream(dir_ / ("queue-" + id)) << lines; }
+
+ private:
+  fs::path dir_;
+  std::string old_path_;
+};
+
+std::string job_state(const fs::path& dir, const std::string& job) {
+  Store s((dir / "campaign.db").string(), true);
+  return s.job(job)->state;
+}
+
+}  // namespace
+
+TEST(SlurmFake, RefusedArrayVanishedTaskAndLateResult) {
+  const fs::path d = fracsph::testing::scratch_dir("fracsph_slurm_fake", "all");
+  FakeSlurm fake(d / "fake");
+  std::ofstream(d / "s.yaml") << "study: fake\nscene: test_fast\nstop: {end_time: 1.0}\ngrid:\n  value: [1, 2, 3]\n";
+  const fs::path dir = d / "c";
+  // 3 jobs, MaxArraySize 2: arrays at offsets 0 (2 tasks) and 2 (1 task); sbatch refuses the second.
+  ::setenv("FAKE_SBATCH_ACCEPT", "1", 1);
+  fake.queue("101", "0|PENDING\n1|PENDING\n");  // what Slurm says right after accepting array 101
+  CliRun r = run_fracsph("slurm submit " + (d / "s.yaml").string() + " --dir " + dir.string() + " --max-parallel 1");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("fake refusal"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("submitted 1 of 2 arrays"), std::string::npos) << r.output;
+  std::ifstream log(d / "fake" / "sbatch.log");
+  std::string first, second;
+  std::getline(log, first);
+  std::getline(log, second);
+  EXPECT_NE(first.find("--array=0-1%1"), std::string::npos) << first;
+  EXPECT_NE(second.find("--array=0-0%1"), std::string::npos) << second;
+  EXPECT_NE(second.find("--dependency=afterany:101"), std::string::npos) << second;
+  EXPECT_NE(second.find(" 2"), std::string::npos) << second;  // the offset
+  const auto manifest = nlohmann::json::parse(std::ifstream(dir / "slurm" / "manifest-1.json"));
+  ASSERT_EQ(manifest["jobs"].size(), 3u);
+  const std::string j0 = manifest["jobs"][0]["job"], j1 = manifest["jobs"][1]["job"], j2 = manifest["jobs"][2]["job"];
+  EXPECT_EQ(job_state(dir, j0), "running");
+  EXPECT_EQ(job_state(dir, j1), "running");
+  EXPECT_EQ(job_state(dir, j2), "pending");  // its array never reached Slurm: nothing is lost
+
+  // Task 0 finished (its file is there); task 1 is still running.
+  ::unsetenv("FAKE_SBATCH_ACCEPT");
+  r = run_fracsph("slurm run-task " + dir.string() + " --manifest slurm/manifest-1.json --index 0");
+  ASSERT_EQ(r.code, 0) << r.output;
+  fake.queue("101", "0|COMPLETED\n1|RUNNING\n");
+  r = run_fracsph("status " + dir.string());
+  EXPECT_NE(r.output.find("2 task(s) not collected yet: 1 COMPLETED, 1 RUNNING"), std::string::npos) << r.output;
+  r = run_fracsph("slurm collect " + dir.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("collected 1 result (1 ok)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 task(s) still in Slurm: 1 RUNNING"), std::string::npos) << r.output;
+  EXPECT_EQ(job_state(dir, j0), "done");
+  EXPECT_EQ(job_state(dir, j1), "running");
+
+  // Task 1 leaves the queue without a result: vanished, recorded as failed.
+  fake.queue("101", "0|COMPLETED\n1|TIMEOUT\n");
+  r = run_fracsph("slurm collect " + dir.string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("1 task(s) vanished"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("101_1, ended TIMEOUT"), std::string::npos) << r.output;
+  EXPECT_EQ(job_state(dir, j1), "failed");
+
+  // Its result turns up late (a slow shared file system): no newer attempt, so it is ingested.
+  r = run_fracsph("slurm run-task " + dir.string() + " --manifest slurm/manifest-1.json --index 1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = run_fracsph("slurm collect " + dir.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("1 late result"), std::string::npos) << r.output;
+  EXPECT_EQ(job_state(dir, j1), "done");
+  r = run_fracsph("slurm collect " + dir.string());  // and again: nothing changes
+  EXPECT_NE(r.output.find("collected 0 results"), std::string::npos) << r.output;
+
+  // A new submit takes the pending job only, with a new token, in submission 2.
+  r = run_fracsph("slurm submit " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("submitted 1 jobs"), std::string::npos) << r.output;
+  const auto m2 = nlohmann::json::parse(std::ifstream(dir / "slurm" / "manifest-2.json"));
+  ASSERT_EQ(m2["jobs"].size(), 1u);
+  EXPECT_EQ(m2["jobs"][0]["job"], j2);
+  EXPECT_NE(m2["jobs"][0]["token"], manifest["jobs"][2]["token"]);
+  // The old attempt's token is stale: a task run with the first manifest is never ingested.
+  r = run_fracsph("slurm run-task " + dir.string() + " --manifest slurm/manifest-1.json --index 2");
+  ASSERT_EQ(r.code, 0) << r.output;
+  fake.queue("103", "0|RUNNING\n");
+  r = run_fracsph("slurm collect " + dir.string());
+  EXPECT_NE(r.output.find("collected 0 results"), std::string::npos) << r.output;
+  EXPECT_EQ(job_state(dir, j2), "running");
+  r = run_fracsph("slurm run-task " + dir.string() + " --manifest slurm/manifest-2.json --index 0");
+  ASSERT_EQ(r.code, 0) << r.output;
+  fake.queue("103", "0|COMPLETED\n");
+  r = run_fracsph("slurm collect " + dir.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  {
+    Store s((dir / "campaign.db").string(), true);
+    EXPECT_EQ(s.counts().by_state.at("done"), 3);
+    auto q = s.db().prepare("SELECT COUNT(*) FROM results WHERE name = 'value'");
+    ASSERT_TRUE(q.step());
+    EXPECT_EQ(q.int64(0), 3);
+  }
+  fs::remove_all(d);
+}
