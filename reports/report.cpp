@@ -167,7 +167,7 @@ std::optional<Section> sliding_section(const CampaignData& c, const std::vector<
            "Bo sin(alpha); one least-squares line Ca = gamma Bo sin(alpha) - delta_theta per fluid-solid system, "
            "95% intervals from Student's t. Excluded points are listed with the reason. The paper's drops slide at "
            "Ca/(Bo sin alpha) of about 0.002-0.003 (physics.md); this model at this resolution is 10-15x faster "
-           "(see the closing notes in the README).";
+           "(README, \"Known deviations\").";
   Plot p{"fig5_scaling", "Capillary number against Bo sin(alpha)", "Bo sin(alpha)", "Ca", false, false, {}};
   for (const auto& f : fits) {
     Series pts;

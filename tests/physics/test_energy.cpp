@@ -1,0 +1,28 @@
+// Energy budget (solver/energy.hpp): a free drop in zero gravity, after its damped set-up, must
+// conserve E = kinetic + EOS internal + pair potential up to the viscous work, to the time-step
+// error of velocity Verlet. A pair potential or internal energy inconsistent with the forces of
+// eqs. (1)-(3) (a wrong normalisation of eq. 3, a missing term) would leave a drift of the order
+// of the energy exchanged while the drop oscillates (~1e-2 of the cohesive energy).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "solver/simulation.hpp"
+
+using namespace fracsph::solver;
+
+TEST(EnergyBudget, FreeDropConservesEnergyUpToViscousWork) {
+  const RunResult r = run_scene({"zero_gravity_droplet",
+                                 {{"droplet_radius_h", 1.5},
+                                  {"relax.time", 20.0},
+                                  {"stop.end_time", 120.0},
+                                  {"threads", 2.0}}});
+  ASSERT_EQ(r.status, "ok") << r.reason;
+  const double drift = r.scalars.at("energy_drift");
+  const double dissipated = r.scalars.at("viscous_dissipation");
+  std::printf("energy drift %.3e of the cohesive energy over t = %.0f..120; viscous work %.4f\n", drift,
+              r.scalars.at("energy_drift_from_time"), dissipated);
+  EXPECT_LT(std::abs(drift), 1e-5);
+  EXPECT_GT(dissipated, 0.0) << "viscosity only dissipates";
+}
