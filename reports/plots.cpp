@@ -60,7 +60,7 @@ std::string gnuplot_script(const Plot& p, const std::string& terminal, const std
   else g << "set terminal pngcairo size 960,640 enhanced font 'sans,13'\n";
   g << "set output " << quoted(output) << "\n";
   g << "set title " << quoted(p.title) << " noenhanced\n";
-  g << "set xlabel " << quoted(p.x_label) << "\nset ylabel " << quoted(p.y_label) << "\n";
+  g << "set xlabel " << quoted(p.x_label) << " noenhanced\nset ylabel " << quoted(p.y_label) << " noenhanced\n";
   g << "set grid\nset key below noenhanced\nset offsets graph 0.04, graph 0.04, graph 0.06, graph 0.06\n";
   if (p.log_x) g << "set logscale x\n";
   if (p.log_y) g << "set logscale y\n";

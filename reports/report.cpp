@@ -142,7 +142,7 @@ std::optional<Section> contact_angle_section(const CampaignData& c, std::vector<
   });
   if (!series.empty()) {
     Series paper;
-    paper.title = "paper";
+    paper.title = "paper (s_fs = 0.001, 0.03, 0.05)";
     paper.x = {0.001, 0.03, 0.05};
     paper.y = {130, 60, 25};
     paper.markers = false;
