@@ -22,6 +22,17 @@ target_compile_options(fracsph_warnings INTERFACE -Wall -Wextra -Werror)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(fracsph_warnings INTERFACE -Wno-restrict)
 endif()
+# The pair loops are written as fixed-width lane chunks (solver/forces.cpp) that the compiler
+# turns into SIMD gathers; that needs the machine's vector ISA (AVX2/AVX-512) instead of the
+# x86-64 baseline (SSE2, no gathers). Results stay bit-identical between 1 and 2 threads and
+# across a restart with the same binary; a binary built for another ISA may differ in the last
+# bits (FMA contraction), as with any other compiler change. -fno-math-errno lets sqrt
+# vectorise (the pair loops never take the root of a negative number).
+option(FRACSPH_NATIVE "Optimise for the build machine's ISA (-march=native)" ON)
+if(FRACSPH_NATIVE)
+  add_compile_options(-march=native -mprefer-vector-width=512)
+endif()
+add_compile_options(-fno-math-errno)
 if(FRACSPH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -39,7 +50,8 @@ find_package(Threads REQUIRED)
 # The physics version: raised by hand whenever a change alters simulated numbers.
 # It is part of every job identity (campaigns rerun only when the physics changes);
 # the git commit is stored beside it as provenance.
-set(FRACSPH_PHYSICS_VERSION 1)
+# 2: the pair loops sum each particle's terms in SIMD lane order (issue 6): last bits differ.
+set(FRACSPH_PHYSICS_VERSION 2)
 execute_process(COMMAND git describe --always --dirty --abbrev=12
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
   OUTPUT_VARIABLE FRACSPH_GIT_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)

@@ -1,6 +1,16 @@
-// Neighbour entries per second (N × mean neighbours within h × steps / seconds) for the density
-// pass, the force pass and a whole step, on a cube of liquid at the lattice spacing of
-// physics.md with a small random displacement (as after thermal motion).
+// Neighbour entries per second (N × mean neighbours within h × steps / seconds, a step counted
+// once however many passes it makes) for the density pass, the force pass and a whole step.
+//
+// Two liquids, both at the lattice spacing of physics.md (0.2944, ρ = 39.2, h = 1):
+//  - periodic: the case ../shared/notes/lammps-baseline.md ran in LAMMPS: a simple-cubic lattice
+//    in a periodic box with random velocities of 0.05 rms per component (zero total momentum), so
+//    particles move and the lists are rebuilt as they would be in a run; ~165 neighbours within h.
+//    BM_DensityPass, BM_ForcePass and BM_WholeStep: args <particles>/<threads>.
+//  - cube: a free cube with a 5% jitter (the old benchmark), for the scaling series
+//    BM_WholeStepCube/<particles> over 10³…10⁶ (its faces lower the neighbour count of small
+//    cubes, so it reports the cost per particle-step and per neighbour entry).
+// Counters: neighbour_entries_per_s (rate), ns_per_particle_step, ns_per_entry, neighbours_within_h,
+// neighbour_builds (during the timed steps), bytes_per_particle (particle store + lists + scratch).
 // Run: build/bench/bench_step --benchmark_format=json
 #include <benchmark/benchmark.h>
 
@@ -16,18 +26,57 @@ using namespace fracsph::solver;
 
 namespace {
 
+const double kSpacing = std::cbrt(1.0 / 39.2);
+
+void finish_setup(SimulationState& s, int threads) {
+  s.threads = threads;
+  s.time_step.spacing = kSpacing;
+  rebuild_neighbor_list(s.particles, s.neighbors, threads);
+  evaluate_forces(s, 0.0);
+  s.dt = choose_time_step(s).dt;
+  // Warm-up: moves the particles off the lattice (a perfect lattice makes every branch of a
+  // pair loop predictable and flatters branchy code) and through the first list rebuilds.
+  for (int k = 0; k < 10; ++k) {
+    advance(s);
+    s.dt = choose_time_step(s).dt;
+  }
+}
+
 void liquid_cube(SimulationState& s, long side, int threads) {
-  const double d = std::cbrt(1.0 / 39.2);
+  const double d = kSpacing;
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> jitter(-0.05 * d, 0.05 * d);
   for (long i = 0; i < side; ++i)
     for (long j = 0; j < side; ++j)
       for (long k = 0; k < side; ++k) s.particles.add(ParticleKind::Fluid, i * d + jitter(rng), j * d + jitter(rng), k * d + jitter(rng));
-  s.threads = threads;
-  s.time_step.spacing = d;
-  rebuild_neighbor_list(s.particles, s.neighbors, threads);
-  evaluate_forces(s, 0.0);
-  s.dt = choose_time_step(s).dt;
+  finish_setup(s, threads);
+}
+
+void periodic_liquid(SimulationState& s, long side, int threads) {
+  const double d = kSpacing, len = static_cast<double>(side) * d;
+  for (long i = 0; i < side; ++i)
+    for (long j = 0; j < side; ++j)
+      for (long k = 0; k < side; ++k) s.particles.add(ParticleKind::Fluid, (i + 0.5) * d, (j + 0.5) * d, (k + 0.5) * d);
+  for (int a = 0; a < 3; ++a) s.neighbors.box.set(a, 0.0, len);
+  Particles& p = s.particles;
+  std::mt19937_64 rng(4928459);
+  std::normal_distribution<double> v(0.0, 0.05);
+  double m[3] = {0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.vx[i] = v(rng);
+    p.vy[i] = v(rng);
+    p.vz[i] = v(rng);
+    m[0] += p.vx[i];
+    m[1] += p.vy[i];
+    m[2] += p.vz[i];
+  }
+  const double inv_n = 1.0 / static_cast<double>(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.vx[i] -= m[0] * inv_n;
+    p.vy[i] -= m[1] * inv_n;
+    p.vz[i] -= m[2] * inv_n;
+  }
+  finish_setup(s, threads);
 }
 
 double mean_neighbours_within_h(const SimulationState& s) {
@@ -36,10 +85,27 @@ double mean_neighbours_within_h(const SimulationState& s) {
   for (std::size_t i = 0; i < p.size(); ++i)
     for (auto k = s.neighbors.begin(i); k < s.neighbors.end(i); ++k) {
       const auto j = s.neighbors.index[k];
-      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+      double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+      s.neighbors.box.nearest_image(dx, dy, dz);
       count += dx * dx + dy * dy + dz * dz < 1.0;
     }
   return static_cast<double>(count) / static_cast<double>(p.size());
+}
+
+// Memory held per particle: every registered field, the lists (offsets + index), the packed
+// scratch of the pair loops, the within-h lists and the build scratch (list buffers of threads other than the first).
+double bytes_per_particle(const SimulationState& s) {
+  const Particles& p = s.particles;
+  double bytes = 0.0;
+  for (const auto& f : p.fields())
+    std::visit([&](auto* v) { bytes += static_cast<double>(v->capacity() * sizeof((*v)[0])); }, f.data);
+  const NeighborList& nl = s.neighbors;
+  bytes += static_cast<double>(nl.offsets.capacity() * sizeof(nl.offsets[0]) + nl.index.capacity() * sizeof(nl.index[0]) +
+                               nl.packed.capacity() * sizeof(nl.packed[0]) +
+                               nl.scratch.counts.capacity() * sizeof(std::uint32_t) +
+                               (nl.within.capacity() + nl.within_count.capacity()) * sizeof(std::uint32_t));
+  for (const auto& buf : nl.scratch.per_thread) bytes += static_cast<double>(buf.capacity() * sizeof(std::uint32_t));
+  return bytes / static_cast<double>(p.size());
 }
 
 long side_for(long particles) { return std::lround(std::cbrt(static_cast<double>(particles))); }
@@ -47,15 +113,21 @@ long side_for(long particles) { return std::lround(std::cbrt(static_cast<double>
 void report(benchmark::State& state, const SimulationState& s) {
   const double n = static_cast<double>(s.particles.size());
   const double nb = mean_neighbours_within_h(s);
+  const double iters = static_cast<double>(state.iterations());
   state.counters["particles"] = n;
   state.counters["neighbours_within_h"] = nb;
-  state.counters["neighbour_entries_per_s"] =
-      benchmark::Counter(n * nb * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["neighbour_entries_per_s"] = benchmark::Counter(n * nb * iters, benchmark::Counter::kIsRate);
+  // kIsRate | kInvert: seconds / value, scaled to nanoseconds.
+  state.counters["ns_per_particle_step"] =
+      benchmark::Counter(n * iters * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_entry"] =
+      benchmark::Counter(n * nb * iters * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["bytes_per_particle"] = bytes_per_particle(s);
 }
 
 void BM_DensityPass(benchmark::State& state) {
   SimulationState s;
-  liquid_cube(s, side_for(state.range(0)), static_cast<int>(state.range(1)));
+  periodic_liquid(s, side_for(state.range(0)), static_cast<int>(state.range(1)));
   for (auto _ : state) {
     compute_density(s.particles, s.neighbors, s.model.eos, s.threads);
     benchmark::DoNotOptimize(s.particles.rho.data());
@@ -65,7 +137,7 @@ void BM_DensityPass(benchmark::State& state) {
 
 void BM_ForcePass(benchmark::State& state) {
   SimulationState s;
-  liquid_cube(s, side_for(state.range(0)), static_cast<int>(state.range(1)));
+  periodic_liquid(s, side_for(state.range(0)), static_cast<int>(state.range(1)));
   for (auto _ : state) {
     compute_accelerations(s.particles, s.neighbors, s.model, s.threads);
     benchmark::DoNotOptimize(s.particles.ax.data());
@@ -73,22 +145,34 @@ void BM_ForcePass(benchmark::State& state) {
   report(state, s);
 }
 
-// Whole step: kick, drift, neighbour upkeep, density pass, force pass, kick, time step.
-void BM_WholeStep(benchmark::State& state) {
-  SimulationState s;
-  liquid_cube(s, side_for(state.range(0)), static_cast<int>(state.range(1)));
+// Whole step: kick, drift, neighbour upkeep (staleness check, rebuilds with reordering when
+// due), density pass, force pass, kick, time-step choice.
+void whole_step(benchmark::State& state, SimulationState& s) {
+  const std::uint64_t builds0 = s.neighbors.builds;
   for (auto _ : state) {
     advance(s);
     s.dt = choose_time_step(s).dt;
   }
   report(state, s);
-  state.counters["neighbour_builds"] = static_cast<double>(s.neighbors.builds);
+  state.counters["neighbour_builds"] = static_cast<double>(s.neighbors.builds - builds0);
+}
+
+void BM_WholeStep(benchmark::State& state) {
+  SimulationState s;
+  periodic_liquid(s, side_for(state.range(0)), static_cast<int>(state.range(1)));
+  whole_step(state, s);
+}
+
+void BM_WholeStepCube(benchmark::State& state) {
+  SimulationState s;
+  liquid_cube(s, side_for(state.range(0)), 1);
+  whole_step(state, s);
 }
 
 void sizes(benchmark::internal::Benchmark* b) {
   for (long n : {10648L, 97336L})
     for (long t : {1L, 2L}) b->Args({n, t});
-  b->ArgNames({"particles", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime();
+  b->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
 }  // namespace
@@ -96,5 +180,10 @@ void sizes(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_DensityPass)->Apply(sizes);
 BENCHMARK(BM_ForcePass)->Apply(sizes);
 BENCHMARK(BM_WholeStep)->Apply(sizes);
+// 10⁶ particles: ~1.5 GB and seconds per step; a few steps suffice.
+BENCHMARK(BM_WholeStep)->Args({1000000, 1})->Args({1000000, 2})->Iterations(5)->Unit(benchmark::kMillisecond)->UseRealTime();
+// Scaling series, one thread: cost per particle-step and per entry from 10³ to 10⁶.
+BENCHMARK(BM_WholeStepCube)->Arg(1000)->Arg(10648)->Arg(97336)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WholeStepCube)->Arg(1000000)->Iterations(5)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -27,10 +27,12 @@ inline double central_pair_force(double p_rho2_i, double p_rho2_j, double s_ij, 
 
 // Density pass: ρ_i = Σ_j m_j W(r_ij) including i itself (eq. 4). Fluid sums fluid and wall
 // neighbours; walls add the current fluid part to their fixed wall–wall part. Then P = P(ρ).
-void compute_density(Particles& p, const NeighborList& nl, const EquationOfState& eos, int threads);
+// Also leaves in nl the lists of neighbours within h, for the force pass.
+void compute_density(Particles& p, NeighborList& nl, const EquationOfState& eos, int threads);
 
 // Force pass for fluid particles (walls are never integrated). Uses the predicted velocities
-// vsx/vsy/vsz (set by the integrator) in the viscous term. Writes ax/ay/az.
-void compute_accelerations(Particles& p, const NeighborList& nl, const ForceModel& model, int threads);
+// vsx/vsy/vsz (set by the integrator) in the viscous term. Writes ax/ay/az. Needs the density
+// pass at the same positions first (ρ, P and the within-h lists it leaves in nl).
+void compute_accelerations(Particles& p, NeighborList& nl, const ForceModel& model, int threads);
 
 }  // namespace fracsph::solver

@@ -12,8 +12,13 @@ TimeStepChoice choose_time_step(const SimulationState& s) {
   const Particles& p = s.particles;
   const TimeStepControl& c = s.time_step;
   double c2max = 0.0, v2max = 0.0, a2max = 0.0;
-  for (std::size_t i = p.n_fluid(); i < p.size(); ++i) c2max = std::max(c2max, s.model.eos.sound_speed2(p.rho[i]));
-  for (std::size_t i = 0; i < p.n_fluid(); ++i) {
+  // Parallel O(N) loops here and below: serial, they capped the 2-thread speed-up. Each is
+  // element-wise or a max (exact in any order), so the thread count changes no bit.
+  const std::size_t n = p.size(), nf = p.n_fluid();
+#pragma omp parallel for num_threads(s.threads) schedule(static) reduction(max : c2max)
+  for (std::size_t i = nf; i < n; ++i) c2max = std::max(c2max, s.model.eos.sound_speed2(p.rho[i]));
+#pragma omp parallel for num_threads(s.threads) schedule(static) reduction(max : c2max, v2max, a2max)
+  for (std::size_t i = 0; i < nf; ++i) {
     c2max = std::max(c2max, s.model.eos.sound_speed2(p.rho[i]));
     v2max = std::max(v2max, p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
     a2max = std::max(a2max, p.ax[i] * p.ax[i] + p.ay[i] * p.ay[i] + p.az[i] * p.az[i]);
@@ -47,10 +52,11 @@ TimeStepChoice choose_time_step(const SimulationState& s) {
 
 void evaluate_forces(SimulationState& s, double dt_pred) {
   Particles& p = s.particles;
-  if (neighbor_list_stale(p, s.neighbors)) rebuild_neighbor_list(p, s.neighbors, s.threads);
+  if (neighbor_list_stale(p, s.neighbors, s.threads)) rebuild_neighbor_list(p, s.neighbors, s.threads);
   compute_density(p, s.neighbors, s.model.eos, s.threads);
   const double h = 0.5 * dt_pred;
   const std::size_t n = p.size(), nf = p.n_fluid();
+#pragma omp parallel for num_threads(s.threads) schedule(static)
   for (std::size_t i = 0; i < nf; ++i) {
     p.vsx[i] = p.vx[i] + h * p.ax[i];
     p.vsy[i] = p.vy[i] + h * p.ay[i];
@@ -71,6 +77,7 @@ void advance(SimulationState& s) {
   Particles& p = s.particles;
   const double dt = s.dt, h = 0.5 * dt;
   const std::size_t nf = p.n_fluid();
+#pragma omp parallel for num_threads(s.threads) schedule(static)
   for (std::size_t i = 0; i < nf; ++i) {  // kick ½dt, drift dt
     p.vx[i] += h * p.ax[i];
     p.vy[i] += h * p.ay[i];
@@ -81,6 +88,7 @@ void advance(SimulationState& s) {
   }
   const Periodicity& box = s.neighbors.box;
   if (box.any())
+#pragma omp parallel for num_threads(s.threads) schedule(static)
     for (std::size_t i = 0; i < nf; ++i) {
       const double x = box.wrap(0, p.x[i]);
       p.image_x[i] += (x < p.x[i]) - (x > p.x[i]);  // keeps x + image_x · L continuous
@@ -90,6 +98,7 @@ void advance(SimulationState& s) {
     }
   evaluate_forces(s, dt);
   const double keep = s.damping > 0.0 ? 1.0 - s.damping * dt : 1.0;
+#pragma omp parallel for num_threads(s.threads) schedule(static)
   for (std::size_t i = 0; i < nf; ++i) {  // kick ½dt (+ set-up damping)
     p.vx[i] = (p.vx[i] + h * p.ax[i]) * keep;
     p.vy[i] = (p.vy[i] + h * p.ay[i]) * keep;

@@ -7,6 +7,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include <omp.h>
+
 namespace fracsph::solver {
 
 namespace {
@@ -89,15 +91,13 @@ void fill_ranges(const Particles& p, const CellGrid& g, std::size_t first, std::
   for (std::size_t i = first; i < last; ++i) r.order[fill[cell_of[i - first]]++] = static_cast<std::uint32_t>(i);
 }
 
-// Permutation that sorts [first, last) by cell, stable (ties keep their current order).
+// Permutation that sorts [first, last) by cell, stable (ties keep their current order): the
+// counting sort of fill_ranges (O(N), where a comparison sort was the larger part of a rebuild).
 void sort_by_cell(const Particles& p, const CellGrid& g, std::size_t first, std::size_t last,
                   std::vector<std::uint32_t>& perm) {
-  std::vector<long> cell(last - first);
-  for (std::size_t i = first; i < last; ++i) cell[i - first] = g.cell(p.x_ref[i], p.y_ref[i], p.z_ref[i]);
-  std::vector<std::uint32_t> order(last - first);
-  std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return cell[a] < cell[b]; });
-  for (std::size_t k = 0; k < order.size(); ++k) perm[first + k] = static_cast<std::uint32_t>(first + order[k]);
+  CellRanges r;
+  fill_ranges(p, g, first, last, r);
+  std::copy(r.order.begin(), r.order.end(), perm.begin() + static_cast<std::ptrdiff_t>(first));
 }
 
 // Neighbouring cells of c along one axis: c−1, c, c+1, wrapped on a periodic axis.
@@ -125,26 +125,31 @@ void for_candidates(const Particles& p, const Periodicity& box, const CellGrid& 
         const std::size_t c = static_cast<std::size_t>((cx[a] * g.n[1] + cy[b]) * g.n[2] + cz[c3]);
         for (std::uint32_t k = ranges.start[c]; k < ranges.start[c + 1]; ++k) {
           const std::uint32_t j = ranges.order[k];
-          if (j == i) continue;
           double dx = xi - p.x_ref[j], dy = yi - p.y_ref[j], dz = zi - p.z_ref[j];
           box.nearest_image(dx, dy, dz);
-          if (dx * dx + dy * dy + dz * dz < r2max) visit(j);
+          // visit(j, keep) for every candidate: the callee stores branch-free (about half the
+          // candidates are kept, a branch on it would be mispredicted half the time).
+          visit(j, (dx * dx + dy * dy + dz * dz < r2max) & (j != i));
         }
       }
 }
 
 }  // namespace
 
-bool neighbor_list_stale(const Particles& p, const NeighborList& nl) {
+bool neighbor_list_stale(const Particles& p, const NeighborList& nl, int threads) {
   if (nl.offsets.size() != p.size() + 1) return true;
   const double lim2 = 0.25 * nl.skin * nl.skin;
   const std::size_t nf = p.n_fluid();
+  // Every step: parallel, and without an early exit so the loop vectorises (the answer, an
+  // "any", does not depend on the order).
+  int stale = 0;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(| : stale)
   for (std::size_t i = 0; i < nf; ++i) {
     double dx = p.x[i] - p.x_ref[i], dy = p.y[i] - p.y_ref[i], dz = p.z[i] - p.z_ref[i];
     nl.box.nearest_image(dx, dy, dz);
-    if (dx * dx + dy * dy + dz * dz > lim2) return true;
+    stale |= dx * dx + dy * dy + dz * dz > lim2;
   }
-  return false;
+  return stale != 0;
 }
 
 void build_lists_from_reference(Particles& p, NeighborList& nl, int threads) {
@@ -153,32 +158,57 @@ void build_lists_from_reference(Particles& p, NeighborList& nl, int threads) {
   const double r2max = range * range;
   nl.offsets.assign(n + 1, 0);
   if (n == 0) {
-    nl.index.clear();
+    nl.index.assign(kPairLanes, 0u);
     return;
   }
   const CellGrid g = make_grid(p, nl.box, range);
   CellRanges fluid, wall;
   fill_ranges(p, g, 0, nf, fluid);
   fill_ranges(p, g, nf, n, wall);
-  // Two passes (count, then fill) keep the build parallel and its result independent of the
-  // thread count: each particle's list is in the fixed order cell by cell, index by index.
-  std::vector<std::uint32_t> counts(n, 0);
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t c = 0;
-    auto count = [&c](std::uint32_t) { ++c; };
-    for_candidates(p, nl.box, g, fluid, i, r2max, count);
-    if (i < nf) for_candidates(p, nl.box, g, wall, i, r2max, count);
-    counts[i] = c;
-  }
-  for (std::size_t i = 0; i < n; ++i) nl.offsets[i + 1] = nl.offsets[i] + counts[i];
-  nl.index.resize(nl.offsets[n]);
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint64_t k = nl.offsets[i];
-    auto put = [&](std::uint32_t j) { nl.index[k++] = j; };
-    for_candidates(p, nl.box, g, fluid, i, r2max, put);
-    if (i < nf) for_candidates(p, nl.box, g, wall, i, r2max, put);
+  // One distance pass (there were two: count, then fill), parallel: each thread lists its
+  // static block of particles into its own buffer, then copies it into place. Each particle's list is in the fixed order cell by
+  // cell, index by index, so the result does not depend on the thread count.
+  NeighborList::BuildScratch& sc = nl.scratch;
+  sc.counts.resize(n);
+  if (sc.per_thread.size() < static_cast<std::size_t>(threads)) sc.per_thread.resize(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads)
+  {
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num()), nt = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
+    // Thread 0's block starts at offset 0: it writes straight into the index (so one thread
+    // needs no second copy of the lists); the others copy theirs in place after the scan.
+    std::vector<std::uint32_t>& buf = t == 0 ? nl.index : sc.per_thread[t];
+    std::size_t used = 0;
+    for (std::size_t i = lo; i < hi; ++i) {
+      // Room for any list (at most n entries) before writing one, so the store below needs no
+      // check; the buffer keeps its size from build to build.
+      // Growth by 1/8 (not 2×) keeps the slack, which stays allocated, small.
+      if (buf.size() < used + n) buf.resize(used + n + used / 8);
+      std::uint32_t* out = buf.data() + used;
+      std::size_t c = 0;
+      auto put = [out, &c](std::uint32_t j, bool keep) {
+        out[c] = j;
+        c += keep;
+      };
+      for_candidates(p, nl.box, g, fluid, i, r2max, put);
+      if (i < nf) for_candidates(p, nl.box, g, wall, i, r2max, put);
+      sc.counts[i] = static_cast<std::uint32_t>(c);
+      used += c;
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) nl.offsets[i + 1] = nl.offsets[i] + sc.counts[i];
+      // Padding: a lane-chunk may read up to kPairLanes − 1 entries past the last list; index 0
+      // is a valid particle, and the pair loops mask such lanes out.
+      // The index never shrinks (thread 0 grows it as its buffer; shrinking would make the next
+      // build zero-fill the regrown part): entries past the padding are stale and never read.
+      const std::size_t used_size = nl.offsets[n] + kPairLanes;
+      if (nl.index.size() < used_size) nl.index.resize(used_size);
+      std::fill(nl.index.begin() + static_cast<std::ptrdiff_t>(nl.offsets[n]),
+                nl.index.begin() + static_cast<std::ptrdiff_t>(used_size), 0u);
+    }  // implicit barrier
+    if (t > 0 && lo < hi) std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(used), nl.index.begin() + static_cast<std::ptrdiff_t>(nl.offsets[lo]));
   }
 }
 

@@ -43,6 +43,21 @@ struct Periodicity {
   }
 };
 
+// What the pair loops read of a neighbour j, packed into one 64-byte cache line, so that a
+// lane-chunk of 8 neighbours touches 8 lines instead of 8 per field (the SoA arrays stay the
+// store; this is a per-pass copy, see forces.cpp).
+struct alignas(64) PackedParticle {
+  double x, y, z;     // position
+  double vx, vy, vz;  // predicted velocity v* (force pass)
+  double p_rho2;      // P/ρ²
+  double inv_rho;     // 1/ρ
+};
+
+// Pair loops process each particle's list in chunks of kPairLanes entries with a fixed
+// entry → lane mapping (lane = (k − begin) mod kPairLanes), then add the lanes in a fixed order:
+// SIMD without reassociation that depends on alignment or thread count.
+inline constexpr int kPairLanes = 8;
+
 struct NeighborList {
   Periodicity box;      // set by the scene; the lists and every pair loop respect it
   double cutoff = 1.0;  // interaction range (h)
@@ -50,8 +65,25 @@ struct NeighborList {
   // CSR lists. Fluid particles list fluid and wall neighbours within cutoff + skin; wall
   // particles list fluid neighbours only (walls never move, their wall–wall part is fixed).
   std::vector<std::uint64_t> offsets;
+  // index[0, offsets[n]) are the lists, followed by kPairLanes padding entries (index 0); the
+  // vector keeps its size from build to build (entries past the padding are stale, never read).
   std::vector<std::uint32_t> index;
   std::uint64_t builds = 0;  // number of builds so far (part of the checkpoint)
+
+  // Scratch of the pair loops, kept here so a step allocates nothing (resized only when the
+  // particle count changes). Not state: recomputed by every pass.
+  std::vector<PackedParticle> packed;
+  // The neighbours within h at the current positions, written by the density pass for the
+  // force pass at the same positions (so the force pass skips the ~40% of candidates in the
+  // skin): particle i's are within[offsets[i], offsets[i] + within_count[i]), in list order.
+  std::vector<std::uint32_t> within;
+  std::vector<std::uint32_t> within_count;
+  // Scratch of the list build (per-particle counts, one list buffer per thread), kept so that
+  // a rebuild reuses its memory.
+  struct BuildScratch {
+    std::vector<std::uint32_t> counts;
+    std::vector<std::vector<std::uint32_t>> per_thread;
+  } scratch;
 
   // Indices in [offsets[i], offsets[i+1]).
   [[nodiscard]] std::uint64_t begin(std::size_t i) const { return offsets[i]; }
@@ -59,7 +91,7 @@ struct NeighborList {
 };
 
 // Is a rebuild needed (some fluid particle moved more than skin/2 since the last build)?
-bool neighbor_list_stale(const Particles& p, const NeighborList& nl);
+bool neighbor_list_stale(const Particles& p, const NeighborList& nl, int threads = 1);
 
 // Rebuild: x_ref := x, reorder particles by cell (fluid and walls separately), build lists.
 void rebuild_neighbor_list(Particles& p, NeighborList& nl, int threads, bool reorder = true);

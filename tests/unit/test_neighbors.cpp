@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <random>
+#include <tuple>
 
 #include "solver/neighbors.hpp"
 
@@ -72,7 +73,10 @@ TEST(Neighbors, ThreadCountDoesNotChangeLists) {
     for (int i = 0; i < 2000; ++i) p.add(ParticleKind::Fluid, u(rng), u(rng), u(rng));
     NeighborList nl;
     rebuild_neighbor_list(p, nl, threads);
-    return std::make_pair(nl.index, std::vector<double>(p.x));
+    // The lists are index[0, offsets[n]); the vector may be longer (it keeps its size from
+    // build to build, see build_lists_from_reference).
+    std::vector<std::uint32_t> lists(nl.index.begin(), nl.index.begin() + static_cast<std::ptrdiff_t>(nl.offsets.back()));
+    return std::make_tuple(nl.offsets, lists, std::vector<double>(p.x));
   };
   EXPECT_EQ(build(1), build(2));
 }
