@@ -77,8 +77,9 @@ run                0
 EOF
 
 # lj/cut 1.0 on the same lattice, mass, velocities, skin and rebuild rule: the bare pair loop.
-# A weak, short-ranged well (ε = 10⁻³, σ = 0.25 < spacing) keeps the lattice a stable liquid-like
-# solid over the run; the cost of the loop does not depend on ε or σ.
+# The well is made negligible (ε = 10⁻⁸, σ = 0.25): a simple-cubic lattice is unstable under a real
+# LJ well (ε = 10⁻³ lost atoms within 100 steps at N = 46³), while the particles, nearly free at
+# 0.05 rms, keep the density and the neighbour count; the cost of the loop does not depend on ε.
 cat > "$work/lj.in" << 'EOF'
 units              lj
 atom_style         atomic
@@ -95,7 +96,7 @@ create_atoms       1 box
 mass               1 ${m}
 velocity           all create 6.4e-5 4928459 dist gaussian mom yes
 pair_style         lj/cut 1.0
-pair_coeff         1 1 1.0e-3 0.25 1.0
+pair_coeff         1 1 1.0e-8 0.25 1.0
 neighbor           0.1 bin
 neigh_modify       every 1 delay 0 check yes
 fix                integrate all nve
