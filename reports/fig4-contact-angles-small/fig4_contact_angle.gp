@@ -2,8 +2,8 @@
 set terminal svg size 720,480 dynamic enhanced font 'sans,13' background '#ffffff'
 set output 'fig4_contact_angle.svg'
 set title 'Static contact angle against fluid-solid strength' noenhanced
-set xlabel 's_fs'
-set ylabel 'contact angle theta (deg)'
+set xlabel 's_fs' noenhanced
+set ylabel 'contact angle theta (deg)' noenhanced
 set grid
 set key below noenhanced
 set offsets graph 0.04, graph 0.04, graph 0.06, graph 0.06
@@ -22,4 +22,4 @@ $d2 << EOD
 0.05 25
 EOD
 plot $d1 using 1:2 with points pt 5 ps 1.2 lc 1 title 'R/h = 1.77', \
-     $d2 using 1:2 with lines lw 2 lc 2 title 'paper'
+     $d2 using 1:2 with lines lw 2 lc 2 title 'paper (s_fs = 0.001, 0.03, 0.05)'
