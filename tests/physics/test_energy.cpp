@@ -2,7 +2,10 @@
 // conserve E = kinetic + EOS internal + pair potential up to the viscous work, to the time-step
 // error of velocity Verlet. A pair potential or internal energy inconsistent with the forces of
 // eqs. (1)-(3) (a wrong normalisation of eq. 3, a missing term) would leave a drift of the order
-// of the energy exchanged while the drop oscillates (~1e-2 of the cohesive energy).
+// of the energy exchanged while the drop oscillates (~1e-2 of the cohesive energy), and leaving
+// out the viscous work would leave its 0.073 / |pair energy| = 4e-3. Measured: -4.2e-6 with a
+// sample every step (the dissipated work is a trapezoid over samples; every 20 steps, the
+// default, gives -1.4e-5), so the test samples every step.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,6 +20,7 @@ TEST(EnergyBudget, FreeDropConservesEnergyUpToViscousWork) {
                                  {{"droplet_radius_h", 1.5},
                                   {"relax.time", 20.0},
                                   {"stop.end_time", 120.0},
+                                  {"output.sample_every", 1.0},
                                   {"threads", 2.0}}});
   ASSERT_EQ(r.status, "ok") << r.reason;
   const double drift = r.scalars.at("energy_drift");
