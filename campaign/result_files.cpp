@@ -29,8 +29,15 @@ nlohmann::json result_to_json(const solver::SceneSpec& spec, const solver::RunRe
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [k, v] : spec.values) params[k] = value_to_json(v);
   j["parameters"] = params;
-  for (const auto& [k, v] : r.scalars) j[k] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  // A quantity that does not exist for this run (a fit without a spread, a ratio of nothing)
+  // is left out and named, so no NaN or infinity reaches result.json or the store.
+  std::string undefined;
+  for (const auto& [k, v] : r.scalars) {
+    if (std::isfinite(v)) j[k] = v;
+    else undefined += (undefined.empty() ? "" : ", ") + k;
+  }
   for (const auto& [k, v] : r.texts) j[k] = v;
+  if (!undefined.empty()) j["undefined_results"] = undefined + " (not finite for this run)";
   return j;
 }
 

@@ -43,7 +43,9 @@ TEST(StiffExtreme, EveryCaseGetsItsVerdict) {
     }
   }
   EXPECT_EQ(guarded, 2) << "the printed EOS and the tenfold time step must both be caught";
-  // No NaN reaches the store: a non-finite number would be a NULL value without a text.
+  // No NaN reaches the store: a non-finite number would be a NULL value without a text (the
+  // superhydrophobic drop's velocity fit has no finite tau error: it is named in
+  // undefined_results instead).
   fracsph::campaign::Store store((dir / "c" / "campaign.db").string(), true);
   auto q = store.db().prepare("SELECT COUNT(*) FROM results WHERE value IS NULL AND text IS NULL");
   ASSERT_TRUE(q.step());
