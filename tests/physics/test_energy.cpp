@@ -21,7 +21,7 @@ TEST(EnergyBudget, FreeDropConservesEnergyUpToViscousWork) {
                                   {"relax.time", 20.0},
                                   {"stop.end_time", 120.0},
                                   {"output.sample_every", 1.0},
-                                  {"threads", 2.0}}});
+                                  {"threads", 1.0}}});
   ASSERT_EQ(r.status, "ok") << r.reason;
   const double drift = r.scalars.at("energy_drift");
   const double dissipated = r.scalars.at("viscous_dissipation");

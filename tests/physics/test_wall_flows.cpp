@@ -24,7 +24,7 @@ using namespace fracsph::solver;
 
 namespace {
 RunResult flow(const std::string& scene, double s) {
-  SceneSpec spec{scene, {{"fluid.s_ff", s}, {"wall.s_fs", s}, {"stop.end_time", 400.0}, {"threads", 2.0}}};
+  SceneSpec spec{scene, {{"fluid.s_ff", s}, {"wall.s_fs", s}, {"stop.end_time", 400.0}, {"threads", 1.0}}};
   const RunResult r = run_scene(spec);
   if (r.status == "ok")
     std::printf("%s (s = %.2f): mean %.5f vs analytic %.5f (%+.1f%%), profile error %.1f%%, slip length %.3f h\n",

@@ -32,7 +32,7 @@ TEST(ContactAngle, FallsAsSfsRisesAndLiesInTheBands) {
                                     {"bond", 0.5},
                                     {"wall.s_fs", s_fs[k]},
                                     {"stop.end_time", 700.0},
-                                    {"threads", 2.0}}});
+                                    {"threads", 1.0}}});
     expect_wall_kept(r);
     theta[k] = r.scalars.at("contact_angle_deg");
     std::printf("s_fs = %.3f: theta = %.1f deg (%s; cap %.1f), stop %s at t = %.0f\n", s_fs[k], theta[k],
@@ -58,7 +58,7 @@ TEST(ContactAngle, IndependentOfResolutionAtFixedBond) {
                                     {"bond", 0.5},
                                     {"wall.s_fs", 0.03},
                                     {"stop.end_time", 700.0},
-                                    {"threads", 2.0}}});
+                                    {"threads", 1.0}}});
     expect_wall_kept(r);
     theta[k] = r.scalars.at("contact_angle_deg");
     std::printf("R = %.1f h: theta = %.1f deg (cap %.1f), stop %s at t = %.0f\n", radii[k], theta[k],
@@ -85,7 +85,7 @@ TEST(SlidingDrop, CapillaryNumberLinearInBondSinAlphaAndInBand) {
                                     {"measure.min_fit_time", 250.0},
                                     {"stop.terminal_velocity_rel_tol", 0.03},
                                     {"stop.end_time", 900.0},
-                                    {"threads", 2.0}}});
+                                    {"threads", 1.0}}});
     expect_wall_kept(r);
     ratio[k] = r.scalars.at("ca_over_bo_sin_alpha");
     std::printf("Bo = %.2f, alpha = %.0f: v_inf = %.4f +- %.4f (last %.4f), tau = %.0f, Ca = %.4f, "

@@ -23,7 +23,7 @@ RunResult run_drop(const Drop& d) {
                   {"fluid.viscosity", 0.03},
                   {"relax.time", d.relax_time},
                   {"stop.end_time", d.end_time},
-                  {"threads", 2.0}}};
+                  {"threads", 1.0}}};
   return run_scene(spec);
 }
 
