@@ -38,8 +38,16 @@ void compute_density(Particles& p, NeighborList& nl, const EquationOfState& eos,
   // The within-h list of this pass (see NeighborList::within): same regions as the candidate
   // lists; all its entries are valid particle indices at all times, so masked lanes may read
   // any of them.
-  if (nl.within.size() != nl.index.size()) nl.within.assign(nl.index.size(), 0u);
-  if (nl.within_count.size() != n) nl.within_count.assign(n, 0u);
+  // The index only grows (build_lists_from_reference), so after the first builds this is a
+  // no-op; growth zero-fills only the new tail (a full re-fill was ~6% of a step in the profile).
+  // A new particle count starts afresh, so no stale index ≥ n survives.
+  if (nl.within_count.size() != n) {
+    nl.within_count.assign(n, 0u);
+    nl.within.assign(nl.index.size(), 0u);
+  } else if (nl.within.size() < nl.index.size()) {
+    nl.within.reserve(nl.index.size());  // exactly: resize alone would double the capacity
+    nl.within.resize(nl.index.size(), 0u);
+  }
   const PackedParticle* __restrict q = nl.packed.data();
   const std::uint32_t* __restrict idx = nl.index.data();
   const std::uint64_t* __restrict off = nl.offsets.data();
