@@ -1,15 +1,13 @@
 #include "campaign/campaign.hpp"
 
-#include <fcntl.h>
-#include <sys/file.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <thread>
+#include <variant>
 
+#include "campaign/campaign_dir.hpp"
 #include "campaign/cli.hpp"
 #include "campaign/result_files.hpp"
 #include "campaign/slurm.hpp"
@@ -24,37 +22,6 @@ namespace fs = std::filesystem;
 namespace fracsph::campaign {
 
 namespace {
-
-const char* kDbName = "campaign.db";
-
-std::string study_copy_name(const std::string& study_path) {
-  return fs::path(study_path).extension() == ".json" ? "study.json" : "study.yaml";
-}
-
-std::string find_study_copy(const std::string& dir) {
-  for (const char* n : {"study.yaml", "study.json"})
-    if (fs::exists(fs::path(dir) / n)) return (fs::path(dir) / n).string();
-  return {};
-}
-
-// Holds DIR/coordinator.lock (flock, close-on-exec so that workers do not inherit it).
-class CoordinatorLock {
- public:
-  explicit CoordinatorLock(const std::string& dir) {
-    const std::string path = dir + "/coordinator.lock";
-    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0 || ::flock(fd_, LOCK_EX | LOCK_NB) != 0)
-      throw std::runtime_error("another fracsph run is working on " + dir + " (" + path + " is locked)");
-  }
-  ~CoordinatorLock() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  CoordinatorLock(const CoordinatorLock&) = delete;
-  CoordinatorLock& operator=(const CoordinatorLock&) = delete;
-
- private:
-  int fd_ = -1;
-};
 
 // Moves an old campaign aside (for --new) into DIR/previous-<time>/.
 void move_aside(const std::string& dir) {
@@ -74,81 +41,63 @@ int workers_default() {
   return n ? static_cast<int>(n) : 1;
 }
 
+// Workers × threads beyond the cores: OpenMP threads then spin at their barriers against each
+// other's processes, and small drops slow down several-fold (measured on 2 cores: the sessile-drop
+// tests of tests/physics, two at a time, took 3–4× as long with 2 threads each as with 1).
+// Results stay the same; only time is lost.
+void warn_if_oversubscribed(const Study& study, int workers, bool quiet) {
+  const unsigned cores = std::thread::hardware_concurrency();
+  double threads = 1;
+  for (const auto& j : study.jobs)
+    if (const auto it = j.spec.values.find("threads"); it != j.spec.values.end())
+      if (const double* v = std::get_if<double>(&it->second)) threads = std::max(threads, *v);
+  if (!quiet && cores > 0 && workers * threads > cores)
+    std::fprintf(stderr,
+                 "fracsph: warning: %d workers x %g threads per job > %u cores: jobs will compete for cores "
+                 "(use -j %d, or threads: 1 with -j %u)\n",
+                 workers, threads, cores, std::max(1, static_cast<int>(cores / threads)), cores);
+}
+
 }  // namespace
 
 int run_campaign(const RunArgs& a) {
-  std::string study_path, dir = a.dir;
-  const bool target_is_dir = fs::is_directory(a.target);
-  if (target_is_dir) {
-    if (!dir.empty() && fs::weakly_canonical(dir) != fs::weakly_canonical(a.target)) {
-      std::cerr << "fracsph: error: give either a campaign directory or --dir, not two different directories\n";
-      return kExitBadInput;
-    }
-    dir = a.target;
-    if (!fs::exists(fs::path(dir) / kDbName)) {
-      std::cerr << "fracsph: error: " << dir << " is not a campaign directory (no " << kDbName
-                << "); give a study file to start one\n";
-      return kExitBadInput;
-    }
-    study_path = find_study_copy(dir);
-    if (study_path.empty()) {
-      std::cerr << "fracsph: error: " << dir << " has no study.yaml or study.json\n";
-      return kExitBadInput;
-    }
-  } else {
-    study_path = a.target;
-  }
-
-  Study study;
+  CampaignTarget t;
   try {
-    study = load_study(study_path, StudyOptions{a.allow_large, kDefaultMaxJobs});
+    t = resolve_campaign_target(a.target, a.dir, a.allow_large);
   } catch (const InputError& e) {
     std::cerr << "fracsph: error: " << e.what() << "\n";
     return kExitBadInput;
   }
-  if (dir.empty()) dir = "campaigns/" + study.name;
-  const std::string db_path = (fs::path(dir) / kDbName).string();
+  const Study& study = t.study;
+  const std::string& study_path = t.study_path;
+  const std::string& dir = t.dir;
+  const std::string db_path = (fs::path(dir) / kCampaignDbName).string();
 
   try {
     bool existing = fs::exists(db_path);
+    // The directory exists when a campaign is in it; the lock is taken before the comparison
+    // and held from --new's move aside to the end of the run (no moment without it).
+    fs::create_directories(dir);
+    CoordinatorLock lock(dir);
     if (existing) {
-      // Compare with the campaign in DIR before touching anything.
-      std::string refusal;
+      std::string refusal;  // compared with the campaign in DIR before anything is written
       {
         Store old(db_path, true);
-        const auto rec = old.latest_study();
-        const auto ids = old.job_ids();
-        const auto sp = old.meta("series_points");
-        std::set<std::string> now_ids;
-        for (const auto& j : study.jobs) now_ids.insert(j.id);
-        std::size_t missing = 0;
-        for (const auto& id : ids) missing += now_ids.count(id) ? 0 : 1;
-        if (rec && rec->name != study.name)
-          refusal = "the campaign in " + dir + " is study '" + rec->name + "', not '" + study.name + "'";
-        else if (sp && *sp != std::to_string(study.series_points))
-          refusal = "series_points changed from " + *sp + " to " + std::to_string(study.series_points);
-        else if (missing > 0)
-          refusal = std::to_string(missing) + " of the campaign's " + std::to_string(ids.size()) +
-                    " jobs are not in this study (the scene values or the grid changed in more than growing)";
+        refusal = study_refusal(old, study, dir);
       }
-      if (!refusal.empty()) {
-        if (!a.fresh) {
-          std::cerr << "fracsph: error: " << study_path << ": changed study: " << refusal
-                    << "; run with --new to start a new campaign in " << dir
-                    << " (the old one is kept in a previous-* folder) or use another --dir\n";
-          return kExitBadInput;
-        }
+      if (!refusal.empty() && !a.fresh) {
+        std::cerr << "fracsph: error: " << study_path << ": changed study: " << refusal
+                  << "; run with --new to start a new campaign in " << dir
+                  << " (the old one is kept in a previous-* folder) or use another --dir\n";
+        return kExitBadInput;
       }
       if (a.fresh) {
-        CoordinatorLock lock(dir);
         move_aside(dir);
         existing = false;
       }
     }
-    fs::create_directories(dir);
-    CoordinatorLock lock(dir);
     Store store(db_path);
-    if (!target_is_dir) write_file_atomically((fs::path(dir) / study_copy_name(study_path)).string(), study.text);
+    if (!t.target_is_dir) write_file_atomically((fs::path(dir) / study_copy_name(study_path)).string(), study.text);
     store.add_study_version(study);
     const std::size_t added = store.insert_jobs(study);
     store.set_meta("physics_version", std::to_string(physics_version));
@@ -161,6 +110,7 @@ int run_campaign(const RunArgs& a) {
     po.checkpoint_every = a.checkpoint_every;
     po.quiet = a.quiet;
     store.set_meta("workers", std::to_string(po.workers));
+    warn_if_oversubscribed(study, po.workers, a.quiet);
     recover(store, po);
     const Counts c = store.counts();
     if (!a.quiet)
@@ -176,9 +126,9 @@ int run_campaign(const RunArgs& a) {
 }
 
 int campaign_status(const std::string& dir, bool as_json) {
-  const std::string db_path = (fs::path(dir) / kDbName).string();
+  const std::string db_path = (fs::path(dir) / kCampaignDbName).string();
   if (!fs::exists(db_path)) {
-    std::cerr << "fracsph: error: " << dir << " is not a campaign directory (no " << kDbName << ")\n";
+    std::cerr << "fracsph: error: " << dir << " is not a campaign directory (no " << kCampaignDbName << ")\n";
     return kExitBadInput;
   }
   try {

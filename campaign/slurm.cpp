@@ -22,6 +22,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "campaign/campaign_dir.hpp"
 #include "campaign/cli.hpp"
 #include "campaign/result_files.hpp"
 #include "campaign/stop_signal.hpp"
@@ -36,7 +37,6 @@ namespace fracsph::campaign::slurm {
 
 namespace {
 
-const char* kDbName = "campaign.db";
 // A job handed to Slurm has no lease the local pool could see expire: `fracsph run` on the same
 // campaign leaves it alone (and ingests its result file if one is there).
 constexpr double kNoLeaseExpiry = 1e15;
@@ -166,25 +166,6 @@ bool is_terminal_state(const std::string& s) {
   return terminal.count(s.substr(0, s.find(' '))) > 0;
 }
 
-// Holds DIR/coordinator.lock, the same lock as `fracsph run`: one writer of campaign.db at a time.
-class DirLock {
- public:
-  explicit DirLock(const std::string& dir) {
-    const std::string path = dir + "/coordinator.lock";
-    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0 || ::flock(fd_, LOCK_EX | LOCK_NB) != 0)
-      throw SlurmError("another fracsph command is working on " + dir + " (" + path + " is locked)");
-  }
-  ~DirLock() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  DirLock(const DirLock&) = delete;
-  DirLock& operator=(const DirLock&) = delete;
-
- private:
-  int fd_ = -1;
-};
-
 std::string result_path(const std::string& dir, const std::string& id, const std::string& token) {
   return dir + "/results/" + id + "." + token + ".json";
 }
@@ -209,24 +190,6 @@ std::string short_id(const std::string& id) { return id.substr(0, 10); }
 bool has_slurm_tables(db::Database& db) {
   auto q = db.prepare("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'slurm_tasks'");
   return q.step() && q.int64(0) == 1;
-}
-
-// Why the study cannot extend the campaign in DIR (empty: it can); as `fracsph run` decides.
-std::string study_refusal(Store& store, const Study& study, const std::string& dir) {
-  const auto rec = store.latest_study();
-  if (rec && rec->name != study.name)
-    return "the campaign in " + dir + " is study '" + rec->name + "', not '" + study.name + "'";
-  if (const auto sp = store.meta("series_points"); sp && *sp != std::to_string(study.series_points))
-    return "series_points changed from " + *sp + " to " + std::to_string(study.series_points);
-  std::set<std::string> now_ids;
-  for (const auto& j : study.jobs) now_ids.insert(j.id);
-  const auto ids = store.job_ids();
-  std::size_t missing = 0;
-  for (const auto& id : ids) missing += now_ids.count(id) ? 0 : 1;
-  if (missing > 0)
-    return std::to_string(missing) + " of the campaign's " + std::to_string(ids.size()) +
-           " jobs are not in this study (the scene values or the grid changed in more than growing)";
-  return {};
 }
 
 // ---- collect -------------------------------------------------------------------------------
@@ -278,7 +241,7 @@ Store::InTransaction set_outcome(const std::string& job, const std::string& toke
   };
 }
 
-// One pass over the tasks not yet collected. Caller holds the DirLock.
+// One pass over the tasks not yet collected. Caller holds the CoordinatorLock.
 Report collect_once(Store& store, const std::string& dir) {
   Report rep;
   db::Database& db = store.db();
@@ -390,16 +353,6 @@ void print_report(const Report& rep, Store& store, const std::string& dir) {
   std::cerr << "campaign: " << c.by_state.at("done") << " done, " << c.by_state.at("unstable") << " unstable, "
             << c.by_state.at("failed") << " failed, " << c.by_state.at("running") << " running, "
             << c.by_state.at("pending") << " pending of " << c.total << " jobs\n";
-}
-
-std::string study_copy_name(const std::string& study_path) {
-  return fs::path(study_path).extension() == ".json" ? "study.json" : "study.yaml";
-}
-
-std::string find_study_copy(const std::string& dir) {
-  for (const char* n : {"study.yaml", "study.json"})
-    if (fs::exists(fs::path(dir) / n)) return (fs::path(dir) / n).string();
-  return {};
 }
 
 std::string self_path() {
@@ -537,35 +490,20 @@ int submit(const SubmitArgs& a) {
       std::cerr << "fracsph: error: " << msg << "\n";
       return kExitBadInput;
     }
-  std::string study_path, dir = a.dir;
-  const bool target_is_dir = fs::is_directory(a.target);
-  if (target_is_dir) {
-    if (!dir.empty() && fs::weakly_canonical(dir) != fs::weakly_canonical(a.target)) {
-      std::cerr << "fracsph: error: give either a campaign directory or --dir, not two different directories\n";
-      return kExitBadInput;
-    }
-    dir = a.target;
-    study_path = find_study_copy(dir);
-    if (!fs::exists(fs::path(dir) / kDbName) || study_path.empty()) {
-      std::cerr << "fracsph: error: " << dir << " is not a campaign directory (no " << kDbName
-                << " or study copy); give a study file to start one\n";
-      return kExitBadInput;
-    }
-  } else {
-    study_path = a.target;
-  }
-  Study study;
+  CampaignTarget t;
   try {
-    study = load_study(study_path, StudyOptions{a.allow_large, kDefaultMaxJobs});
+    t = resolve_campaign_target(a.target, a.dir, a.allow_large);
   } catch (const InputError& e) {
     std::cerr << "fracsph: error: " << e.what() << "\n";
     return kExitBadInput;
   }
-  if (dir.empty()) dir = "campaigns/" + study.name;
+  const Study& study = t.study;
+  const std::string& study_path = t.study_path;
+  std::string dir = t.dir;
   try {
     const std::int64_t max_array = query_max_array_size();  // reach Slurm before writing anything
     dir = fs::weakly_canonical(fs::absolute(dir)).string();  // the tasks run elsewhere: an absolute path
-    const std::string db_path = dir + "/" + kDbName;
+    const std::string db_path = dir + "/" + kCampaignDbName;
     if (fs::exists(db_path)) {
       Store old(db_path, true);
       if (const std::string why = study_refusal(old, study, dir); !why.empty()) {
@@ -576,9 +514,9 @@ int submit(const SubmitArgs& a) {
       }
     }
     fs::create_directories(dir);
-    DirLock lock(dir);
+    CoordinatorLock lock(dir);
     Store store(db_path);
-    if (!target_is_dir) write_file_atomically(dir + "/" + study_copy_name(study_path), study.text);
+    if (!t.target_is_dir) write_file_atomically(dir + "/" + study_copy_name(study_path), study.text);
     store.add_study_version(study);
     const std::size_t added = store.insert_jobs(study);
     store.set_meta("physics_version", std::to_string(physics_version));
@@ -724,9 +662,9 @@ int submit(const SubmitArgs& a) {
 // ---- collect --------------------------------------------------------------------------------
 
 int collect(const CollectArgs& a) {
-  const std::string db_path = a.dir + "/" + kDbName;
+  const std::string db_path = a.dir + "/" + kCampaignDbName;
   if (!fs::exists(db_path)) {
-    std::cerr << "fracsph: error: " << a.dir << " is not a campaign directory (no " << kDbName << ")\n";
+    std::cerr << "fracsph: error: " << a.dir << " is not a campaign directory (no " << kCampaignDbName << ")\n";
     return kExitBadInput;
   }
   try {
@@ -737,7 +675,7 @@ int collect(const CollectArgs& a) {
     while (true) {
       Report rep;
       {
-        DirLock lock(dir);
+        CoordinatorLock lock(dir);
         Store store(db_path);
         if (!has_slurm_tables(store.db())) throw SlurmError(dir + " has no Slurm submission");
         rep = collect_once(store, dir);

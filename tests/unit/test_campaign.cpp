@@ -118,6 +118,21 @@ TEST(Campaign, SameStudyTwiceGrownGridChangedStudy) {
   fs::remove_all(d);
 }
 
+// Workers × threads beyond the cores is warned about (the runs still give the same numbers, but
+// OpenMP threads of different workers spin against each other); within the cores it is not.
+TEST(Campaign, WarnsWhenWorkersTimesThreadsExceedTheCores) {
+  const fs::path d = temp_dir("oversubscribed");
+  const std::string many = write(d / "many.yaml", "study: t\nscene: test_fast\nthreads: 256\ngrid:\n  value: [1]\n");
+  CliRun r = run_fracsph("run " + many + " -j 1 --dir " + (d / "a").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: 1 workers x 256 threads per job >"), std::string::npos) << r.output;
+  const std::string one = write(d / "one.yaml", "study: t\nscene: test_fast\nthreads: 1\ngrid:\n  value: [1]\n");
+  r = run_fracsph("run " + one + " -j 1 --dir " + (d / "b").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  fs::remove_all(d);
+}
+
 TEST(Campaign, CrashingJobsAreFailedWithReasonOthersFinish) {
 #if defined(__SANITIZE_ADDRESS__)
   // Under ASan a SIGSEGV becomes a sanitizer report and an abort (signal 6); let the workers'
