@@ -15,14 +15,12 @@ namespace fs = std::filesystem;
 namespace fracsph::campaign {
 
 std::string study_copy_name(const std::string &study_path) {
-  return fs::path(study_path).extension() == ".json" ? "study.json"
-                                                     : "study.yaml";
+  return fs::path(study_path).extension() == ".json" ? "study.json" : "study.yaml";
 }
 
 std::string find_study_copy(const std::string &dir) {
   for (const char *n : {"study.yaml", "study.json"})
-    if (fs::exists(fs::path(dir) / n))
-      return (fs::path(dir) / n).string();
+    if (fs::exists(fs::path(dir) / n)) return (fs::path(dir) / n).string();
   return {};
 }
 
@@ -30,69 +28,54 @@ CoordinatorLock::CoordinatorLock(const std::string &dir) {
   const std::string path = dir + "/coordinator.lock";
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0 || ::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-    if (fd_ >= 0)
-      ::close(fd_);
-    throw std::runtime_error("another fracsph command is working on " + dir +
-                             " (" + path + " is locked)");
+    if (fd_ >= 0) ::close(fd_);
+    throw std::runtime_error("another fracsph command is working on " + dir + " (" + path + " is locked)");
   }
 }
 
 CoordinatorLock::~CoordinatorLock() {
-  if (fd_ >= 0)
-    ::close(fd_);
+  if (fd_ >= 0) ::close(fd_);
 }
 
-std::string study_refusal(Store &store, const Study &study,
-                          const std::string &dir) {
+std::string study_refusal(Store &store, const Study &study, const std::string &dir) {
   const auto rec = store.latest_study();
   if (rec && rec->name != study.name)
-    return "the campaign in " + dir + " is study '" + rec->name + "', not '" +
-           study.name + "'";
-  if (const auto sp = store.meta("series_points");
-      sp && *sp != std::to_string(study.series_points))
-    return "series_points changed from " + *sp + " to " +
-           std::to_string(study.series_points);
+    return "the campaign in " + dir + " is study '" + rec->name + "', not '" + study.name + "'";
+  if (const auto sp = store.meta("series_points"); sp && *sp != std::to_string(study.series_points))
+    return "series_points changed from " + *sp + " to " + std::to_string(study.series_points);
   std::set<std::string> now_ids;
-  for (const auto &j : study.jobs)
-    now_ids.insert(j.id);
+  for (const auto &j : study.jobs) now_ids.insert(j.id);
   const auto ids = store.job_ids();
   std::size_t missing = 0;
-  for (const auto &id : ids)
-    missing += now_ids.count(id) ? 0 : 1;
+  for (const auto &id : ids) missing += now_ids.count(id) ? 0 : 1;
   if (missing > 0)
-    return std::to_string(missing) + " of the campaign's " +
-           std::to_string(ids.size()) +
+    return std::to_string(missing) + " of the campaign's " + std::to_string(ids.size()) +
            " jobs are not in this study (the scene values or the grid changed "
            "in more than growing)";
   return {};
 }
 
-CampaignTarget resolve_campaign_target(const std::string &target,
-                                       const std::string &dir,
-                                       bool allow_large) {
+CampaignTarget resolve_campaign_target(const std::string &target, const std::string &dir, bool allow_large) {
   CampaignTarget t;
   t.dir = dir;
   t.target_is_dir = fs::is_directory(target);
   if (t.target_is_dir) {
-    if (!dir.empty() &&
-        fs::weakly_canonical(dir) != fs::weakly_canonical(target))
-      throw InputError("give either a campaign directory or --dir, not two "
-                       "different directories");
+    if (!dir.empty() && fs::weakly_canonical(dir) != fs::weakly_canonical(target))
+      throw InputError(
+          "give either a campaign directory or --dir, not two "
+          "different directories");
     t.dir = target;
     if (!fs::exists(fs::path(target) / kCampaignDbName))
-      throw InputError(target + " is not a campaign directory (no " +
-                       kCampaignDbName + "); give a study file to start one");
+      throw InputError(target + " is not a campaign directory (no " + kCampaignDbName +
+                       "); give a study file to start one");
     t.study_path = find_study_copy(target);
-    if (t.study_path.empty())
-      throw InputError(target + " has no study.yaml or study.json");
+    if (t.study_path.empty()) throw InputError(target + " has no study.yaml or study.json");
   } else {
     t.study_path = target;
   }
-  t.study =
-      load_study(t.study_path, StudyOptions{allow_large, kDefaultMaxJobs});
-  if (t.dir.empty())
-    t.dir = "campaigns/" + t.study.name;
+  t.study = load_study(t.study_path, StudyOptions{allow_large, kDefaultMaxJobs});
+  if (t.dir.empty()) t.dir = "campaigns/" + t.study.name;
   return t;
 }
 
-} // namespace fracsph::campaign
+}  // namespace fracsph::campaign

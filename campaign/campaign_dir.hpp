@@ -21,21 +21,20 @@ std::string find_study_copy(const std::string &dir);
 // inherit it): one writer of campaign.db at a time. Throws std::runtime_error
 // naming DIR when it is held.
 class CoordinatorLock {
-public:
+ public:
   explicit CoordinatorLock(const std::string &dir);
   ~CoordinatorLock();
   CoordinatorLock(const CoordinatorLock &) = delete;
   CoordinatorLock &operator=(const CoordinatorLock &) = delete;
 
-private:
+ private:
   int fd_ = -1;
 };
 
 // Why the study cannot extend the campaign stored in `store` (empty: it can). A
 // study may grow the grid; it may not rename the study, change series_points,
 // or drop jobs already stored.
-std::string study_refusal(Store &store, const Study &study,
-                          const std::string &dir);
+std::string study_refusal(Store &store, const Study &study, const std::string &dir);
 
 // What `fracsph run TARGET [--dir DIR]` names: TARGET is a study file (DIR
 // defaults to campaigns/<study>) or a campaign directory (its study copy is
@@ -44,13 +43,10 @@ struct CampaignTarget {
   Study study;
   std::string study_path;
   std::string dir;
-  bool target_is_dir =
-      false; // resuming from the directory: the study copy is not rewritten
+  bool target_is_dir = false;  // resuming from the directory: the study copy is not rewritten
 };
 // Throws InputError with a message naming the file or the directory; nothing is
 // written.
-CampaignTarget resolve_campaign_target(const std::string &target,
-                                       const std::string &dir,
-                                       bool allow_large);
+CampaignTarget resolve_campaign_target(const std::string &target, const std::string &dir, bool allow_large);
 
-} // namespace fracsph::campaign
+}  // namespace fracsph::campaign
