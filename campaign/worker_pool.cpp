@@ -273,6 +273,12 @@ int run_pool(Store& store, const PoolOptions& o) {
   bool exhausted = false;
   auto last_lease = std::chrono::steady_clock::now();
   auto last_tick = last_lease;
+  const auto run_start = last_lease;
+  auto finished_jobs = [&store] {
+    const Counts c = store.counts();
+    return c.by_state.at("done") + c.by_state.at("unstable") + c.by_state.at("failed");
+  };
+  const long long finished_before = finished_jobs();
 
   auto reap = [&](bool block, bool stopping) {
     while (!running.empty()) {
@@ -350,11 +356,17 @@ int run_pool(Store& store, const PoolOptions& o) {
   }
   progress.end();
   const Counts c = store.counts();
-  if (!o.quiet)
+  // The campaign's own timing: the throughput benchmark (bench/campaign-throughput.sh) reads it.
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
+  const long long ran = finished_jobs() - finished_before;
+  if (!o.quiet) {
     std::fprintf(stderr, "%s: %lld done, %lld unstable, %lld failed, %lld pending of %lld jobs\n",
                  stopped ? "interrupted" : "finished", static_cast<long long>(c.by_state.at("done")),
                  static_cast<long long>(c.by_state.at("unstable")), static_cast<long long>(c.by_state.at("failed")),
                  static_cast<long long>(c.by_state.at("pending")), static_cast<long long>(c.total));
+    std::fprintf(stderr, "this run: %lld jobs in %.2f s wall with %d workers (%.3f jobs/s)\n", ran, wall, o.workers,
+                 wall > 0 ? static_cast<double>(ran) / wall : 0.0);
+  }
   if (stopped) return kExitInterrupted;
   return c.by_state.at("failed") > 0 ? kExitFailed : kExitOk;
 }
