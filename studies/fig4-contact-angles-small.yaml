@@ -1,7 +1,7 @@
 # Paper Fig. 4 at the smallest of the shipped radii only (R = 1.77 h, the paper's smallest drop):
-# the static contact angle against s_fs at Bo = 1, 7 jobs, about 35 minutes on one core. The
-# committed report reports/fig4-contact-angles-small/ comes from this study; the full
-# fig4-contact-angles.yaml (3 radii, 21 jobs) adds the resolution check.
+# the static contact angle against s_fs at Bo = 1, 7 jobs, a few minutes on 2 cores. The full
+# fig4-contact-angles.yaml (3 radii, 21 jobs; its report is reports/fig4-contact-angles/) adds
+# the resolution check.
 study: fig4-contact-angles-small
 scene: sessile_droplet
 bond: 1.0

@@ -1,0 +1,11 @@
+# Paper Fig. 4: static contact angle against the fluid-solid strength s_fs, Bo = 1, for several
+# drop radii (resolution independence). physics.md bands: 10-40 deg at 0.05, 50-90 at 0.03,
+# 105-145 at 0.01, > 120 at 0.001. 21 jobs; the R = 3.5 h ones dominate (about an hour on 2 cores).
+study: fig4-contact-angles
+scene: sessile_droplet
+bond: 1.0
+fluid: {s_ff: 0.05, viscosity: 0.03}
+stop: {end_time: 900}
+grid:
+  droplet_radius_h: [1.77, 2.5, 3.5]
+  wall.s_fs: [0.001, 0.005, 0.01, 0.02, 0.03, 0.04, 0.05]
