@@ -4,7 +4,7 @@
 # loop, the ceiling), then BM_WholeStep/<N>/1 and /2 of build/bench/bench_step. Prints the
 # neighbour entries per second of each and fracsph's ratios to both.
 #   bench/compare-lammps.sh            (N=46: 46³ = 97 336 particles)
-#   N=22 NWARM=100 NRUN=200 MIN_TIME=5 bench/compare-lammps.sh
+#   N=22 NWARM=100 NRUN=200 MIN_TIME=5 ROUNDS=1 bench/compare-lammps.sh
 # Entries/s = N × mean neighbours within h (LAMMPS: compute coord/atom, cutoff 1, after the run;
 # fracsph: the same count from its lists) × steps / loop seconds; a step counted once.
 # Installs LAMMPS if missing (bench/lammps-install.sh: Debian's `lammps` for lj/cut, an SPH build
@@ -17,6 +17,7 @@ N=${N:-46}
 NWARM=${NWARM:-100}
 NRUN=${NRUN:-200}
 MIN_TIME=${MIN_TIME:-5}
+ROUNDS=${ROUNDS:-3}
 BUILD=${BUILD:-$root/build}
 lock=${FRACSPH_BUILD_LOCK:-/tmp/fracsph-build.lock}
 export FRACSPH_BUILD_LOCK=$lock
@@ -113,18 +114,22 @@ EOF
 run_lammps() {  # binary input log
   (cd "$work" && flock "$lock" "$1" -in "$2" -var N "$N" -var nwarm "$NWARM" -var nrun "$NRUN" -log "$3" -screen none)
 }
-echo "LAMMPS SPH ($LMP_SPH), N = $N³ ..." >&2
-run_lammps "$LMP_SPH" sph.in sph.log
-echo "LAMMPS lj/cut ($LMP) ..." >&2
-run_lammps "$LMP" lj.in lj.log
-echo "fracsph BM_WholeStep ..." >&2
+# Rounds interleave the three programs, so a slow spell of this shared machine hits all of them
+# alike; each round's ratios are printed, and their median.
 particles=$((N * N * N))
-flock "$lock" "$BUILD/bench/bench_step" --benchmark_filter="^BM_WholeStep/$particles/[12]/" \
-  --benchmark_min_time="$MIN_TIME" --benchmark_format=json > "$work/fracsph.json" 2> /dev/null
+for ((r = 1; r <= ROUNDS; r++)); do
+  echo "round $r/$ROUNDS: LAMMPS SPH ($LMP_SPH), N = $N³ ..." >&2
+  run_lammps "$LMP_SPH" sph.in "sph.$r.log"
+  echo "round $r/$ROUNDS: LAMMPS lj/cut ($LMP) ..." >&2
+  run_lammps "$LMP" lj.in "lj.$r.log"
+  echo "round $r/$ROUNDS: fracsph BM_WholeStep ..." >&2
+  flock "$lock" "$BUILD/bench/bench_step" --benchmark_filter="^BM_WholeStep/$particles/[12]/" \
+    --benchmark_min_time="$MIN_TIME" --benchmark_format=json > "$work/fracsph.$r.json" 2> /dev/null
+done
 
-python3 - "$work" "$NRUN" << 'EOF'
-import json, re, sys
-work, nrun = sys.argv[1], int(sys.argv[2])
+python3 - "$work" "$NRUN" "$ROUNDS" << 'EOF'
+import json, re, statistics, sys
+work, nrun, rounds = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
 
 def lammps(log):
     text = open(f"{work}/{log}").read()
@@ -134,23 +139,37 @@ def lammps(log):
     cn = float(re.findall(r"^\s*\d+\s+([0-9.eE+-]+)\s*$", text.split("c_cnavg")[-1], re.M)[0])
     return dict(atoms=atoms, neigh=cn, ms=1e3 * secs / steps, rate=atoms * cn * steps / secs)
 
-sph, lj = lammps("sph.log"), lammps("lj.log")
-bench = json.load(open(f"{work}/fracsph.json"))
-ctx = bench["context"]
-rows = [("LAMMPS sph/rhosum + sph/taitwater, 1 core", sph), ("LAMMPS lj/cut 1.0, 1 core", lj)]
-ours = {}
-for b in bench["benchmarks"]:
-    threads = int(b["name"].split("/")[2])
-    ours[threads] = dict(atoms=int(b["particles"]), neigh=b["neighbours_within_h"], ms=b["real_time"],
-                         rate=b["neighbour_entries_per_s"])
-    rows.append((f"fracsph {b['name']}", ours[threads]))
-print(f"host: {ctx.get('host_name')}, {ctx.get('num_cpus')} CPUs @ {ctx.get('mhz_per_cpu')} MHz, {ctx.get('date')}")
-print(f"{'case':58s} {'N':>8s} {'nbrs<h':>7s} {'ms/step':>9s} {'M entries/s':>12s}")
-for name, r in rows:
-    print(f"{name:58s} {r['atoms']:8d} {r['neigh']:7.1f} {r['ms']:9.1f} {r['rate'] / 1e6:12.1f}")
-one = ours[1]["rate"]
-print(f"fracsph 1 thread / LAMMPS SPH    = {one / sph['rate']:.2f}   (target >= 2)")
-print(f"fracsph 1 thread / LAMMPS lj/cut = {one / lj['rate']:.2f}   (target >= 0.5)")
-if 2 in ours:
-    print(f"fracsph 2 threads / 1 thread     = {ours[2]['rate'] / one:.2f}   (target >= 1.8)")
+ratios = {"sph": [], "lj": [], "threads": []}
+for r in range(1, rounds + 1):
+    sph, lj = lammps(f"sph.{r}.log"), lammps(f"lj.{r}.log")
+    bench = json.load(open(f"{work}/fracsph.{r}.json"))
+    ctx = bench["context"]
+    rows = [("LAMMPS sph/rhosum + sph/taitwater, 1 core", sph), ("LAMMPS lj/cut 1.0, 1 core", lj)]
+    ours = {}
+    for b in bench["benchmarks"]:
+        threads = int(b["name"].split("/")[2])
+        ours[threads] = dict(atoms=int(b["particles"]), neigh=b["neighbours_within_h"], ms=b["real_time"],
+                             rate=b["neighbour_entries_per_s"])
+        rows.append((f"fracsph {b['name']}", ours[threads]))
+    print(f"round {r}: host {ctx.get('host_name')}, {ctx.get('num_cpus')} CPUs @ {ctx.get('mhz_per_cpu')} MHz, "
+          f"{ctx.get('date')}")
+    print(f"{'case':58s} {'N':>8s} {'nbrs<h':>7s} {'ms/step':>9s} {'M entries/s':>12s}")
+    for name, row in rows:
+        print(f"{name:58s} {row['atoms']:8d} {row['neigh']:7.1f} {row['ms']:9.1f} {row['rate'] / 1e6:12.1f}")
+    one = ours[1]["rate"]
+    ratios["sph"].append(one / sph["rate"])
+    ratios["lj"].append(one / lj["rate"])
+    if 2 in ours:
+        ratios["threads"].append(ours[2]["rate"] / one)
+    print()
+
+def show(label, key, target):
+    vals = ratios[key]
+    if vals:
+        each = ", ".join(f"{v:.2f}" for v in vals)
+        print(f"{label} = {statistics.median(vals):.2f} median of [{each}]   (target >= {target})")
+
+show("fracsph 1 thread / LAMMPS SPH   ", "sph", 2)
+show("fracsph 1 thread / LAMMPS lj/cut", "lj", 0.5)
+show("fracsph 2 threads / 1 thread    ", "threads", 1.8)
 EOF
