@@ -13,6 +13,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -108,6 +109,11 @@ pid_t spawn_worker(const PoolOptions& o, const Claim& c) {
       const rlimit limit{bytes, bytes};
       ::setrlimit(RLIMIT_AS, &limit);
     }
+    // OpenMP threads that sleep at barriers instead of spinning, unless the user chose: workers
+    // share the cores, and a spinning thread burns the core its sibling (or another worker)
+    // needs. Measured (BM_WholeStep/10648/2): idle 18.3 ms passive against 19.2 ms default; with
+    // the other core busy 32.9 ms against 43.0 ms. Results do not depend on it.
+    ::setenv("OMP_WAIT_POLICY", "passive", 0);
     // Default dispositions for the worker; it installs its own.
     signal(SIGINT, SIG_DFL);
     signal(SIGTERM, SIG_DFL);
