@@ -132,7 +132,9 @@ std::optional<Section> contact_angle_section(const CampaignData& c, std::vector<
   s.title = "Static contact angles (paper Fig. 4)";
   s.text = "theta from the hull fit at the wall where it exists, else the spherical cap 2 atan(H/a); both estimates "
            "and their spread are in the table. Inclined-wall jobs give their static angle, measured before gravity "
-           "acts. Paper: 25 deg at s_fs = 0.05, 60 deg at 0.03, 120-140 deg at 0.001 (dashed).";
+           "acts; the column settled says whether the drop had stopped changing shape by then (height drift at most "
+           "1% over the last 30 time units); unsettled angles are plotted but not averaged into the scaling table. "
+           "Paper: 25 deg at s_fs = 0.05, 60 deg at 0.03, 120-140 deg at 0.001 (dashed).";
   auto series = grouped(c, "droplet_radius_h", "R/h", [](const JobRecord& j, double& x, double& y, double&) {
     auto sfs = j.number("wall.s_fs");
     auto th = contact_angle(j);

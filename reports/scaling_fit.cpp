@@ -110,6 +110,7 @@ nlohmann::json ScalingFit::to_json() const {
   j["r_squared"] = opt(line ? std::optional(line->r_squared) : std::nullopt);
   j["static_contact_angle_deg"] = opt(static_contact_angle_deg);
   j["static_contact_angle_stderr"] = opt(static_contact_angle_stderr);
+  j["static_contact_angle_unsettled"] = static_contact_angle_unsettled;
   j["points"] = nlohmann::json::array();
   for (std::size_t i = 0; i < points.size(); ++i)
     j["points"].push_back({{"job", points[i].job},
@@ -156,6 +157,10 @@ std::vector<ScalingFit> fit_scaling_law(const CampaignData& c) {
     int n = 0;
     for (const auto& j : c.jobs) {
       if (j.state != "done" || j.value_text(spec.group_by) != g) continue;
+      if (const auto drift = j.scalar("static_height_drift"); drift && *drift > kSettledHeightDrift) {
+        ++fit.static_contact_angle_unsettled;
+        continue;
+      }
       auto th = j.scalar("static_contact_angle_fit_deg");
       if (!th || !std::isfinite(*th)) th = j.scalar("contact_angle_deg");
       if (!th || !std::isfinite(*th)) continue;

@@ -42,8 +42,10 @@ struct ScalingFit {
   std::vector<Exclusion> excluded;
   std::optional<LineFit> line;       // slope = gamma, intercept = -delta_theta
   std::string status;                // "ok", or why there is no fit (too few points)
-  // The static contact angle of the system: mean over its done jobs (measured before gravity).
+  // The static contact angle of the system: mean over its done jobs (measured before gravity),
+  // leaving out the drops that were still changing shape when gravity came on (their count).
   std::optional<double> static_contact_angle_deg, static_contact_angle_stderr;
+  int static_contact_angle_unsettled = 0;
 
   [[nodiscard]] std::optional<double> gamma() const { return line ? std::optional(line->slope) : std::nullopt; }
   [[nodiscard]] std::optional<double> delta_theta() const {
@@ -51,6 +53,11 @@ struct ScalingFit {
   }
   [[nodiscard]] nlohmann::json to_json() const;
 };
+
+// An inclined-wall drop whose height changed by more than this (relative, over the 30 time units
+// before gravity; result static_height_drift) had not reached its static shape: its angle is not
+// a static contact angle (measured: 1.5–15% at the default 150 time units of set-up).
+inline constexpr double kSettledHeightDrift = 0.01;
 
 // One fit per group of the campaign's jobs (study fit spec, or the defaults for a sliding-drop
 // study without one). Jobs without a capillary number count as excluded, with the reason.

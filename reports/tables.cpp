@@ -137,13 +137,14 @@ Table fits_table(const std::vector<ScalingFit>& fits) {
   Table t;
   t.title = "Scaling-law fits: Ca = gamma Bo sin(alpha) - delta_theta (paper eq. 10)";
   const std::string g = fits.empty() ? "group" : fits.front().group_key;
-  t.columns = {g,          "static_contact_angle_deg", "static_contact_angle_stderr", "gamma", "gamma_stderr",
+  t.columns = {g,          "static_contact_angle_deg", "static_contact_angle_stderr", "static_contact_angle_unsettled",
+               "gamma",      "gamma_stderr",
                "gamma_ci95", "delta_theta", "delta_theta_stderr", "delta_theta_ci95", "r_squared", "n", "n_excluded",
                "status"};
   for (const auto& f : fits) {
     const auto* l = f.line ? &*f.line : nullptr;
     t.add_row({f.group_value, number_cell(f.static_contact_angle_deg), number_cell(f.static_contact_angle_stderr),
-               number_cell(f.gamma()), number_cell(l ? l->slope_stderr : std::nullopt),
+               Cell{static_cast<double>(f.static_contact_angle_unsettled)}, number_cell(f.gamma()), number_cell(l ? l->slope_stderr : std::nullopt),
                number_cell(l ? l->slope_ci95 : std::nullopt), number_cell(f.delta_theta()),
                number_cell(l ? l->intercept_stderr : std::nullopt), number_cell(l ? l->intercept_ci95 : std::nullopt),
                number_cell(l ? std::optional(l->r_squared) : std::nullopt),
@@ -196,11 +197,24 @@ Table results_table(const CampaignData& c) {
   return t;
 }
 
+namespace {
+// "yes" / "no (height drift 4.8%)" for a drop on an inclined wall; empty for a sessile drop (its
+// angle is taken once it is stationary).
+Cell settled_cell(const JobRecord& j) {
+  const auto drift = j.scalar("static_height_drift");
+  if (!drift) return Cell{std::string()};
+  if (*drift <= kSettledHeightDrift) return Cell{std::string("yes")};
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "no (height drift %.1f%%)", 100.0 * *drift);
+  return Cell{std::string(buf)};
+}
+}  // namespace
+
 Table contact_angles_table(const CampaignData& c) {
   Table t;
   t.title = "Static contact angles";
-  t.columns = {"job",     "state", "wall.s_fs", "droplet_radius_h", "bond", "contact_angle_deg",
-               "fit_deg", "cap_deg", "spread_deg"};
+  t.columns = {"job",     "state",   "wall.s_fs",  "droplet_radius_h", "bond", "contact_angle_deg",
+               "fit_deg", "cap_deg", "spread_deg", "settled"};
   for (const auto& j : c.jobs) {
     if (!j.number("wall.s_fs")) continue;
     const bool inclined = j.scalar("static_contact_angle_fit_deg").has_value();
@@ -211,7 +225,7 @@ Table contact_angles_table(const CampaignData& c) {
     if (!spread && fit && cap && std::isfinite(*fit) && std::isfinite(*cap)) spread = std::abs(*fit - *cap);
     t.add_row({j.id, j.state, number_cell(j.number("wall.s_fs")), number_cell(j.number("droplet_radius_h")),
                number_cell(j.number("bond")), number_cell(theta), number_cell(fit), number_cell(cap),
-               number_cell(spread)});
+               number_cell(spread), settled_cell(j)});
   }
   return t;
 }

@@ -117,7 +117,10 @@ fs::path synthetic_sliding_campaign(const std::string& name, double noise) {
                              {"bond_number", bo},
                              {"steady", 1.0},
                              {"film_fraction", 0.0},
-                             {"static_contact_angle_fit_deg", sfs < 0.02 ? 120.0 : 77.0},
+                             // every fourth drop had not settled when gravity came on: its
+                             // angle (150°) must not enter the system's static angle
+                             {"static_contact_angle_fit_deg", k % 4 == 1 ? 150.0 : sfs < 0.02 ? 120.0 : 77.0},
+                             {"static_height_drift", k % 4 == 1 ? 0.05 : 0.002},
                              {"dt_limit", "sound_speed"},
                              {"code_version", "synthetic"}};
     nlohmann::json file = {{"token", claim->token}, {"result", result}, {"wall_seconds", 1.0 + static_cast<double>(k)}};
@@ -196,6 +199,8 @@ TEST(ScalingFit, RecoversGammaAndDeltaThetaPerSystemAndListsExclusions) {
   }
   EXPECT_EQ(excluded, 2u);
   EXPECT_EQ(used, 22u);
+  // k = 1, 5, …, 21: six done drops unsettled, none averaged.
+  EXPECT_EQ(fits[0].static_contact_angle_unsettled + fits[1].static_contact_angle_unsettled, 6);
 
   // `fracsph fit` stores one row per system; a second fit replaces them.
   ASSERT_EQ(fracsph::testing::run_fracsph("fit " + dir.string()).code, 0);
