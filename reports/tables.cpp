@@ -137,14 +137,14 @@ Table fits_table(const std::vector<ScalingFit>& fits) {
   Table t;
   t.title = "Scaling-law fits: Ca = gamma Bo sin(alpha) - delta_theta (paper eq. 10)";
   const std::string g = fits.empty() ? "group" : fits.front().group_key;
-  t.columns = {g,          "static_contact_angle_deg", "static_contact_angle_stderr", "static_contact_angle_unsettled",
-               "gamma",      "gamma_stderr",
-               "gamma_ci95", "delta_theta", "delta_theta_stderr", "delta_theta_ci95", "r_squared", "n", "n_excluded",
-               "status"};
+  t.columns = {g, "static_contact_angle_deg", "static_contact_angle_stderr", "static_contact_angle_unsettled",
+               "gamma", "gamma_stderr", "gamma_ci95", "delta_theta", "delta_theta_stderr", "delta_theta_ci95",
+               "r_squared", "n", "n_excluded", "status"};
   for (const auto& f : fits) {
     const auto* l = f.line ? &*f.line : nullptr;
     t.add_row({f.group_value, number_cell(f.static_contact_angle_deg), number_cell(f.static_contact_angle_stderr),
-               Cell{static_cast<double>(f.static_contact_angle_unsettled)}, number_cell(f.gamma()), number_cell(l ? l->slope_stderr : std::nullopt),
+               Cell{static_cast<double>(f.static_contact_angle_unsettled)}, number_cell(f.gamma()),
+               number_cell(l ? l->slope_stderr : std::nullopt),
                number_cell(l ? l->slope_ci95 : std::nullopt), number_cell(f.delta_theta()),
                number_cell(l ? l->intercept_stderr : std::nullopt), number_cell(l ? l->intercept_ci95 : std::nullopt),
                number_cell(l ? std::optional(l->r_squared) : std::nullopt),

@@ -39,7 +39,8 @@ void compute_density(Particles& p, NeighborList& nl, const EquationOfState& eos,
   // lists; all its entries are valid particle indices at all times, so masked lanes may read
   // any of them.
   // The index only grows (build_lists_from_reference), so after the first builds this is a
-  // no-op; growth zero-fills only the new tail (a full re-fill was ~6% of a step in the profile).
+  // no-op; growth zero-fills only the new tail (the re-fill's memset was 5.8% of the profiled
+  // benchmark process, set-up included).
   // A new particle count starts afresh, so no stale index ≥ n survives.
   if (nl.within_count.size() != n) {
     nl.within_count.assign(n, 0u);
