@@ -82,7 +82,11 @@ int run_campaign(const RunArgs& a) {
     if (existing) {
       std::string refusal;  // compared with the campaign in DIR before anything is written
       {
-        Store old(db_path, true);
+        // Read-write, under the lock: opening completes the schema of a campaign.db whose
+        // coordinator was killed between creating the file and committing its tables (kill -9
+        // at a random moment hit that window: "no such table: studies" on resume). Such a
+        // database is an empty campaign; the schema is not data, so nothing stored changes.
+        Store old(db_path);
         refusal = study_refusal(old, study, dir);
       }
       if (!refusal.empty() && !a.fresh) {

@@ -504,18 +504,17 @@ int submit(const SubmitArgs& a) {
     const std::int64_t max_array = query_max_array_size();  // reach Slurm before writing anything
     dir = fs::weakly_canonical(fs::absolute(dir)).string();  // the tasks run elsewhere: an absolute path
     const std::string db_path = dir + "/" + kCampaignDbName;
-    if (fs::exists(db_path)) {
-      Store old(db_path, true);
-      if (const std::string why = study_refusal(old, study, dir); !why.empty()) {
-        std::cerr << "fracsph: error: " << study_path << ": changed study: " << why
-                  << "; use another --dir, or `fracsph run " << study_path << " --dir " << dir
-                  << " --new` to move the old campaign aside\n";
-        return kExitBadInput;
-      }
-    }
     fs::create_directories(dir);
     CoordinatorLock lock(dir);
+    // Opened read-write under the lock before the comparison: see run_campaign (a campaign.db
+    // left without its schema by a killed coordinator is an empty campaign, not an error).
     Store store(db_path);
+    if (const std::string why = study_refusal(store, study, dir); !why.empty()) {
+      std::cerr << "fracsph: error: " << study_path << ": changed study: " << why
+                << "; use another --dir, or `fracsph run " << study_path << " --dir " << dir
+                << " --new` to move the old campaign aside\n";
+      return kExitBadInput;
+    }
     if (!t.target_is_dir) write_file_atomically(dir + "/" + study_copy_name(study_path), study.text);
     store.add_study_version(study);
     const std::size_t added = store.insert_jobs(study);

@@ -219,6 +219,20 @@ TEST(Campaign, KillNineOfTheCoordinatorThenResumeEqualsUninterrupted) {
   fs::remove_all(d);
 }
 
+// A coordinator killed between creating campaign.db and committing its schema leaves an empty
+// database file (seen in CI: the random kill -9 above hit that window, and the resume failed with
+// "no such table: studies"). Resuming treats it as an empty campaign.
+TEST(Campaign, ResumesFromADatabaseFileWithoutItsSchema) {
+  const fs::path d = temp_dir("empty_db");
+  const std::string s = write(d / "s.yaml", "study: e\nscene: test_fast\ngrid:\n  value: [1, 2]\n");
+  fs::create_directories(d / "c");
+  { std::ofstream(d / "c" / "campaign.db"); }  // 0 bytes: what SQLite leaves before the first commit
+  const CliRun r = run_fracsph("run " + s + " -j 2 --quiet --dir " + (d / "c").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(states_of(d / "c")["done"], 2);
+  fs::remove_all(d);
+}
+
 TEST(Campaign, CtrlCReturnsJobsToPendingAndResumes) {
   const fs::path d = temp_dir("sigint");
   const std::string s = write(d / "s.yaml", kFastStudy);
