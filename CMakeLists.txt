@@ -33,6 +33,15 @@ if(FRACSPH_NATIVE)
   add_compile_options(-march=native -mprefer-vector-width=512)
 endif()
 add_compile_options(-fno-math-errno)
+# Sources that use Eigen's dense solvers: with -march=native (AVX-512), GCC 12 reports a false
+# -Wmaybe-uninitialized inside its own avx512fintrin.h as inlined into Eigen's packet math (the
+# `__m512d __Y = __Y;` idiom of _mm512_undefined_pd), and in the sanitizer build also
+# -Wuninitialized; it says nothing about our code.
+function(fracsph_eigen_sources)
+  if(FRACSPH_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized;-Wno-uninitialized")
+  endif()
+endfunction()
 if(FRACSPH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
