@@ -145,6 +145,17 @@ void BM_ForcePass(benchmark::State& state) {
   report(state, s);
 }
 
+// Neighbour upkeep alone: x_ref := x, reorder by cell, the lists (what a step pays when due).
+void BM_NeighbourBuild(benchmark::State& state) {
+  SimulationState s;
+  periodic_liquid(s, side_for(state.range(0)), static_cast<int>(state.range(1)));
+  for (auto _ : state) {
+    rebuild_neighbor_list(s.particles, s.neighbors, s.threads);
+    benchmark::DoNotOptimize(s.neighbors.index.data());
+  }
+  report(state, s);
+}
+
 // Whole step: kick, drift, neighbour upkeep (staleness check, rebuilds with reordering when
 // due), density pass, force pass, kick, time-step choice.
 void whole_step(benchmark::State& state, SimulationState& s) {
@@ -159,6 +170,16 @@ void whole_step(benchmark::State& state, SimulationState& s) {
 
 void BM_WholeStep(benchmark::State& state) {
   SimulationState s;
+  periodic_liquid(s, side_for(state.range(0)), static_cast<int>(state.range(1)));
+  whole_step(state, s);
+}
+
+// The same at the Verlet skin of the LAMMPS inputs in compare-lammps.sh (`neighbor 0.1 bin`):
+// the like-for-like comparison with the peer. A thinner skin means fewer candidates per pass and
+// more frequent rebuilds; fracsph's default (neighbors.skin = 0.2) is BM_WholeStep.
+void BM_WholeStepPeerSkin(benchmark::State& state) {
+  SimulationState s;
+  s.neighbors.skin = 0.1;
   periodic_liquid(s, side_for(state.range(0)), static_cast<int>(state.range(1)));
   whole_step(state, s);
 }
@@ -179,7 +200,9 @@ void sizes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_DensityPass)->Apply(sizes);
 BENCHMARK(BM_ForcePass)->Apply(sizes);
+BENCHMARK(BM_NeighbourBuild)->Apply(sizes);
 BENCHMARK(BM_WholeStep)->Apply(sizes);
+BENCHMARK(BM_WholeStepPeerSkin)->Apply(sizes);
 // 10⁶ particles: ~1.5 GB and seconds per step; a few steps suffice.
 BENCHMARK(BM_WholeStep)->Args({1000000, 1})->Args({1000000, 2})->Iterations(5)->Unit(benchmark::kMillisecond)->UseRealTime();
 // Scaling series, one thread: cost per particle-step and per entry from 10³ to 10⁶.

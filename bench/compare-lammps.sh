@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # fracsph's whole step side by side with LAMMPS on the same ~97k-particle periodic liquid, in one
 # run: LAMMPS SPH (sph/rhosum + sph/taitwater, the SPH peer) and LAMMPS lj/cut (one bare pair
-# loop, the ceiling), then BM_WholeStep/<N>/1 and /2 of build/bench/bench_step. Prints the
-# neighbour entries per second of each and fracsph's ratios to both.
+# loop, the ceiling), then BM_WholeStepPeerSkin/<N>/{1,2} (fracsph at the inputs' skin 0.1 h: the
+# like-for-like ratios) and BM_WholeStep/<N>/{1,2} (fracsph's default skin 0.2 h) of
+# build/bench/bench_step. Prints the neighbour entries per second of each and fracsph's ratios.
 #   bench/compare-lammps.sh            (N=46: 46³ = 97 336 particles)
 #   N=22 NWARM=100 NRUN=200 MIN_TIME=5 ROUNDS=1 bench/compare-lammps.sh
 # Entries/s = N × mean neighbours within h (LAMMPS: compute coord/atom, cutoff 1, after the run;
@@ -123,7 +124,7 @@ for ((r = 1; r <= ROUNDS; r++)); do
   echo "round $r/$ROUNDS: LAMMPS lj/cut ($LMP) ..." >&2
   run_lammps "$LMP" lj.in "lj.$r.log"
   echo "round $r/$ROUNDS: fracsph BM_WholeStep ..." >&2
-  flock "$lock" "$BUILD/bench/bench_step" --benchmark_filter="^BM_WholeStep/$particles/[12]/" \
+  flock "$lock" "$BUILD/bench/bench_step" --benchmark_filter="^BM_WholeStep(PeerSkin)?/$particles/[12]/" \
     --benchmark_min_time="$MIN_TIME" --benchmark_format=json > "$work/fracsph.$r.json" 2> /dev/null
 done
 
@@ -139,7 +140,9 @@ def lammps(log):
     cn = float(re.findall(r"^\s*\d+\s+([0-9.eE+-]+)\s*$", text.split("c_cnavg")[-1], re.M)[0])
     return dict(atoms=atoms, neigh=cn, ms=1e3 * secs / steps, rate=atoms * cn * steps / secs)
 
-ratios = {"sph": [], "lj": [], "threads": []}
+# Two fracsph cases: BM_WholeStepPeerSkin (skin 0.1 h, the `neighbor 0.1` of both LAMMPS inputs:
+# the like-for-like ratios) and BM_WholeStep (fracsph's default skin 0.2 h).
+ratios = {k: [] for k in ("sph", "lj", "threads", "sph_default", "threads_default")}
 for r in range(1, rounds + 1):
     sph, lj = lammps(f"sph.{r}.log"), lammps(f"lj.{r}.log")
     bench = json.load(open(f"{work}/fracsph.{r}.json"))
@@ -147,20 +150,24 @@ for r in range(1, rounds + 1):
     rows = [("LAMMPS sph/rhosum + sph/taitwater, 1 core", sph), ("LAMMPS lj/cut 1.0, 1 core", lj)]
     ours = {}
     for b in bench["benchmarks"]:
-        threads = int(b["name"].split("/")[2])
-        ours[threads] = dict(atoms=int(b["particles"]), neigh=b["neighbours_within_h"], ms=b["real_time"],
-                             rate=b["neighbour_entries_per_s"])
-        rows.append((f"fracsph {b['name']}", ours[threads]))
+        kind, _, threads = b["name"].split("/")[:3]
+        ours[(kind, int(threads))] = dict(atoms=int(b["particles"]), neigh=b["neighbours_within_h"],
+                                          ms=b["real_time"], rate=b["neighbour_entries_per_s"])
+        rows.append((f"fracsph {b['name']}", ours[(kind, int(threads))]))
     print(f"round {r}: host {ctx.get('host_name')}, {ctx.get('num_cpus')} CPUs @ {ctx.get('mhz_per_cpu')} MHz, "
           f"{ctx.get('date')}")
     print(f"{'case':58s} {'N':>8s} {'nbrs<h':>7s} {'ms/step':>9s} {'M entries/s':>12s}")
     for name, row in rows:
         print(f"{name:58s} {row['atoms']:8d} {row['neigh']:7.1f} {row['ms']:9.1f} {row['rate'] / 1e6:12.1f}")
-    one = ours[1]["rate"]
+    one = ours[("BM_WholeStepPeerSkin", 1)]["rate"]
     ratios["sph"].append(one / sph["rate"])
     ratios["lj"].append(one / lj["rate"])
-    if 2 in ours:
-        ratios["threads"].append(ours[2]["rate"] / one)
+    if ("BM_WholeStepPeerSkin", 2) in ours:
+        ratios["threads"].append(ours[("BM_WholeStepPeerSkin", 2)]["rate"] / one)
+    default = ours[("BM_WholeStep", 1)]["rate"]
+    ratios["sph_default"].append(default / sph["rate"])
+    if ("BM_WholeStep", 2) in ours:
+        ratios["threads_default"].append(ours[("BM_WholeStep", 2)]["rate"] / default)
     print()
 
 def show(label, key, target):
@@ -169,7 +176,11 @@ def show(label, key, target):
         each = ", ".join(f"{v:.2f}" for v in vals)
         print(f"{label} = {statistics.median(vals):.2f} median of [{each}]   (target >= {target})")
 
+print("like for like (fracsph at the peers' skin 0.1 h, BM_WholeStepPeerSkin):")
 show("fracsph 1 thread / LAMMPS SPH   ", "sph", 2)
 show("fracsph 1 thread / LAMMPS lj/cut", "lj", 0.5)
 show("fracsph 2 threads / 1 thread    ", "threads", 1.8)
+print("fracsph's default skin 0.2 h (BM_WholeStep):")
+show("fracsph 1 thread / LAMMPS SPH   ", "sph_default", 2)
+show("fracsph 2 threads / 1 thread    ", "threads_default", 1.8)
 EOF

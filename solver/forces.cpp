@@ -5,6 +5,20 @@
 
 #include "solver/kernel.hpp"
 
+#if defined(__AVX2__)
+// GCC 12 reports a false -Wmaybe-uninitialized inside its own avx512fintrin.h (the
+// `__m512d __Y = __Y;` idiom of _mm512_undefined_pd); the warning's location is the header.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
+#include <immintrin.h>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+#endif
+
 namespace fracsph::solver {
 
 // Both pair loops share one shape (profiled hot spots; see bench/README.md):
@@ -28,6 +42,47 @@ void pack_positions(const Particles& p, NeighborList& nl, int threads) {
     q[i].y = p.y[i];
     q[i].z = p.z[i];
   }
+}
+
+// The 8 packed records of a lane-chunk's neighbours, field-major: f[field][lane] (fields in
+// PackedParticle order: x, y, z, vx, vy, vz, p_rho2, inv_rho). The arithmetic loops then read
+// contiguous lanes instead of gathering. With AVX-512 the 8 records are 8 full-line loads and an
+// 8×8 transpose (24 shuffles), which replaced 64 scalar loads-and-inserts (GCC does not use
+// vgatherdpd on AMD); otherwise plain loads. Both give the same values, so the same sums.
+struct NeighbourLanes {
+  alignas(64) double f[8][kPairLanes];
+};
+static_assert(sizeof(PackedParticle) == 8 * sizeof(double) && kPairLanes == 8);
+
+// fields: how many leading fields are needed (3: positions only, 8: all).
+template <int fields>
+inline void load_neighbours(const PackedParticle* __restrict q, const std::uint32_t* __restrict j, NeighbourLanes& out) {
+#if defined(__AVX2__)
+  // 4×4 transposes of 256-bit halves (the arithmetic loops run on 256-bit vectors: a 512-bit
+  // store read back as two 256-bit halves stalls store forwarding).
+  const double* base = &q[0].x;
+  for (int half = 0; half < 8; half += 4) {      // field groups 0–3 and 4–7
+    if (half == 4 && fields <= 4) break;
+    for (int g = 0; g < 8; g += 4) {              // lanes 0–3 and 4–7
+      __m256d r0 = _mm256_load_pd(base + 8 * static_cast<std::size_t>(j[g + 0]) + half);
+      __m256d r1 = _mm256_load_pd(base + 8 * static_cast<std::size_t>(j[g + 1]) + half);
+      __m256d r2 = _mm256_load_pd(base + 8 * static_cast<std::size_t>(j[g + 2]) + half);
+      __m256d r3 = _mm256_load_pd(base + 8 * static_cast<std::size_t>(j[g + 3]) + half);
+      const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1);  // f0 f0 f2 f2 / f1 f1 f3 f3
+      const __m256d t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
+      _mm256_store_pd(out.f[half + 0] + g, _mm256_permute2f128_pd(t0, t2, 0x20));
+      _mm256_store_pd(out.f[half + 1] + g, _mm256_permute2f128_pd(t1, t3, 0x20));
+      _mm256_store_pd(out.f[half + 2] + g, _mm256_permute2f128_pd(t0, t2, 0x31));
+      if (half + 3 < fields || half == 0) _mm256_store_pd(out.f[half + 3] + g, _mm256_permute2f128_pd(t1, t3, 0x31));
+    }
+  }
+#else
+  for (int l = 0; l < 8; ++l) {
+    const PackedParticle& n = q[j[l]];
+    const double v[8] = {n.x, n.y, n.z, n.vx, n.vy, n.vz, n.p_rho2, n.inv_rho};
+    for (int f = 0; f < fields; ++f) out.f[f][l] = v[f];
+  }
+#endif
 }
 
 }  // namespace
@@ -64,13 +119,16 @@ void compute_density(Particles& p, NeighborList& nl, const EquationOfState& eos,
     std::uint64_t c = b;  // next free slot of i's within-h list
     std::uint32_t discard = 0;
     for (std::uint64_t k0 = b; k0 < e; k0 += kPairLanes) {
+      // Past e: the next list or the padding (valid indices), masked below.
+      NeighbourLanes nb;
+      load_neighbours<3>(q, idx + k0, nb);
       std::uint32_t jl[kPairLanes];
       int keep[kPairLanes];
 #pragma omp simd
       for (int l = 0; l < kPairLanes; ++l) {
         const std::uint64_t k = k0 + static_cast<std::uint64_t>(l);
-        const std::uint32_t j = idx[k];  // past e: the next list or the padding, masked below
-        double dx = xi - q[j].x, dy = yi - q[j].y, dz = zi - q[j].z;
+        const std::uint32_t j = idx[k];
+        double dx = xi - nb.f[0][l], dy = yi - nb.f[1][l], dz = zi - nb.f[2][l];
         box.nearest_image(dx, dy, dz);
         const double r2 = dx * dx + dy * dy + dz * dz;
         const double w = kernel_w(std::sqrt(std::min(r2, 1.0)));  // W(r ≥ h) = 0 by itself
@@ -128,11 +186,13 @@ void compute_accelerations(Particles& p, NeighborList& nl, const ForceModel& m, 
     const std::uint64_t b = off[i], e = b + cnt[i];
     double lx[kPairLanes] = {}, ly[kPairLanes] = {}, lz[kPairLanes] = {};
     for (std::uint64_t k0 = b; k0 < e; k0 += kPairLanes) {
+      NeighbourLanes nb;
+      load_neighbours<8>(q, idx + k0, nb);
 #pragma omp simd
       for (int l = 0; l < kPairLanes; ++l) {
         const std::uint64_t k = k0 + static_cast<std::uint64_t>(l);
         const std::uint32_t j = idx[k];
-        double dx = xi - q[j].x, dy = yi - q[j].y, dz = zi - q[j].z;
+        double dx = xi - nb.f[0][l], dy = yi - nb.f[1][l], dz = zi - nb.f[2][l];
         box.nearest_image(dx, dy, dz);
         const double r2 = dx * dx + dy * dy + dz * dz;
         const bool in = (k < e) & (r2 < 1.0);
@@ -140,14 +200,14 @@ void compute_accelerations(Particles& p, NeighborList& nl, const ForceModel& m, 
         const double dw = kernel_dw(r);
         const double s = j < nf32 ? s_ff : s_fs;
         // Eq. (1) pressure (W′ < 0: repulsive) and eq. (3) pairwise force, along e_ij.
-        const double radial = central_pair_force(pi_rho2, q[j].p_rho2, s, r, dw);
+        const double radial = central_pair_force(pi_rho2, nb.f[6][l], s, r, dw);
         const double inv_r = r > 0.0 ? 1.0 / r : 0.0;
         // Eq. (2) (Morris 1997): m_j 2μ/(ρ_i ρ_j) · r W′/(r² + ε²) · (v*_i − v*_j).
-        const double visc = two_mu_inv_rhoi * q[j].inv_rho * r * dw / (r2 + eps2);
+        const double visc = two_mu_inv_rhoi * nb.f[7][l] * r * dw / (r2 + eps2);
         const double fr = in ? radial * inv_r : 0.0, fv = in ? visc : 0.0;
-        lx[l] += fr * dx + fv * (vxi - q[j].vx);
-        ly[l] += fr * dy + fv * (vyi - q[j].vy);
-        lz[l] += fr * dz + fv * (vzi - q[j].vz);
+        lx[l] += fr * dx + fv * (vxi - nb.f[3][l]);
+        ly[l] += fr * dy + fv * (vyi - nb.f[4][l]);
+        lz[l] += fr * dz + fv * (vzi - nb.f[5][l]);
       }
     }
     double fx = 0.0, fy = 0.0, fz = 0.0;

@@ -8,6 +8,9 @@
 #include <stdexcept>
 
 #include <omp.h>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 namespace fracsph::solver {
 
@@ -74,6 +77,7 @@ CellGrid make_grid(const Particles& p, const Periodicity& box, double edge) {
 struct CellRanges {
   std::vector<std::uint32_t> start;
   std::vector<std::uint32_t> order;
+  std::size_t order_first = 0;  // the kind's first particle index
 };
 
 void fill_ranges(const Particles& p, const CellGrid& g, std::size_t first, std::size_t last,
@@ -81,6 +85,7 @@ void fill_ranges(const Particles& p, const CellGrid& g, std::size_t first, std::
   const std::size_t cells = static_cast<std::size_t>(g.count());
   std::vector<std::size_t> cell_of(last - first);
   r.start.assign(cells + 1, 0);
+  r.order_first = first;
   for (std::size_t i = first; i < last; ++i) {
     cell_of[i - first] = static_cast<std::size_t>(g.cell(p.x_ref[i], p.y_ref[i], p.z_ref[i]));
     ++r.start[cell_of[i - first] + 1];
@@ -112,26 +117,87 @@ int axis_cells(const CellGrid& g, int d, long c, long out[3]) {
   return k;
 }
 
-template <class Visit>
-void for_candidates(const Particles& p, const Periodicity& box, const CellGrid& g, const CellRanges& ranges,
-                    std::size_t i, double r2max, Visit&& visit) {
-  const double xi = p.x_ref[i], yi = p.y_ref[i], zi = p.z_ref[i];
+// Positions of one kind in cell order (x[k] = x_ref[order[k]]), so that a cell's candidates are
+// contiguous and their distance check vectorises; padded by kCandidateBlock entries (copies of
+// the last one) so that a block may read past a range's end.
+inline constexpr std::uint32_t kCandidateBlock = 16;
+
+struct CellPositions {
+  std::vector<double> x, y, z;
+  std::vector<std::uint32_t> index;  // order, padded like the positions
+  std::vector<std::uint64_t> slot;   // slot[i − first] = k with order[k] = i (to skip i itself)
+};
+
+void fill_positions(const Particles& p, const CellRanges& r, CellPositions& c, int threads) {
+  const std::size_t m = r.order.size(), padded = m + kCandidateBlock;
+  c.x.resize(padded);
+  c.y.resize(padded);
+  c.z.resize(padded);
+  c.index.resize(padded);
+  c.slot.resize(m);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t k = 0; k < m; ++k) c.slot[r.order[k] - r.order_first] = k;
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t k = 0; k < padded; ++k) {
+    const std::uint32_t j = m == 0 ? 0u : r.order[std::min(k, m - 1)];
+    c.index[k] = j;
+    c.x[k] = m == 0 ? 0.0 : p.x_ref[j];
+    c.y[k] = m == 0 ? 0.0 : p.y_ref[j];
+    c.z[k] = m == 0 ? 0.0 : p.z_ref[j];
+  }
+}
+
+// Appends to out[c…] the candidates j ≠ i of the 27 cells around i that lie within r2max, in the
+// fixed order cell by cell, then by position in the cell; returns the new count. Each cell's
+// range goes kCandidateBlock at a time: the distance check is a branch-free SIMD loop (it was
+// scalar, with the kept/dropped decision on a data-dependent store, 17% of the whole-step
+// profile), then the kept indices are compacted (AVX-512: one compress per block). Needs
+// kCandidateBlock spare entries after the longest possible list in out.
+std::size_t list_candidates(const Periodicity& box, const CellGrid& g, const CellRanges& ranges,
+                            const CellPositions& cp, double xi, double yi, double zi, std::uint64_t self,
+                            double r2max, std::uint32_t* __restrict out, std::size_t c) {
   long cx[3], cy[3], cz[3];
   const int nx = axis_cells(g, 0, g.coord(xi, 0), cx), ny = axis_cells(g, 1, g.coord(yi, 1), cy),
             nz = axis_cells(g, 2, g.coord(zi, 2), cz);
+  const double* __restrict px = cp.x.data();
+  const double* __restrict py = cp.y.data();
+  const double* __restrict pz = cp.z.data();
+  const std::uint32_t* __restrict pj = cp.index.data();
   for (int a = 0; a < nx; ++a)
     for (int b = 0; b < ny; ++b)
       for (int c3 = 0; c3 < nz; ++c3) {
-        const std::size_t c = static_cast<std::size_t>((cx[a] * g.n[1] + cy[b]) * g.n[2] + cz[c3]);
-        for (std::uint32_t k = ranges.start[c]; k < ranges.start[c + 1]; ++k) {
-          const std::uint32_t j = ranges.order[k];
-          double dx = xi - p.x_ref[j], dy = yi - p.y_ref[j], dz = zi - p.z_ref[j];
-          box.nearest_image(dx, dy, dz);
-          // visit(j, keep) for every candidate: the callee stores branch-free (about half the
-          // candidates are kept, a branch on it would be mispredicted half the time).
-          visit(j, (dx * dx + dy * dy + dz * dz < r2max) & (j != i));
+        const std::size_t cell = static_cast<std::size_t>((cx[a] * g.n[1] + cy[b]) * g.n[2] + cz[c3]);
+        const std::uint32_t k1 = ranges.start[cell + 1];
+        for (std::uint32_t k0 = ranges.start[cell]; k0 < k1; k0 += kCandidateBlock) {
+          // 64-bit flags and indices only: the vector loop then runs at the width of the doubles
+          // (with 8-bit flags GCC chose 2-lane vectors).
+          alignas(64) std::int64_t keep[kCandidateBlock];
+#pragma omp simd
+          for (std::uint64_t l = 0; l < kCandidateBlock; ++l) {
+            const std::uint64_t k = k0 + l;  // past k1: the padding, dropped below
+            double dx = xi - px[k], dy = yi - py[k], dz = zi - pz[k];
+            box.nearest_image(dx, dy, dz);
+            keep[l] = static_cast<std::int64_t>((dx * dx + dy * dy + dz * dz < r2max) & (k != self) & (k < k1));
+          }
+#if defined(__AVX512F__)
+          const __m512i zero = _mm512_setzero_si512();
+          const auto mask = static_cast<__mmask16>(
+              _mm512_cmpneq_epi64_mask(_mm512_load_si512(keep), zero) |
+              (static_cast<unsigned>(_mm512_cmpneq_epi64_mask(_mm512_load_si512(keep + 8), zero)) << 8));
+          // Compress in a register, then one plain store (a compress straight to memory is
+          // microcoded and slow on AMD Zen 4); the lanes past the kept ones are overwritten later.
+          const __m512i kept = _mm512_maskz_compress_epi32(mask, _mm512_loadu_si512(pj + k0));
+          _mm512_storeu_si512(out + c, kept);
+          c += static_cast<std::size_t>(__builtin_popcount(mask));
+#else
+          for (std::uint32_t l = 0; l < kCandidateBlock; ++l) {
+            out[c] = pj[k0 + l];
+            c += static_cast<std::size_t>(keep[l]);
+          }
+#endif
         }
       }
+  return c;
 }
 
 }  // namespace
@@ -165,6 +231,9 @@ void build_lists_from_reference(Particles& p, NeighborList& nl, int threads) {
   CellRanges fluid, wall;
   fill_ranges(p, g, 0, nf, fluid);
   fill_ranges(p, g, nf, n, wall);
+  CellPositions fluid_pos, wall_pos;
+  fill_positions(p, fluid, fluid_pos, threads);
+  fill_positions(p, wall, wall_pos, threads);
   // One distance pass (there were two: count, then fill), parallel: each thread lists its
   // static block of particles into its own buffer, then copies it into place. Each particle's list is in the fixed order cell by
   // cell, index by index, so the result does not depend on the thread count.
@@ -183,15 +252,14 @@ void build_lists_from_reference(Particles& p, NeighborList& nl, int threads) {
       // Room for any list (at most n entries) before writing one, so the store below needs no
       // check; the buffer keeps its size from build to build.
       // Growth by 1/8 (not 2×) keeps the slack, which stays allocated, small.
-      if (buf.size() < used + n) buf.resize(used + n + used / 8);
+      if (buf.size() < used + n + kCandidateBlock) buf.resize(used + n + kCandidateBlock + used / 8);
       std::uint32_t* out = buf.data() + used;
-      std::size_t c = 0;
-      auto put = [out, &c](std::uint32_t j, bool keep) {
-        out[c] = j;
-        c += keep;
-      };
-      for_candidates(p, nl.box, g, fluid, i, r2max, put);
-      if (i < nf) for_candidates(p, nl.box, g, wall, i, r2max, put);
+      const double xi = p.x_ref[i], yi = p.y_ref[i], zi = p.z_ref[i];
+      // i's own slot among its kind (the other kind's lists cannot hold i: ~0 matches no slot).
+      const std::uint64_t self_fluid = i < nf ? fluid_pos.slot[i] : ~std::uint64_t{0};
+      const std::uint64_t self_wall = i < nf ? ~std::uint64_t{0} : wall_pos.slot[i - nf];
+      std::size_t c = list_candidates(nl.box, g, fluid, fluid_pos, xi, yi, zi, self_fluid, r2max, out, 0);
+      if (i < nf) c = list_candidates(nl.box, g, wall, wall_pos, xi, yi, zi, self_wall, r2max, out, c);
       sc.counts[i] = static_cast<std::uint32_t>(c);
       used += c;
     }

@@ -92,3 +92,78 @@ TEST(Forces, WallDensityAddsFluidToFixedBase) {
   EXPECT_DOUBLE_EQ(p.rho[0], kernel_w(0.0) + kernel_w(0.4));
   EXPECT_DOUBLE_EQ(p.rho[1], 30.0 + kernel_w(0.4));
 }
+
+TEST(Forces, PairLoopsEqualADirectSumOverAllPairs) {
+  // The pair loops (lane-chunked, with the neighbours' fields loaded by a transpose where the
+  // ISA allows) against eqs. (1)–(4) summed directly over all pairs, nearest image: a field or
+  // lane mixed up in a gather would show here. Fluid and walls, periodic in x and y.
+  Particles p;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 3.6), v(-0.2, 0.2);
+  for (int i = 0; i < 500; ++i) p.add(ParticleKind::Fluid, u(rng), u(rng), 0.3 + 0.5 * u(rng));
+  for (int i = 0; i < 160; ++i) p.add(ParticleKind::Wall, u(rng), u(rng), 0.25 * u(rng) / 3.6);
+  const std::size_t n = p.size(), nf = p.n_fluid();
+  for (std::size_t i = 0; i < n; ++i) {
+    p.vsx[i] = i < nf ? v(rng) : 0.0;
+    p.vsy[i] = i < nf ? v(rng) : 0.0;
+    p.vsz[i] = i < nf ? v(rng) : 0.0;
+    p.rho_wall_base[i] = i < nf ? 0.0 : 9.0;
+  }
+  NeighborList nl;
+  nl.box.set(0, 0.0, 3.6);
+  nl.box.set(1, 0.0, 3.6);
+  rebuild_neighbor_list(p, nl, 1);  // reorders: compare after, by index
+  ForceModel m;
+  m.eos.kind = EosKind::Linear;
+  m.eos.rho0 = 8.0;
+  m.viscosity = 0.3;
+  m.s_ff = 0.05;
+  m.s_fs = 0.03;
+  m.gravity[2] = -0.5;
+  compute_density(p, nl, m.eos, 1);
+  compute_accelerations(p, nl, m, 1);
+
+  auto separation = [&](std::size_t i, std::size_t j, double& dx, double& dy, double& dz) {
+    dx = p.x[i] - p.x[j];
+    dy = p.y[i] - p.y[j];
+    dz = p.z[i] - p.z[j];
+    nl.box.nearest_image(dx, dy, dz);
+    return std::sqrt(dx * dx + dy * dy + dz * dz);
+  };
+  std::vector<double> rho(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    rho[i] = i < nf ? kernel_w(0.0) : p.rho_wall_base[i];
+    for (std::size_t j = 0; j < n; ++j) {
+      double dx, dy, dz;
+      const double r = separation(i, j, dx, dy, dz);
+      if (j != i && r < 1.0 && (i < nf || j < nf)) rho[i] += kernel_w(r);  // walls: fluid part only
+    }
+    ASSERT_NEAR(p.rho[i], rho[i], 1e-12 * rho[i]) << "particle " << i;
+  }
+  double scale = 0.0, worst = 0.0;
+  int pairs = 0;
+  for (std::size_t i = 0; i < nf; ++i) {
+    const double pi = m.eos.pressure(rho[i]) / (rho[i] * rho[i]);
+    double a[3] = {m.gravity[0], m.gravity[1], m.gravity[2]};
+    for (std::size_t j = 0; j < n; ++j) {
+      double dx, dy, dz;
+      const double r = separation(i, j, dx, dy, dz);
+      if (j == i || r >= 1.0) continue;
+      ++pairs;
+      const double dw = kernel_dw(r), s = j < nf ? m.s_ff : m.s_fs;
+      const double radial = central_pair_force(pi, m.eos.pressure(rho[j]) / (rho[j] * rho[j]), s, r, dw) / r;
+      const double visc = 2.0 * m.viscosity / (rho[i] * rho[j]) * r * dw / (r * r + m.visc_eps2);
+      a[0] += radial * dx + visc * (p.vsx[i] - p.vsx[j]);
+      a[1] += radial * dy + visc * (p.vsy[i] - p.vsy[j]);
+      a[2] += radial * dz + visc * (p.vsz[i] - p.vsz[j]);
+    }
+    const double got[3] = {p.ax[i], p.ay[i], p.az[i]};
+    for (int d = 0; d < 3; ++d) {
+      scale = std::max(scale, std::abs(a[d]));
+      worst = std::max(worst, std::abs(got[d] - a[d]));
+    }
+  }
+  ASSERT_GT(pairs, 20000);  // dense enough that every lane of every chunk is exercised
+  ASSERT_GT(scale, 0.1);
+  EXPECT_LT(worst, 1e-11 * scale);
+}
