@@ -85,6 +85,106 @@ inline void load_neighbours(const PackedParticle* __restrict q, const std::uint3
 #endif
 }
 
+// The sums of one particle i over its list [b, e). kImage: whether its pairs may need the
+// periodic nearest image (NeighborList::needs_image; for the others nearest_image() would add
+// exactly 0, so skipping it changes no bit). Free functions with __restrict parameters: as
+// lambdas capturing by reference, GCC lost the no-alias facts and one copy did not vectorise.
+
+// Density pass: rho0 + Σ_j W(r_ij) (lanes added in lane order to rho0), and i's within-h list
+// written to within[b, b + kept).
+template <bool kImage>
+double density_sum(const PackedParticle* __restrict q, const std::uint32_t* __restrict idx, std::uint64_t b,
+                   std::uint64_t e, std::uint32_t* __restrict within, const Periodicity& box, std::size_t i,
+                   double rho0, std::uint64_t& kept) {
+  const double xi = q[i].x, yi = q[i].y, zi = q[i].z;
+  double lane[kPairLanes] = {};
+  std::uint64_t c = b;  // next free slot of i's within-h list
+  std::uint32_t discard = 0;
+  for (std::uint64_t k0 = b; k0 < e; k0 += kPairLanes) {
+    // Past e: the next list or the padding (valid indices), masked below.
+    NeighbourLanes nb;
+    load_neighbours<3>(q, idx + k0, nb);
+    std::uint32_t jl[kPairLanes];
+    int keep[kPairLanes];
+#pragma omp simd
+    for (int l = 0; l < kPairLanes; ++l) {
+      const std::uint64_t k = k0 + static_cast<std::uint64_t>(l);
+      const std::uint32_t j = idx[k];
+      double dx = xi - nb.f[0][l], dy = yi - nb.f[1][l], dz = zi - nb.f[2][l];
+      if constexpr (kImage) box.nearest_image(dx, dy, dz);
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      const double w = kernel_w(std::sqrt(std::min(r2, 1.0)));  // W(r ≥ h) = 0 by itself
+      lane[l] += k < e ? w : 0.0;
+      jl[l] = j;
+      keep[l] = (k < e) & (r2 < 1.0);
+    }
+    // Compaction, branch-free (about 60% are kept: a branch would be mispredicted often);
+    // a dropped entry goes to a dummy so that no store lands past i's region.
+    for (int l = 0; l < kPairLanes; ++l) {
+      std::uint32_t* dst = keep[l] ? within + c : &discard;
+      *dst = jl[l];
+      c += static_cast<std::uint64_t>(keep[l]);
+    }
+  }
+  kept = c - b;
+  double rho = rho0;
+  for (int l = 0; l < kPairLanes; ++l) rho += lane[l];
+  return rho;
+}
+
+struct PairTerms {
+  double s_ff, s_fs;      // eq. (3) strengths; s_ij by the kind of j (i is fluid): fluid occupies
+  std::uint32_t n_fluid;  // [0, n_fluid), walls after, so a compare of the index selects s
+  double two_mu, eps2;    // Morris's 2μ and ε²
+};
+
+// Force pass: Σ_j of eqs. (1)–(3) for fluid particle i over its within-h list [b, e), into f.
+template <bool kImage>
+void pair_acceleration(const PackedParticle* __restrict q, const std::uint32_t* __restrict idx, std::uint64_t b,
+                       std::uint64_t e, const Periodicity& box, std::size_t i, const PairTerms t, double f[3]) {
+  const double xi = q[i].x, yi = q[i].y, zi = q[i].z;
+  const double vxi = q[i].vx, vyi = q[i].vy, vzi = q[i].vz;
+  const double pi_rho2 = q[i].p_rho2;
+  const double two_mu_inv_rhoi = t.two_mu * q[i].inv_rho;
+  const double s_ff = t.s_ff, s_fs = t.s_fs, eps2 = t.eps2;
+  const std::uint32_t nf32 = t.n_fluid;
+  double lx[kPairLanes] = {}, ly[kPairLanes] = {}, lz[kPairLanes] = {};
+  for (std::uint64_t k0 = b; k0 < e; k0 += kPairLanes) {
+    NeighbourLanes nb;
+    load_neighbours<8>(q, idx + k0, nb);
+#pragma omp simd
+    for (int l = 0; l < kPairLanes; ++l) {
+      const std::uint64_t k = k0 + static_cast<std::uint64_t>(l);
+      const std::uint32_t j = idx[k];
+      double dx = xi - nb.f[0][l], dy = yi - nb.f[1][l], dz = zi - nb.f[2][l];
+      if constexpr (kImage) box.nearest_image(dx, dy, dz);
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      const bool in = (k < e) & (r2 < 1.0);
+      const double r = std::sqrt(std::min(r2, 1.0));
+      const double dw = kernel_dw(r);
+      const double s = j < nf32 ? s_ff : s_fs;
+      // Eq. (1) pressure (W′ < 0: repulsive) and eq. (3) pairwise force, along e_ij.
+      const double radial = central_pair_force(pi_rho2, nb.f[6][l], s, r, dw);
+      const double inv_r = r > 0.0 ? 1.0 / r : 0.0;
+      // Eq. (2) (Morris 1997): m_j 2μ/(ρ_i ρ_j) · r W′/(r² + ε²) · (v*_i − v*_j).
+      const double visc = two_mu_inv_rhoi * nb.f[7][l] * r * dw / (r2 + eps2);
+      const double fr = in ? radial * inv_r : 0.0, fv = in ? visc : 0.0;
+      lx[l] += fr * dx + fv * (vxi - nb.f[3][l]);
+      ly[l] += fr * dy + fv * (vyi - nb.f[4][l]);
+      lz[l] += fr * dz + fv * (vzi - nb.f[5][l]);
+    }
+  }
+  double fx = 0.0, fy = 0.0, fz = 0.0;
+  for (int l = 0; l < kPairLanes; ++l) {
+    fx += lx[l];
+    fy += ly[l];
+    fz += lz[l];
+  }
+  f[0] = fx;
+  f[1] = fy;
+  f[2] = fz;
+}
+
 }  // namespace
 
 void compute_density(Particles& p, NeighborList& nl, const EquationOfState& eos, int threads) {
@@ -111,43 +211,15 @@ void compute_density(Particles& p, NeighborList& nl, const EquationOfState& eos,
   std::uint32_t* __restrict within_count = nl.within_count.data();
   const double self = kernel_w(0.0);
   const Periodicity box = nl.box;
+  const std::uint8_t* __restrict needs_image = nl.needs_image.data();
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    const double xi = q[i].x, yi = q[i].y, zi = q[i].z;
-    const std::uint64_t b = off[i], e = off[i + 1];
-    double lane[kPairLanes] = {};
-    std::uint64_t c = b;  // next free slot of i's within-h list
-    std::uint32_t discard = 0;
-    for (std::uint64_t k0 = b; k0 < e; k0 += kPairLanes) {
-      // Past e: the next list or the padding (valid indices), masked below.
-      NeighbourLanes nb;
-      load_neighbours<3>(q, idx + k0, nb);
-      std::uint32_t jl[kPairLanes];
-      int keep[kPairLanes];
-#pragma omp simd
-      for (int l = 0; l < kPairLanes; ++l) {
-        const std::uint64_t k = k0 + static_cast<std::uint64_t>(l);
-        const std::uint32_t j = idx[k];
-        double dx = xi - nb.f[0][l], dy = yi - nb.f[1][l], dz = zi - nb.f[2][l];
-        box.nearest_image(dx, dy, dz);
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        const double w = kernel_w(std::sqrt(std::min(r2, 1.0)));  // W(r ≥ h) = 0 by itself
-        lane[l] += k < e ? w : 0.0;
-        jl[l] = j;
-        keep[l] = (k < e) & (r2 < 1.0);
-      }
-      // Compaction, branch-free (about 60% are kept: a branch would be mispredicted often);
-      // a dropped entry goes to a dummy so that no store lands past i's region.
-      for (int l = 0; l < kPairLanes; ++l) {
-        std::uint32_t* dst = keep[l] ? within + c : &discard;
-        *dst = jl[l];
-        c += static_cast<std::uint64_t>(keep[l]);
-      }
-    }
-    within_count[i] = static_cast<std::uint32_t>(c - b);
     // Fluid: self-contribution; walls: their precomputed wall–wall sum (which includes self).
-    double rho = i < nf ? self : p.rho_wall_base[i];
-    for (int l = 0; l < kPairLanes; ++l) rho += lane[l];
+    const double rho0 = i < nf ? self : p.rho_wall_base[i];
+    std::uint64_t kept = 0;
+    const double rho = needs_image[i] ? density_sum<true>(q, idx, off[i], off[i + 1], within, box, i, rho0, kept)
+                                      : density_sum<false>(q, idx, off[i], off[i + 1], within, box, i, rho0, kept);
+    within_count[i] = static_cast<std::uint32_t>(kept);
     p.rho[i] = rho;
     p.p[i] = eos.pressure(rho);
     // Per-particle factors of the force pass, so its pair loop divides as little as possible.
@@ -170,55 +242,17 @@ void compute_accelerations(Particles& p, NeighborList& nl, const ForceModel& m, 
   const std::uint32_t* __restrict idx = nl.within.data();
   const std::uint64_t* __restrict off = nl.offsets.data();
   const std::uint32_t* __restrict cnt = nl.within_count.data();
-  // s_ij by the kind of j (i is fluid): fluid occupies [0, nf), walls [nf, n), so a compare of
-  // the index selects s without loading the kind.
-  const double s_ff = m.s_ff, s_fs = m.s_fs;
-  const std::uint32_t nf32 = static_cast<std::uint32_t>(nf);
-  const double two_mu = 2.0 * m.viscosity;
-  const double eps2 = m.visc_eps2;
   const Periodicity box = nl.box;
+  const std::uint8_t* __restrict needs_image = nl.needs_image.data();
+  const PairTerms t{m.s_ff, m.s_fs, static_cast<std::uint32_t>(nf), 2.0 * m.viscosity, m.visc_eps2};
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = 0; i < nf; ++i) {
-    const double xi = q[i].x, yi = q[i].y, zi = q[i].z;
-    const double vxi = q[i].vx, vyi = q[i].vy, vzi = q[i].vz;
-    const double pi_rho2 = q[i].p_rho2;
-    const double two_mu_inv_rhoi = two_mu * q[i].inv_rho;
-    const std::uint64_t b = off[i], e = b + cnt[i];
-    double lx[kPairLanes] = {}, ly[kPairLanes] = {}, lz[kPairLanes] = {};
-    for (std::uint64_t k0 = b; k0 < e; k0 += kPairLanes) {
-      NeighbourLanes nb;
-      load_neighbours<8>(q, idx + k0, nb);
-#pragma omp simd
-      for (int l = 0; l < kPairLanes; ++l) {
-        const std::uint64_t k = k0 + static_cast<std::uint64_t>(l);
-        const std::uint32_t j = idx[k];
-        double dx = xi - nb.f[0][l], dy = yi - nb.f[1][l], dz = zi - nb.f[2][l];
-        box.nearest_image(dx, dy, dz);
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        const bool in = (k < e) & (r2 < 1.0);
-        const double r = std::sqrt(std::min(r2, 1.0));
-        const double dw = kernel_dw(r);
-        const double s = j < nf32 ? s_ff : s_fs;
-        // Eq. (1) pressure (W′ < 0: repulsive) and eq. (3) pairwise force, along e_ij.
-        const double radial = central_pair_force(pi_rho2, nb.f[6][l], s, r, dw);
-        const double inv_r = r > 0.0 ? 1.0 / r : 0.0;
-        // Eq. (2) (Morris 1997): m_j 2μ/(ρ_i ρ_j) · r W′/(r² + ε²) · (v*_i − v*_j).
-        const double visc = two_mu_inv_rhoi * nb.f[7][l] * r * dw / (r2 + eps2);
-        const double fr = in ? radial * inv_r : 0.0, fv = in ? visc : 0.0;
-        lx[l] += fr * dx + fv * (vxi - nb.f[3][l]);
-        ly[l] += fr * dy + fv * (vyi - nb.f[4][l]);
-        lz[l] += fr * dz + fv * (vzi - nb.f[5][l]);
-      }
-    }
-    double fx = 0.0, fy = 0.0, fz = 0.0;
-    for (int l = 0; l < kPairLanes; ++l) {
-      fx += lx[l];
-      fy += ly[l];
-      fz += lz[l];
-    }
-    p.ax[i] = fx + m.gravity[0];
-    p.ay[i] = fy + m.gravity[1];
-    p.az[i] = fz + m.gravity[2];
+    double f[3];
+    if (needs_image[i]) pair_acceleration<true>(q, idx, off[i], off[i] + cnt[i], box, i, t, f);
+    else pair_acceleration<false>(q, idx, off[i], off[i] + cnt[i], box, i, t, f);
+    p.ax[i] = f[0] + m.gravity[0];
+    p.ay[i] = f[1] + m.gravity[1];
+    p.az[i] = f[2] + m.gravity[2];
   }
 }
 

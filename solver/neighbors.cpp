@@ -223,6 +223,20 @@ void build_lists_from_reference(Particles& p, NeighborList& nl, int threads) {
   const double range = nl.cutoff + nl.skin;
   const double r2max = range * range;
   nl.offsets.assign(n + 1, 0);
+  nl.needs_image.resize(n);
+  {
+    const double margin = range + 3.0 * nl.skin;
+    const std::vector<double>* xs[3] = {&p.x_ref, &p.y_ref, &p.z_ref};
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      bool near_face = false;
+      for (int d = 0; d < 3; ++d) {
+        const double v = (*xs[d])[i] - nl.box.lo[d];
+        near_face |= nl.box.periodic[d] && (v < margin || v > nl.box.length[d] - margin);
+      }
+      nl.needs_image[i] = near_face ? 1 : 0;
+    }
+  }
   if (n == 0) {
     nl.index.assign(kPairLanes, 0u);
     return;

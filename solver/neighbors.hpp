@@ -69,6 +69,12 @@ struct NeighborList {
   // vector keeps its size from build to build (entries past the padding are stale, never read).
   std::vector<std::uint32_t> index;
   std::uint64_t builds = 0;  // number of builds so far (part of the checkpoint)
+  // needs_image[i] = 0 when no pair of i can need the periodic nearest image while these lists
+  // live: at the build i lay farther than cutoff + 3 skin from every periodic face, so i and its
+  // listed neighbours (within cutoff + skin, each moving < skin/2 before a rebuild) are never
+  // wrapped and their plain difference is the nearest image. Set by every build, from x_ref; the
+  // pair loops then skip nearest_image(), which for such pairs adds exactly 0 (open axes: always).
+  std::vector<std::uint8_t> needs_image;
 
   // Scratch of the pair loops, kept here so a step allocates nothing (resized only when the
   // particle count changes). Not state: recomputed by every pass.

@@ -95,13 +95,16 @@ TEST(Forces, WallDensityAddsFluidToFixedBase) {
 
 TEST(Forces, PairLoopsEqualADirectSumOverAllPairs) {
   // The pair loops (lane-chunked, with the neighbours' fields loaded by a transpose where the
-  // ISA allows) against eqs. (1)–(4) summed directly over all pairs, nearest image: a field or
-  // lane mixed up in a gather would show here. Fluid and walls, periodic in x and y.
+  // ISA allows, the nearest image skipped for particles far from the periodic faces) against
+  // eqs. (1)–(4) summed directly over all pairs, nearest image, after the particles have moved
+  // since the list build: a field or lane mixed up in a gather, or a pair that needed an image
+  // where it was skipped, would show here. Fluid and walls, periodic in x and y.
   Particles p;
+  const double len = 6.0;
   std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(0.0, 3.6), v(-0.2, 0.2);
-  for (int i = 0; i < 500; ++i) p.add(ParticleKind::Fluid, u(rng), u(rng), 0.3 + 0.5 * u(rng));
-  for (int i = 0; i < 160; ++i) p.add(ParticleKind::Wall, u(rng), u(rng), 0.25 * u(rng) / 3.6);
+  std::uniform_real_distribution<double> u(0.0, len), v(-0.2, 0.2);
+  for (int i = 0; i < 1500; ++i) p.add(ParticleKind::Fluid, u(rng), u(rng), 0.3 + 0.3 * u(rng));
+  for (int i = 0; i < 300; ++i) p.add(ParticleKind::Wall, u(rng), u(rng), 0.25 * u(rng) / len);
   const std::size_t n = p.size(), nf = p.n_fluid();
   for (std::size_t i = 0; i < n; ++i) {
     p.vsx[i] = i < nf ? v(rng) : 0.0;
@@ -110,9 +113,21 @@ TEST(Forces, PairLoopsEqualADirectSumOverAllPairs) {
     p.rho_wall_base[i] = i < nf ? 0.0 : 9.0;
   }
   NeighborList nl;
-  nl.box.set(0, 0.0, 3.6);
-  nl.box.set(1, 0.0, 3.6);
+  nl.box.set(0, 0.0, len);
+  nl.box.set(1, 0.0, len);
   rebuild_neighbor_list(p, nl, 1);  // reorders: compare after, by index
+  // Fluid moves by less than skin/2 (the lists stay valid) and is wrapped back into the box.
+  std::uniform_real_distribution<double> move(-0.28 * nl.skin, 0.28 * nl.skin);
+  for (std::size_t i = 0; i < nf; ++i) {
+    p.x[i] = nl.box.wrap(0, p.x[i] + move(rng));
+    p.y[i] = nl.box.wrap(1, p.y[i] + move(rng));
+    p.z[i] += move(rng);
+  }
+  ASSERT_FALSE(neighbor_list_stale(p, nl));
+  std::size_t skipped = 0;
+  for (std::size_t i = 0; i < n; ++i) skipped += nl.needs_image[i] == 0;
+  ASSERT_GT(skipped, n / 10);  // both branches of the pair loops run
+  ASSERT_LT(skipped, n / 2);
   ForceModel m;
   m.eos.kind = EosKind::Linear;
   m.eos.rho0 = 8.0;
@@ -163,7 +178,7 @@ TEST(Forces, PairLoopsEqualADirectSumOverAllPairs) {
       worst = std::max(worst, std::abs(got[d] - a[d]));
     }
   }
-  ASSERT_GT(pairs, 20000);  // dense enough that every lane of every chunk is exercised
+  ASSERT_GT(pairs, 50000);  // dense enough that every lane of every chunk is exercised
   ASSERT_GT(scale, 0.1);
   EXPECT_LT(worst, 1e-11 * scale);
 }
