@@ -153,6 +153,7 @@ void fill_positions(const Particles& p, const CellRanges& r, CellPositions& c, i
 // scalar, with the kept/dropped decision on a data-dependent store, 17% of the whole-step
 // profile), then the kept indices are compacted (AVX-512: one compress per block). Needs
 // kCandidateBlock spare entries after the longest possible list in out.
+template <bool kImage>
 std::size_t list_candidates(const Periodicity& box, const CellGrid& g, const CellRanges& ranges,
                             const CellPositions& cp, double xi, double yi, double zi, std::uint64_t self,
                             double r2max, std::uint32_t* __restrict out, std::size_t c) {
@@ -176,7 +177,7 @@ std::size_t list_candidates(const Periodicity& box, const CellGrid& g, const Cel
           for (std::uint64_t l = 0; l < kCandidateBlock; ++l) {
             const std::uint64_t k = k0 + l;  // past k1: the padding, dropped below
             double dx = xi - px[k], dy = yi - py[k], dz = zi - pz[k];
-            box.nearest_image(dx, dy, dz);
+            if constexpr (kImage) box.nearest_image(dx, dy, dz);
             keep[l] = static_cast<std::int64_t>((dx * dx + dy * dy + dz * dz < r2max) & (k != self) & (k < k1));
           }
 #if defined(__AVX512F__)
@@ -272,8 +273,15 @@ void build_lists_from_reference(Particles& p, NeighborList& nl, int threads) {
       // i's own slot among its kind (the other kind's lists cannot hold i: ~0 matches no slot).
       const std::uint64_t self_fluid = i < nf ? fluid_pos.slot[i] : ~std::uint64_t{0};
       const std::uint64_t self_wall = i < nf ? ~std::uint64_t{0} : wall_pos.slot[i - nf];
-      std::size_t c = list_candidates(nl.box, g, fluid, fluid_pos, xi, yi, zi, self_fluid, r2max, out, 0);
-      if (i < nf) c = list_candidates(nl.box, g, wall, wall_pos, xi, yi, zi, self_wall, r2max, out, c);
+      // Far from the periodic faces (needs_image[i] = 0), every candidate within range has its
+      // plain difference as the nearest image and every other one is at least as far in plain
+      // terms, so skipping the image keeps exactly the same entries.
+      auto list = [&](const CellRanges& r, const CellPositions& cp, std::uint64_t self, std::size_t c0) {
+        return nl.needs_image[i] ? list_candidates<true>(nl.box, g, r, cp, xi, yi, zi, self, r2max, out, c0)
+                                 : list_candidates<false>(nl.box, g, r, cp, xi, yi, zi, self, r2max, out, c0);
+      };
+      std::size_t c = list(fluid, fluid_pos, self_fluid, 0);
+      if (i < nf) c = list(wall, wall_pos, self_wall, c);
       sc.counts[i] = static_cast<std::uint32_t>(c);
       used += c;
     }
