@@ -6,8 +6,8 @@
 #include "solver/kernel.hpp"
 
 #if defined(__AVX2__)
-// GCC 12 reports a false -Wmaybe-uninitialized inside its own avx512fintrin.h (the
-// `__m512d __Y = __Y;` idiom of _mm512_undefined_pd); the warning's location is the header.
+// GCC 12 reports a false -Wmaybe-uninitialized inside its own intrinsic headers (the
+// `__Y = __Y;` idiom of the _undefined_ intrinsics); the warning's location is the header.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
@@ -27,9 +27,10 @@ namespace fracsph::solver {
 //  - a list is walked kPairLanes entries at a time; entry k always feeds lane (k − begin) mod
 //    kPairLanes and the lanes are added in lane order at the end. The chunk loop has a fixed trip
 //    count and no branches (lanes past the list end or beyond h are masked by a select), so the
-//    compiler turns it into SIMD gathers; and since the entry → lane map depends on nothing but
-//    the list, 1 thread, 2 threads and a restart add the very same numbers in the same order;
-//  - neighbour data comes from the packed copy nl.packed (one cache line per neighbour).
+//    compiler vectorises it; and since the entry → lane map depends on nothing but the list,
+//    1 thread, 2 threads and a restart add the very same numbers in the same order;
+//  - neighbour data comes from the packed copy nl.packed (one cache line per neighbour), loaded
+//    by load_neighbours().
 namespace {
 
 void pack_positions(const Particles& p, NeighborList& nl, int threads) {
@@ -46,15 +47,16 @@ void pack_positions(const Particles& p, NeighborList& nl, int threads) {
 
 // The 8 packed records of a lane-chunk's neighbours, field-major: f[field][lane] (fields in
 // PackedParticle order: x, y, z, vx, vy, vz, p_rho2, inv_rho). The arithmetic loops then read
-// contiguous lanes instead of gathering. With AVX-512 the 8 records are 8 full-line loads and an
-// 8×8 transpose (24 shuffles), which replaced 64 scalar loads-and-inserts (GCC does not use
-// vgatherdpd on AMD); otherwise plain loads. Both give the same values, so the same sums.
+// contiguous lanes instead of gathering. With AVX2 the records are loaded as 256-bit halves and
+// transposed 4×4, which replaced 64 scalar loads-and-inserts (GCC does not use vgatherdpd on
+// AMD); otherwise plain loads. Both give the same values, so the same sums.
 struct NeighbourLanes {
   alignas(64) double f[8][kPairLanes];
 };
 static_assert(sizeof(PackedParticle) == 8 * sizeof(double) && kPairLanes == 8);
 
-// fields: how many leading fields are needed (3: positions only, 8: all).
+// fields: how many leading fields are needed (3: positions only, 8: all; the AVX2 path fills
+// fields in groups of 4).
 template <int fields>
 inline void load_neighbours(const PackedParticle* __restrict q, const std::uint32_t* __restrict j, NeighbourLanes& out) {
 #if defined(__AVX2__)
