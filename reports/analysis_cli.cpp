@@ -61,10 +61,18 @@ std::optional<int> run_analysis_command(const AnalysisCommands& a) {
     return with_campaign(a.dir, [&](const CampaignData& c, const std::vector<ScalingFit>& fits) {
       const auto n = store_fits(a.dir, c, fits);
       std::cout << fits_table(fits).markdown();
-      std::size_t excluded = 0;
-      for (const auto& f : fits) excluded += f.excluded.size();
+      std::size_t excluded = 0, points = 0;
+      for (const auto& f : fits) {
+        excluded += f.excluded.size();
+        points += f.points.size();
+      }
       std::cout << "\n" << n << " fit(s) stored in " << a.dir << "/campaign.db (table fits); " << excluded
                 << " job(s) excluded: fracsph export " << a.dir << " --what exclusions --format md\n";
+      // A study of sessile or zero-gravity drops has no Ca to fit: say so rather than leave the
+      // user to read a table of "no fit" rows (its static contact angles are still stored).
+      if (points == 0)
+        std::cout << "nothing to fit: no done job of study " << c.study.name
+                  << " has a sliding drop's Ca and Bo sin(alpha); the scaling law needs inclined_wall results\n";
       return kExitOk;
     });
   if (*a.exp)

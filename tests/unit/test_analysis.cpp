@@ -321,6 +321,10 @@ TEST(Report, BuildsFromARealCampaignWithOneMarkerPerDoneJob) {
   ASSERT_EQ(run.code, 0) << run.output;
   const auto rep = fracsph::testing::run_fracsph("report " + (dir / "c").string());
   ASSERT_EQ(rep.code, 0) << rep.output;
+  // No sliding drop in a Fig. 2 study: fit says there is nothing to fit.
+  const auto fit = fracsph::testing::run_fracsph("fit " + (dir / "c").string());
+  ASSERT_EQ(fit.code, 0) << fit.output;
+  EXPECT_NE(fit.output.find("nothing to fit: no done job of study tiny-fig2"), std::string::npos) << fit.output;
   const auto svg = slurp(dir / "c" / "report" / "fig2_surface_tension.svg");
   // Three done jobs with error bars plus the series' key sample; the paper's line has none.
   EXPECT_EQ(svg_markers(svg), 3 + 1);
