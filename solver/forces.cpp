@@ -6,17 +6,7 @@
 #include "solver/kernel.hpp"
 
 #if defined(__AVX2__)
-// GCC 12 reports a false -Wmaybe-uninitialized inside its own intrinsic headers (the
-// `__Y = __Y;` idiom of the _undefined_ intrinsics); the warning's location is the header.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#endif
 #include <immintrin.h>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
 #endif
 
 namespace fracsph::solver {
@@ -75,7 +65,7 @@ inline void load_neighbours(const PackedParticle* __restrict q, const std::uint3
       _mm256_store_pd(out.f[half + 0] + g, _mm256_permute2f128_pd(t0, t2, 0x20));
       _mm256_store_pd(out.f[half + 1] + g, _mm256_permute2f128_pd(t1, t3, 0x20));
       _mm256_store_pd(out.f[half + 2] + g, _mm256_permute2f128_pd(t0, t2, 0x31));
-      if (half + 3 < fields || half == 0) _mm256_store_pd(out.f[half + 3] + g, _mm256_permute2f128_pd(t1, t3, 0x31));
+      _mm256_store_pd(out.f[half + 3] + g, _mm256_permute2f128_pd(t1, t3, 0x31));
     }
   }
 #else
