@@ -193,7 +193,8 @@ void compute_density(Particles& p, NeighborList& nl, const EquationOfState& eos,
     nl.within_count.assign(n, 0u);
     nl.within.assign(nl.index.size(), 0u);
   } else if (nl.within.size() < nl.index.size()) {
-    nl.within.reserve(nl.index.size());  // exactly: resize alone would double the capacity
+    // Exactly the index's size, which changes only when the lists outgrow its slack.
+    nl.within.reserve(nl.index.size());
     nl.within.resize(nl.index.size(), 0u);
   }
   const PackedParticle* __restrict q = nl.packed.data();

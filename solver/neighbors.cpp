@@ -266,8 +266,7 @@ void build_lists_from_reference(Particles& p, NeighborList& nl, int threads) {
     for (std::size_t i = lo; i < hi; ++i) {
       // Room for any list (at most n entries) before writing one, so the store below needs no
       // check; the buffer keeps its size from build to build.
-      // Growth by 1/8 (not 2×) keeps the slack, which stays allocated, small.
-      if (buf.size() < used + n + kCandidateBlock) buf.resize(used + n + kCandidateBlock + used / 8);
+      grow_with_slack(buf, used + n + kCandidateBlock);
       std::uint32_t* out = buf.data() + used;
       const double xi = p.x_ref[i], yi = p.y_ref[i], zi = p.z_ref[i];
       // i's own slot among its kind (the other kind's lists cannot hold i: ~0 matches no slot).
@@ -294,7 +293,9 @@ void build_lists_from_reference(Particles& p, NeighborList& nl, int threads) {
       // The index never shrinks (thread 0 grows it as its buffer; shrinking would make the next
       // build zero-fill the regrown part): entries past the padding are stale and never read.
       const std::size_t used_size = nl.offsets[n] + kPairLanes;
-      if (nl.index.size() < used_size) nl.index.resize(used_size);
+      // With slack: with 2 threads, thread 0's buffer holds only its half, so an exact fit
+      // would change the size at every build (and with it the within-h lists', forces.cpp).
+      grow_with_slack(nl.index, used_size);
       std::fill(nl.index.begin() + static_cast<std::ptrdiff_t>(nl.offsets[n]),
                 nl.index.begin() + static_cast<std::ptrdiff_t>(used_size), 0u);
     }  // implicit barrier

@@ -96,6 +96,17 @@ struct NeighborList {
   [[nodiscard]] std::uint64_t end(std::size_t i) const { return offsets[i + 1]; }
 };
 
+// Grows v to at least `needed` entries, zero-filling the new tail, with 1/8 slack so that the
+// size stays put over the next builds (reserve first: a bare resize past the capacity doubles
+// it). Never shrinks. A list buffer whose size changed at every build made the density pass
+// reallocate its within-h lists (~100 MB, page faults and all) after every rebuild with 2 threads.
+inline void grow_with_slack(std::vector<std::uint32_t>& v, std::size_t needed) {
+  if (v.size() >= needed) return;
+  const std::size_t target = needed + needed / 8;
+  v.reserve(target);
+  v.resize(target, 0u);
+}
+
 // Is a rebuild needed (some fluid particle moved more than skin/2 since the last build)?
 bool neighbor_list_stale(const Particles& p, const NeighborList& nl, int threads = 1);
 
