@@ -77,14 +77,14 @@ inline void load_neighbours(const PackedParticle* __restrict q, const std::uint3
 #endif
 }
 
-// The sums of one particle i over its list [b, e). kImage: whether its pairs may need the
-// periodic nearest image (NeighborList::needs_image; for the others nearest_image() would add
+// The sums of one particle i over its list [b, e). kAxes: the axes on which its pairs may need
+// the periodic nearest image (NeighborList::image_axes; on the others nearest_image() would add
 // exactly 0, so skipping it changes no bit). Free functions with __restrict parameters: as
 // lambdas capturing by reference, GCC lost the no-alias facts and one copy did not vectorise.
 
 // Density pass: rho0 + Σ_j W(r_ij) (lanes added in lane order to rho0), and i's within-h list
 // written to within[b, b + kept).
-template <bool kImage>
+template <unsigned kAxes>
 double density_sum(const PackedParticle* __restrict q, const std::uint32_t* __restrict idx, std::uint64_t b,
                    std::uint64_t e, std::uint32_t* __restrict within, const Periodicity& box, std::size_t i,
                    double rho0, std::uint64_t& kept) {
@@ -103,7 +103,7 @@ double density_sum(const PackedParticle* __restrict q, const std::uint32_t* __re
       const std::uint64_t k = k0 + static_cast<std::uint64_t>(l);
       const std::uint32_t j = idx[k];
       double dx = xi - nb.f[0][l], dy = yi - nb.f[1][l], dz = zi - nb.f[2][l];
-      if constexpr (kImage) box.nearest_image(dx, dy, dz);
+      box.nearest_image_on<kAxes>(dx, dy, dz);
       const double r2 = dx * dx + dy * dy + dz * dz;
       const double w = kernel_w(std::sqrt(std::min(r2, 1.0)));  // W(r ≥ h) = 0 by itself
       lane[l] += k < e ? w : 0.0;
@@ -131,7 +131,7 @@ struct PairTerms {
 };
 
 // Force pass: Σ_j of eqs. (1)–(3) for fluid particle i over its within-h list [b, e), into f.
-template <bool kImage>
+template <unsigned kAxes>
 void pair_acceleration(const PackedParticle* __restrict q, const std::uint32_t* __restrict idx, std::uint64_t b,
                        std::uint64_t e, const Periodicity& box, std::size_t i, const PairTerms t, double f[3]) {
   const double xi = q[i].x, yi = q[i].y, zi = q[i].z;
@@ -149,7 +149,7 @@ void pair_acceleration(const PackedParticle* __restrict q, const std::uint32_t* 
       const std::uint64_t k = k0 + static_cast<std::uint64_t>(l);
       const std::uint32_t j = idx[k];
       double dx = xi - nb.f[0][l], dy = yi - nb.f[1][l], dz = zi - nb.f[2][l];
-      if constexpr (kImage) box.nearest_image(dx, dy, dz);
+      box.nearest_image_on<kAxes>(dx, dy, dz);
       const double r2 = dx * dx + dy * dy + dz * dz;
       const bool in = (k < e) & (r2 < 1.0);
       const double r = std::sqrt(std::min(r2, 1.0));
@@ -204,14 +204,15 @@ void compute_density(Particles& p, NeighborList& nl, const EquationOfState& eos,
   std::uint32_t* __restrict within_count = nl.within_count.data();
   const double self = kernel_w(0.0);
   const Periodicity box = nl.box;
-  const std::uint8_t* __restrict needs_image = nl.needs_image.data();
+  const std::uint8_t* __restrict image_axes = nl.image_axes.data();
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     // Fluid: self-contribution; walls: their precomputed wall–wall sum (which includes self).
     const double rho0 = i < nf ? self : p.rho_wall_base[i];
     std::uint64_t kept = 0;
-    const double rho = needs_image[i] ? density_sum<true>(q, idx, off[i], off[i + 1], within, box, i, rho0, kept)
-                                      : density_sum<false>(q, idx, off[i], off[i + 1], within, box, i, rho0, kept);
+    const double rho = with_image_axes(image_axes[i], [&](auto axes) {
+      return density_sum<axes()>(q, idx, off[i], off[i + 1], within, box, i, rho0, kept);
+    });
     within_count[i] = static_cast<std::uint32_t>(kept);
     p.rho[i] = rho;
     p.p[i] = eos.pressure(rho);
@@ -236,13 +237,12 @@ void compute_accelerations(Particles& p, NeighborList& nl, const ForceModel& m, 
   const std::uint64_t* __restrict off = nl.offsets.data();
   const std::uint32_t* __restrict cnt = nl.within_count.data();
   const Periodicity box = nl.box;
-  const std::uint8_t* __restrict needs_image = nl.needs_image.data();
+  const std::uint8_t* __restrict image_axes = nl.image_axes.data();
   const PairTerms t{m.s_ff, m.s_fs, static_cast<std::uint32_t>(nf), 2.0 * m.viscosity, m.visc_eps2};
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = 0; i < nf; ++i) {
     double f[3];
-    if (needs_image[i]) pair_acceleration<true>(q, idx, off[i], off[i] + cnt[i], box, i, t, f);
-    else pair_acceleration<false>(q, idx, off[i], off[i] + cnt[i], box, i, t, f);
+    with_image_axes(image_axes[i], [&](auto axes) { pair_acceleration<axes()>(q, idx, off[i], off[i] + cnt[i], box, i, t, f); });
     p.ax[i] = f[0] + m.gravity[0];
     p.ay[i] = f[1] + m.gravity[1];
     p.az[i] = f[2] + m.gravity[2];

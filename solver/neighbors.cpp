@@ -153,7 +153,7 @@ void fill_positions(const Particles& p, const CellRanges& r, CellPositions& c, i
 // scalar, with the kept/dropped decision on a data-dependent store, 17% of the whole-step
 // profile), then the kept indices are compacted (AVX-512: one compress per block). Needs
 // kCandidateBlock spare entries after the longest possible list in out.
-template <bool kImage>
+template <unsigned kAxes>
 std::size_t list_candidates(const Periodicity& box, const CellGrid& g, const CellRanges& ranges,
                             const CellPositions& cp, double xi, double yi, double zi, std::uint64_t self,
                             double r2max, std::uint32_t* __restrict out, std::size_t c) {
@@ -177,7 +177,7 @@ std::size_t list_candidates(const Periodicity& box, const CellGrid& g, const Cel
           for (std::uint64_t l = 0; l < kCandidateBlock; ++l) {
             const std::uint64_t k = k0 + l;  // past k1: the padding, dropped below
             double dx = xi - px[k], dy = yi - py[k], dz = zi - pz[k];
-            if constexpr (kImage) box.nearest_image(dx, dy, dz);
+            box.nearest_image_on<kAxes>(dx, dy, dz);
             keep[l] = static_cast<std::int64_t>((dx * dx + dy * dy + dz * dz < r2max) & (k != self) & (k < k1));
           }
 #if defined(__AVX512F__)
@@ -224,18 +224,21 @@ void build_lists_from_reference(Particles& p, NeighborList& nl, int threads) {
   const double range = nl.cutoff + nl.skin;
   const double r2max = range * range;
   nl.offsets.assign(n + 1, 0);
-  nl.needs_image.resize(n);
+  nl.image_axes.resize(n);
   {
-    const double margin = range + 3.0 * nl.skin;
+    // cutoff + 2 skin: the distance NeighborList::image_axes argues from (it also means the
+    // box is at least 2 (cutoff + 2 skin) long on an axis where a bit can be clear).
+    const double margin = range + nl.skin;
     const std::vector<double>* xs[3] = {&p.x_ref, &p.y_ref, &p.z_ref};
 #pragma omp parallel for num_threads(threads) schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      bool near_face = false;
+      unsigned axes = 0;
       for (int d = 0; d < 3; ++d) {
         const double v = (*xs[d])[i] - nl.box.lo[d];
-        near_face |= nl.box.periodic[d] && (v < margin || v > nl.box.length[d] - margin);
+        const bool near_face = nl.box.periodic[d] && (v < margin || v > nl.box.length[d] - margin);
+        axes |= static_cast<unsigned>(near_face) << d;
       }
-      nl.needs_image[i] = near_face ? 1 : 0;
+      nl.image_axes[i] = static_cast<std::uint8_t>(axes);
     }
   }
   if (n == 0) {
@@ -272,12 +275,13 @@ void build_lists_from_reference(Particles& p, NeighborList& nl, int threads) {
       // i's own slot among its kind (the other kind's lists cannot hold i: ~0 matches no slot).
       const std::uint64_t self_fluid = i < nf ? fluid_pos.slot[i] : ~std::uint64_t{0};
       const std::uint64_t self_wall = i < nf ? ~std::uint64_t{0} : wall_pos.slot[i - nf];
-      // Far from the periodic faces (needs_image[i] = 0), every candidate within range has its
-      // plain difference as the nearest image and every other one is at least as far in plain
-      // terms, so skipping the image keeps exactly the same entries.
+      // Far from the faces of a periodic axis (its bit of image_axes[i] clear), every candidate
+      // within range has its plain difference on that axis as the nearest image, and every
+      // other one is at least as far in plain terms, so skipping the image keeps the same entries.
       auto list = [&](const CellRanges& r, const CellPositions& cp, std::uint64_t self, std::size_t c0) {
-        return nl.needs_image[i] ? list_candidates<true>(nl.box, g, r, cp, xi, yi, zi, self, r2max, out, c0)
-                                 : list_candidates<false>(nl.box, g, r, cp, xi, yi, zi, self, r2max, out, c0);
+        return with_image_axes(nl.image_axes[i], [&](auto axes) {
+          return list_candidates<axes()>(nl.box, g, r, cp, xi, yi, zi, self, r2max, out, c0);
+        });
       };
       std::size_t c = list(fluid, fluid_pos, self_fluid, 0);
       if (i < nf) c = list(wall, wall_pos, self_wall, c);

@@ -6,6 +6,7 @@
 // the per-particle summation order (and with it every bit of the result) is unchanged.
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "solver/particles.hpp"
@@ -29,10 +30,17 @@ struct Periodicity {
     half[axis] = 0.5 * length_;
   }
   [[nodiscard]] bool any() const { return periodic[0] || periodic[1] || periodic[2]; }
-  void nearest_image(double& dx, double& dy, double& dz) const {
-    dx += static_cast<double>(dx < -half[0]) * length[0] - static_cast<double>(dx > half[0]) * length[0];
-    dy += static_cast<double>(dy < -half[1]) * length[1] - static_cast<double>(dy > half[1]) * length[1];
-    dz += static_cast<double>(dz < -half[2]) * length[2] - static_cast<double>(dz > half[2]) * length[2];
+  void nearest_image(double& dx, double& dy, double& dz) const { nearest_image_on<7u>(dx, dy, dz); }
+  // The same on the axes of the bit mask kAxes only (bit d: axis d); an axis left out must be
+  // one where nearest_image() would add exactly 0 (see NeighborList::image_axes).
+  template <unsigned kAxes>
+  void nearest_image_on(double& dx, double& dy, double& dz) const {
+    if constexpr ((kAxes & 1u) != 0)
+      dx += static_cast<double>(dx < -half[0]) * length[0] - static_cast<double>(dx > half[0]) * length[0];
+    if constexpr ((kAxes & 2u) != 0)
+      dy += static_cast<double>(dy < -half[1]) * length[1] - static_cast<double>(dy > half[1]) * length[1];
+    if constexpr ((kAxes & 4u) != 0)
+      dz += static_cast<double>(dz < -half[2]) * length[2] - static_cast<double>(dz > half[2]) * length[2];
   }
   // Maps a coordinate back into [lo, lo + length) on a periodic axis.
   [[nodiscard]] double wrap(int axis, double v) const {
@@ -69,12 +77,15 @@ struct NeighborList {
   // vector keeps its size from build to build (entries past the padding are stale, never read).
   std::vector<std::uint32_t> index;
   std::uint64_t builds = 0;  // number of builds so far (part of the checkpoint)
-  // needs_image[i] = 0 when no pair of i can need the periodic nearest image while these lists
-  // live: at the build i lay farther than cutoff + 3 skin from every periodic face, so i and its
-  // listed neighbours (within cutoff + skin, each moving < skin/2 before a rebuild) are never
-  // wrapped and their plain difference is the nearest image. Set by every build, from x_ref; the
-  // pair loops then skip nearest_image(), which for such pairs adds exactly 0 (open axes: always).
-  std::vector<std::uint8_t> needs_image;
+  // image_axes[i]: the periodic axes (bit d: axis d) on which a pair of i may need the nearest
+  // image while these lists live. Bit d is clear when at the build i lay at least cutoff + 2 skin
+  // from both faces of axis d. Then no particle within cutoff + skin of i lies through those
+  // faces, so the build lists the same candidates from plain differences; a listed neighbour
+  // lay at least skin from the faces, and as no particle moves skin/2 before a rebuild, neither
+  // is wrapped on that axis and their plain difference (below cutoff + 2 skin, at most half the
+  // box) is the nearest image. The pair loops skip nearest_image() on such axes, where it would add exactly 0 (open
+  // axes: always). Set by every build, from x_ref.
+  std::vector<std::uint8_t> image_axes;
 
   // Scratch of the pair loops, kept here so a step allocates nothing (resized only when the
   // particle count changes). Not state: recomputed by every pass.
@@ -105,6 +116,18 @@ inline void grow_with_slack(std::vector<std::uint32_t>& v, std::size_t needed) {
   const std::size_t target = needed + needed / 8;
   v.reserve(target);
   v.resize(target, 0u);
+}
+
+// Calls call(std::integral_constant<unsigned, axes>{}) for a run-time axis mask (0…7), so a pair
+// loop can be instantiated per mask (template <unsigned kAxes>) and dispatched per particle.
+template <unsigned kAxes = 0, class Call>
+decltype(auto) with_image_axes(unsigned axes, Call&& call) {
+  if constexpr (kAxes == 7u) {
+    return call(std::integral_constant<unsigned, 7u>{});
+  } else {
+    if (axes == kAxes) return call(std::integral_constant<unsigned, kAxes>{});
+    return with_image_axes<kAxes + 1u>(axes, call);
+  }
 }
 
 // Is a rebuild needed (some fluid particle moved more than skin/2 since the last build)?

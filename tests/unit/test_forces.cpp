@@ -124,10 +124,11 @@ TEST(Forces, PairLoopsEqualADirectSumOverAllPairs) {
     p.z[i] += move(rng);
   }
   ASSERT_FALSE(neighbor_list_stale(p, nl));
-  std::size_t skipped = 0;
-  for (std::size_t i = 0; i < n; ++i) skipped += nl.needs_image[i] == 0;
-  ASSERT_GT(skipped, n / 10);  // both branches of the pair loops run
-  ASSERT_LT(skipped, n / 2);
+  // Every instantiation the scene can reach runs: no image, x only, y only, both (z is open).
+  std::size_t with_axes[8] = {};
+  for (std::size_t i = 0; i < n; ++i) ++with_axes[nl.image_axes[i]];
+  for (unsigned axes = 0; axes < 4; ++axes) ASSERT_GT(with_axes[axes], n / 50) << "image axes " << axes;
+  for (unsigned axes = 4; axes < 8; ++axes) ASSERT_EQ(with_axes[axes], 0u) << "z is not periodic";
   ForceModel m;
   m.eos.kind = EosKind::Linear;
   m.eos.rho0 = 8.0;
