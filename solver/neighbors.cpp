@@ -268,8 +268,14 @@ void build_lists_from_reference(Particles& p, NeighborList& nl, int threads) {
     std::size_t used = 0;
     for (std::size_t i = lo; i < hi; ++i) {
       // Room for any list (at most n entries) before writing one, so the store below needs no
-      // check; the buffer keeps its size from build to build.
-      grow_with_slack(buf, used + n + kCandidateBlock);
+      // check; the buffer keeps its size from build to build. A buffer too small (the first
+      // build) grows to this thread's total extrapolated from its lists so far: growing by the
+      // slack alone copied it ~50 times (memmove was 16% of a benchmark process).
+      if (buf.size() < used + n + kCandidateBlock) {
+        const double done = static_cast<double>(i - lo), todo = static_cast<double>(hi - lo);
+        const auto expected = static_cast<std::size_t>(done > 0 ? static_cast<double>(used) * todo / done : 0.0);
+        grow_with_slack(buf, std::max(used, expected) + n + kCandidateBlock);
+      }
       std::uint32_t* out = buf.data() + used;
       const double xi = p.x_ref[i], yi = p.y_ref[i], zi = p.z_ref[i];
       // i's own slot among its kind (the other kind's lists cannot hold i: ~0 matches no slot).
