@@ -5,7 +5,7 @@
 
 #include "solver/kernel.hpp"
 
-#if defined(__AVX2__)
+#if defined(__AVX2__) || defined(__AVX512F__)
 #include <immintrin.h>
 #endif
 
@@ -110,8 +110,21 @@ double density_sum(const PackedParticle* __restrict q, const std::uint32_t* __re
       jl[l] = j;
       keep[l] = (k < e) & (r2 < 1.0);
     }
-    // Compaction, branch-free (about 60% are kept: a branch would be mispredicted often);
-    // a dropped entry goes to a dummy so that no store lands past i's region.
+    // Compaction, branch-free (about 60% are kept: a branch would be mispredicted often).
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+    // A whole chunk inside i's list: compress in a register and store all 8 (c ≤ k0, so the
+    // lanes past the kept ones land inside i's region, and are overwritten or never read).
+    // A compress straight to memory is microcoded on Zen 4 (tried: slower than the loop below).
+    if (k0 + kPairLanes <= e) {
+      const __m256i zero = _mm256_setzero_si256();
+      const __mmask8 mask = _mm256_cmpneq_epi32_mask(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(keep)), zero);
+      const __m256i kept_j = _mm256_maskz_compress_epi32(mask, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(jl)));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(within + c), kept_j);
+      c += static_cast<std::uint64_t>(__builtin_popcount(mask));
+      continue;
+    }
+#endif
+    // A dropped entry goes to a dummy so that no store lands past i's region.
     for (int l = 0; l < kPairLanes; ++l) {
       std::uint32_t* dst = keep[l] ? within + c : &discard;
       *dst = jl[l];
