@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Campaign throughput on this machine: the same study of small jobs run with 1 worker and with 2
 # workers, each timed by the campaign's own closing line ("this run: N jobs in S s wall with W
-# workers"); prints jobs/s of each and the ratio (issue 6's target: 2 workers >= 1.85x one).
-#   bench/campaign-throughput.sh                 (16 zero-gravity drops, R = 1.5 h, ~5 s each)
-#   JOBS=32 END_TIME=120 bench/campaign-throughput.sh
+# workers"), in ROUNDS interleaved rounds (default 5); prints jobs/s of each, each round's ratio and
+# their median (issue 6's target: 2 workers >= 1.85x one).
+#   bench/campaign-throughput.sh                 (16 zero-gravity drops, R = 1.5 h, ~1 s each)
+#   JOBS=32 END_TIME=120 ROUNDS=3 bench/campaign-throughput.sh
 # Run it on an otherwise idle machine: the second worker needs the second core.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -11,6 +12,7 @@ root=$(cd "$here/.." && pwd)
 BUILD=${BUILD:-$root/build}
 JOBS=${JOBS:-16}
 END_TIME=${END_TIME:-80}
+ROUNDS=${ROUNDS:-5}
 if [[ ! -x $BUILD/fracsph ]]; then
   flock "${FRACSPH_BUILD_LOCK:-/tmp/fracsph-build.lock}" "$root/scripts/build.sh" "$BUILD" > /dev/null
 fi
@@ -27,11 +29,19 @@ stop: {end_time: $END_TIME}
 grid:
   fluid.viscosity: {from: 0.03, to: 0.06, count: $JOBS}
 EOF2
-declare -A rate
-for w in 1 2; do
-  line=$("$BUILD/fracsph" run "$work/study.yaml" -j "$w" --dir "$work/c$w" 2>&1 | grep '^this run:')
-  echo "$w worker(s): $line"
-  rate[$w]=$(sed -E 's/.*\(([0-9.]+) jobs\/s\).*/\1/' <<< "$line")
+# Interleaved rounds (this VM's speed changes from one process to the next, so one pair
+# decides nothing): each round runs 1 then 2 workers; each round's ratio and their median.
+ratios=()
+for ((r = 1; r <= ROUNDS; r++)); do
+  declare -A rate
+  for w in 1 2; do
+    rm -rf "$work/c$w"
+    line=$("$BUILD/fracsph" run "$work/study.yaml" -j "$w" --dir "$work/c$w" 2>&1 | grep '^this run:')
+    echo "round $r, $w worker(s): $line"
+    rate[$w]=$(sed -E 's/.*\(([0-9.]+) jobs\/s\).*/\1/' <<< "$line")
+  done
+  ratios+=("$(awk -v a="${rate[1]}" -v b="${rate[2]}" 'BEGIN { printf "%.2f", b / a }')")
 done
 echo "host: $(hostname), $(nproc) CPUs, $(date -u +%FT%TZ)"
-awk -v a="${rate[1]}" -v b="${rate[2]}" 'BEGIN { printf "2 workers / 1 worker = %.2f   (target >= 1.85)\n", b / a }'
+median=$(printf '%s\n' "${ratios[@]}" | sort -n | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }')
+echo "2 workers / 1 worker = $median median of [$(IFS=,; echo "${ratios[*]}" | sed 's/,/, /g')]   (target >= 1.85)"
