@@ -118,7 +118,8 @@ double density_sum(const PackedParticle* __restrict q, const std::uint32_t* __re
     if (k0 + kPairLanes <= e) {
       const __m256i zero = _mm256_setzero_si256();
       const __mmask8 mask = _mm256_cmpneq_epi32_mask(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(keep)), zero);
-      const __m256i kept_j = _mm256_maskz_compress_epi32(mask, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(jl)));
+      const __m256i kept_j =
+          _mm256_maskz_compress_epi32(mask, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(jl)));
       _mm256_storeu_si256(reinterpret_cast<__m256i*>(within + c), kept_j);
       c += static_cast<std::uint64_t>(__builtin_popcount(mask));
       continue;
@@ -255,7 +256,8 @@ void compute_accelerations(Particles& p, NeighborList& nl, const ForceModel& m, 
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = 0; i < nf; ++i) {
     double f[3];
-    with_image_axes(image_axes[i], [&](auto axes) { pair_acceleration<axes()>(q, idx, off[i], off[i] + cnt[i], box, i, t, f); });
+    with_image_axes(image_axes[i],
+                    [&](auto axes) { pair_acceleration<axes()>(q, idx, off[i], off[i] + cnt[i], box, i, t, f); });
     p.ax[i] = f[0] + m.gravity[0];
     p.ay[i] = f[1] + m.gravity[1];
     p.az[i] = f[2] + m.gravity[2];

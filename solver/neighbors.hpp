@@ -83,8 +83,8 @@ struct NeighborList {
   // faces, so the build lists the same candidates from plain differences; a listed neighbour
   // lay at least skin from the faces, and as no particle moves skin/2 before a rebuild, neither
   // is wrapped on that axis and their plain difference (below cutoff + 2 skin, at most half the
-  // box) is the nearest image. The pair loops skip nearest_image() on such axes, where it would add exactly 0 (open
-  // axes: always). Set by every build, from x_ref.
+  // box) is the nearest image. The pair loops skip nearest_image() on such axes, where it would
+  // add exactly 0 (open axes: always). Set by every build, from x_ref.
   std::vector<std::uint8_t> image_axes;
 
   // Scratch of the pair loops, kept here so a step allocates nothing (resized only when the

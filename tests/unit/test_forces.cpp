@@ -95,7 +95,7 @@ TEST(Forces, WallDensityAddsFluidToFixedBase) {
 
 TEST(Forces, PairLoopsEqualADirectSumOverAllPairs) {
   // The pair loops (lane-chunked, with the neighbours' fields loaded by a transpose where the
-  // ISA allows, the nearest image skipped for particles far from the periodic faces) against
+  // ISA allows, the nearest image skipped on the axes where a particle is far from the faces) against
   // eqs. (1)–(4) summed directly over all pairs, nearest image, after the particles have moved
   // since the list build: a field or lane mixed up in a gather, or a pair that needed an image
   // where it was skipped, would show here. Fluid and walls, periodic in x and y.
