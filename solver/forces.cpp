@@ -113,7 +113,9 @@ double density_sum(const PackedParticle* __restrict q, const std::uint32_t* __re
     // Compaction, branch-free (about 60% are kept: a branch would be mispredicted often).
 #if defined(__AVX512F__) && defined(__AVX512VL__)
     // A whole chunk inside i's list: compress in a register and store all 8 (c ≤ k0, so the
-    // lanes past the kept ones land inside i's region, and are overwritten or never read).
+    // lanes past the kept ones land inside i's region and are overwritten by later chunks, or
+    // read only by masked lanes of the force pass; maskz makes them index 0, a valid particle,
+    // as that requires).
     // A compress straight to memory is microcoded on Zen 4 (tried: slower than the loop below).
     if (k0 + kPairLanes <= e) {
       const __m256i zero = _mm256_setzero_si256();

@@ -81,10 +81,12 @@ struct NeighborList {
   // image while these lists live. Bit d is clear when at the build i lay at least cutoff + 2 skin
   // from both faces of axis d. Then no particle within cutoff + skin of i lies through those
   // faces, so the build lists the same candidates from plain differences; a listed neighbour
-  // lay at least skin from the faces, and as no particle moves skin/2 before a rebuild, neither
-  // is wrapped on that axis and their plain difference (below cutoff + 2 skin, at most half the
-  // box) is the nearest image. The pair loops skip nearest_image() on such axes, where it would
-  // add exactly 0 (open axes: always). Set by every build, from x_ref.
+  // lay at least skin from the faces, and as no fluid particle moves more than skin/2 before a
+  // rebuild (walls are fixed), neither is wrapped on that axis and their plain difference (below
+  // cutoff + 2 skin, at most half the box) is the nearest image. The pair loops skip
+  // nearest_image() on such axes, where it would add exactly 0 (open axes: always). Set by every
+  // build, from x_ref; it needs every x_ref inside the box on a periodic axis, which the build
+  // checks (it throws otherwise).
   std::vector<std::uint8_t> image_axes;
 
   // Scratch of the pair loops, kept here so a step allocates nothing (resized only when the

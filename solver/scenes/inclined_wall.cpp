@@ -6,10 +6,13 @@
 #include <limits>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 #include "solver/diagnostics.hpp"
+#include "solver/kernel.hpp"
 #include "solver/scene.hpp"
 #include "solver/scenes/drop_on_wall.hpp"
+#include "solver/simulation.hpp"
 #include "solver/velocity_fit.hpp"
 
 namespace fracsph::solver {
@@ -44,6 +47,14 @@ class InclinedWall final : public Scene {
   void build(const Params& prm, SimulationState& s) const override {
     const double r = drop_radius_for(prm);
     const double len = prm.real("wall.length_h") > 0.0 ? prm.real("wall.length_h") : 4.0 * r + 10.0;
+    // The drop must fit in one period with a kernel support to spare: otherwise it starts out
+    // overlapping its own periodic image (and particles outside the periodic box).
+    if (len < 2.0 * r + kernel_support) {
+      std::ostringstream m;
+      m << "'wall.length_h' must be 0 (= 4 R + 10 h) or at least 2 R + h = " << 2.0 * r + kernel_support
+        << " for this drop (R = " << r << " h); got " << len;
+      throw InvalidParameters({ParamError{"wall.length_h", m.str()}});
+    }
     build_drop_on_wall(prm, s, len);
   }
 

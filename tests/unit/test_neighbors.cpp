@@ -132,3 +132,42 @@ TEST(Neighbors, PeriodicAxesUseTheNearestImage) {
   too_short.box.set(0, 0.0, 3.0);
   EXPECT_THROW(rebuild_neighbor_list(p, too_short, 1), std::invalid_argument);
 }
+
+TEST(Neighbors, ParticleOutsideThePeriodicBoxIsAnError) {
+  // The periodic image is skipped on the axes where a particle is far from the faces
+  // (NeighborList::image_axes); that argument needs every position inside the box.
+  Particles p;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 4.0);
+  for (int i = 0; i < 300; ++i) p.add(ParticleKind::Fluid, u(rng), u(rng), u(rng));
+  NeighborList nl;
+  nl.box.set(1, 0.0, 4.0);
+  rebuild_neighbor_list(p, nl, 1);  // inside: fine
+  p.add(ParticleKind::Fluid, 2.0, 4.5, 2.0);
+  try {
+    rebuild_neighbor_list(p, nl, 1);
+    FAIL() << "a particle outside the periodic box was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("outside the periodic box along y"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Neighbors, ListBufferIsSizedForTheFluidListsNotForTheWallCount) {
+  // Walls come after the fluid and list only fluid (most of them nothing): the first build's
+  // extrapolation of the list length must not count them, or the index and the within-h lists
+  // would be sized for n fluid lists. Bound: the lists, room for one more list, 1/8 slack, and a
+  // margin for the estimate from the first lists.
+  Particles p;
+  const double d = 0.3;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j)
+      for (int k = 0; k < 10; ++k) p.add(ParticleKind::Fluid, 6.0 + i * d, 6.0 + j * d, 0.3 + k * d);
+  for (int i = 0; i < 50; ++i)
+    for (int j = 0; j < 50; ++j)
+      for (int k = 0; k < 2; ++k) p.add(ParticleKind::Wall, i * d, j * d, -k * d);
+  NeighborList nl;
+  rebuild_neighbor_list(p, nl, 1);
+  const std::size_t n = p.size();
+  ASSERT_GT(nl.offsets[n], 100000u);
+  EXPECT_LT(static_cast<double>(nl.index.size()), 1.5 * static_cast<double>(nl.offsets[n] + n + 16));
+}

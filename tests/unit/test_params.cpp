@@ -50,3 +50,13 @@ TEST(Params, EveryRegisteredSceneHasConsistentDeclarations) {
   }
   EXPECT_THROW(scene_parameters("no_such_scene"), InvalidParameters);
 }
+
+TEST(Params, InclinedWallPeriodShorterThanTheDropIsAnError) {
+  // A period shorter than the drop would start it overlapping its own image, with particles
+  // outside the periodic box: the run fails before its first step, naming the key and the bound.
+  const RunResult r = run_scene(SceneSpec{"inclined_wall", {{"droplet_radius_h", 2.0}, {"wall.length_h", 4.0}}});
+  EXPECT_EQ(r.status, "failed");
+  EXPECT_NE(r.reason.find("wall.length_h"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("at least 2 R + h"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.series.rows.size(), 0u);
+}
