@@ -202,6 +202,36 @@ std::size_t list_candidates(const Periodicity& box, const CellGrid& g, const Cel
   return c;
 }
 
+// NeighborList::image_axes from x_ref, at cutoff + 2 skin: the distance its argument starts from
+// (it also means the box is at least 2 (cutoff + 2 skin) long on an axis where a bit can be
+// clear). The argument needs every reference position inside the box on a periodic axis (the
+// integrator wraps them; a scene must build them so): checked here, to rounding.
+void set_image_axes(const Particles& p, NeighborList& nl, int threads) {
+  const std::size_t n = p.size();
+  nl.image_axes.resize(n);
+  const double margin = (nl.cutoff + nl.skin) + nl.skin;  // the list range plus one skin
+  const std::vector<double>* xs[3] = {&p.x_ref, &p.y_ref, &p.z_ref};
+  int outside = 0;  // bit d: some particle lies outside the box along axis d
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(| : outside)
+  for (std::size_t i = 0; i < n; ++i) {
+    unsigned axes = 0;
+    for (int d = 0; d < 3; ++d) {
+      const double v = (*xs[d])[i] - nl.box.lo[d], len = nl.box.length[d], tol = 1e-9 * len;
+      const bool periodic = nl.box.periodic[d];
+      axes |= static_cast<unsigned>(periodic && (v < margin || v > len - margin)) << d;
+      outside |= static_cast<int>(periodic && (v < -tol || v > len + tol)) << d;
+    }
+    nl.image_axes[i] = static_cast<std::uint8_t>(axes);
+  }
+  if (outside == 0) return;
+  const char* names[3] = {"x", "y", "z"};
+  std::string along;
+  for (int d = 0; d < 3; ++d)
+    if ((outside >> d) & 1) along += std::string(along.empty() ? "" : ", ") + names[d];
+  throw std::invalid_argument("neighbour lists: a particle lies outside the periodic box along " + along +
+                              " (the scene placed it there; positions must lie in [lo, lo + length))");
+}
+
 }  // namespace
 
 bool neighbor_list_stale(const Particles& p, const NeighborList& nl, int threads) {
@@ -225,35 +255,7 @@ void build_lists_from_reference(Particles& p, NeighborList& nl, int threads) {
   const double range = nl.cutoff + nl.skin;
   const double r2max = range * range;
   nl.offsets.assign(n + 1, 0);
-  nl.image_axes.resize(n);
-  {
-    // cutoff + 2 skin: the distance NeighborList::image_axes argues from (it also means the
-    // box is at least 2 (cutoff + 2 skin) long on an axis where a bit can be clear). The
-    // argument needs every reference position inside the box on a periodic axis (the
-    // integrator wraps them; a scene must build them so): checked here, to rounding.
-    const double margin = range + nl.skin;
-    const std::vector<double>* xs[3] = {&p.x_ref, &p.y_ref, &p.z_ref};
-    int outside = 0;
-#pragma omp parallel for num_threads(threads) schedule(static) reduction(| : outside)
-    for (std::size_t i = 0; i < n; ++i) {
-      unsigned axes = 0;
-      for (int d = 0; d < 3; ++d) {
-        const double v = (*xs[d])[i] - nl.box.lo[d], tol = 1e-9 * nl.box.length[d];
-        const bool near_face = nl.box.periodic[d] && (v < margin || v > nl.box.length[d] - margin);
-        outside |= static_cast<int>(nl.box.periodic[d] && (v < -tol || v > nl.box.length[d] + tol)) << d;
-        axes |= static_cast<unsigned>(near_face) << d;
-      }
-      nl.image_axes[i] = static_cast<std::uint8_t>(axes);
-    }
-    if (outside != 0) {
-      const char* names[3] = {"x", "y", "z"};
-      std::string axes;
-      for (int d = 0; d < 3; ++d)
-        if ((outside >> d) & 1) axes += std::string(axes.empty() ? "" : ", ") + names[d];
-      throw std::invalid_argument("neighbour lists: a particle lies outside the periodic box along " + axes +
-                                  " (the scene placed it there; positions must lie in [lo, lo + length))");
-    }
-  }
+  set_image_axes(p, nl, threads);
   if (n == 0) {
     nl.index.assign(kPairLanes, 0u);
     return;
@@ -282,15 +284,14 @@ void build_lists_from_reference(Particles& p, NeighborList& nl, int threads) {
     for (std::size_t i = lo; i < hi; ++i) {
       // Room for any list (at most n entries) before writing one, so the store below needs no
       // check; the buffer keeps its size from build to build. A buffer too small (the first
-      // build) grows to this thread's total extrapolated from its lists so far: growing by the
-      // slack alone copied it ~50 times (memmove was 16% of a benchmark process).
-      // Fluid only: walls come after the fluid and list only fluid, most of them nothing, so
-      // extrapolating over them would size the lists (and the within-h lists) for n fluid lists.
+      // build) grows to this thread's total extrapolated from its fluid lists so far (growing by
+      // the slack alone copied it ~50 times: memmove was 16% of a benchmark process). Fluid
+      // only: the walls come after it and list only fluid, most of them nothing.
       if (buf.size() < used + n + kCandidateBlock) {
-        const std::size_t fluid_hi = std::clamp(nf, lo, hi);
-        const double done = static_cast<double>(i - lo), todo = static_cast<double>(fluid_hi - lo);
-        const auto expected =
-            static_cast<std::size_t>(i < nf && done > 0 ? static_cast<double>(used) * todo / done : 0.0);
+        const double fluid_done = static_cast<double>(i - lo);
+        const double fluid_in_block = static_cast<double>(std::clamp(nf, lo, hi) - lo);
+        const auto expected = static_cast<std::size_t>(
+            i < nf && fluid_done > 0 ? static_cast<double>(used) * fluid_in_block / fluid_done : 0.0);
         grow_with_slack(buf, std::max(used, expected) + n + kCandidateBlock);
       }
       std::uint32_t* out = buf.data() + used;
