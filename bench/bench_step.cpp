@@ -17,6 +17,7 @@
 #include <cmath>
 #include <random>
 
+#include "solver/far_attraction.hpp"
 #include "solver/forces.hpp"
 #include "solver/integrator.hpp"
 #include "solver/neighbors.hpp"
@@ -190,6 +191,34 @@ void BM_WholeStepCube(benchmark::State& state) {
   whole_step(state, s);
 }
 
+// The default liquid of physics version 3 (cohesion long_range, docs/liquid-model.md): no
+// pair force of eq. (3), the attraction of range H = 2 h on its own list (far_attraction.cpp).
+void long_range_liquid(SimulationState& s, long side, int threads) {
+  s.model.cohesion.kind = CohesionKind::LongRange;
+  s.far_attraction.strength = 0.0011;
+  s.far_attraction.range = 2.0;
+  periodic_liquid(s, side, threads);
+}
+
+// The attraction pass alone (its list built, positions packed by the pass itself).
+void BM_FarAttractionPass(benchmark::State& state) {
+  SimulationState s;
+  long_range_liquid(s, side_for(state.range(0)), static_cast<int>(state.range(1)));
+  for (auto _ : state) {
+    add_far_attraction(s.particles, s.far_neighbors, s.far_attraction, s.threads);
+    benchmark::DoNotOptimize(s.particles.ax.data());
+  }
+  report(state, s);
+  state.counters["far_candidates_per_particle"] =
+      static_cast<double>(s.far_neighbors.offsets.back()) / static_cast<double>(s.particles.size());
+}
+
+void BM_WholeStepLongRange(benchmark::State& state) {
+  SimulationState s;
+  long_range_liquid(s, side_for(state.range(0)), static_cast<int>(state.range(1)));
+  whole_step(state, s);
+}
+
 void sizes(benchmark::internal::Benchmark* b) {
   for (long n : {10648L, 97336L})
     for (long t : {1L, 2L}) b->Args({n, t});
@@ -203,6 +232,8 @@ BENCHMARK(BM_ForcePass)->Apply(sizes);
 BENCHMARK(BM_NeighbourBuild)->Apply(sizes);
 BENCHMARK(BM_WholeStep)->Apply(sizes);
 BENCHMARK(BM_WholeStepPeerSkin)->Apply(sizes);
+BENCHMARK(BM_FarAttractionPass)->Apply(sizes);
+BENCHMARK(BM_WholeStepLongRange)->Apply(sizes);
 // 10⁶ particles: ~1.5 GB and seconds per step; a few steps suffice.
 BENCHMARK(BM_WholeStep)->Args({1000000, 1})->Args({1000000, 2})->Iterations(5)->Unit(benchmark::kMillisecond)->UseRealTime();
 // Scaling series, one thread: cost per particle-step and per entry from 10³ to 10⁶.

@@ -21,7 +21,7 @@ void Cohesion::configure(double eos_a, double eos_p_s, double eos_rho_s) {
       p[0] = -20.0, p[1] = 60.0, p[2] = -60.0, p[3] = 20.0;
       break;
     case AttractionKernel::Poly6:  // d/dr (1−r²)³ = −6 r (1−r²)²
-      norm = 315.0 / (64.0 * pi);
+      norm = poly6_norm(1.0);
       p[0] = -6.0, p[2] = 12.0, p[4] = -6.0;
       break;
     case AttractionKernel::Quartic2:  // d/dr (1−r²)² = −4 r (1−r²)
@@ -55,6 +55,8 @@ double attraction_kernel_value(const Cohesion& c, double r) {
 double cohesion_force_shape_any(const Cohesion& c, double r) {
   if (r >= kernel_support) return 0.0;
   switch (c.kind) {
+    case CohesionKind::LongRange:
+      return 0.0;
     case CohesionKind::PairwiseSpline:
       return cohesion_force_shape<CohesionKind::PairwiseSpline>(c, r, 0.0);
     case CohesionKind::VdwPair:
@@ -80,6 +82,7 @@ double cohesion_potential_shape(const Cohesion& c, double r) {
 }
 
 CohesionKind parse_cohesion_kind(const std::string& name) {
+  if (name == "long_range") return CohesionKind::LongRange;
   if (name == "pairwise_spline") return CohesionKind::PairwiseSpline;
   if (name == "vdw_pair") return CohesionKind::VdwPair;
   if (name == "kernel_difference") return CohesionKind::KernelDifference;

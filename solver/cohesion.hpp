@@ -4,7 +4,13 @@
 // `fluid.cohesion`, so candidates run side by side in one campaign (docs/liquid-model.md has
 // what each gave in the shear-wave test, studies/liquid-model-shear-wave.yaml).
 //
-//  pairwise_spline (the default; physics versions 1–2): eq. (3) as in ../shared/physics.md, the
+//  long_range (the default from physics version 3; docs/liquid-model.md): no pair force of
+//    eq. (3); cohesion is a smooth attraction φ_ij = −w_ij K ψ_H(r), poly6 of support H = 2 h
+//    (fluid.far_attraction = K, fluid.far_range = H; far_attraction.hpp), walls weighted by
+//    w = s_fs/s_ff, on the EOS of physics.md (cut at P = 0 below ρ₀). Measured: a liquid
+//    (Poiseuille within 1.5% at g = 1e-4 and 1.6e-3; the shear wave decays without oscillating).
+//
+//  pairwise_spline (the default of physics versions 1–2): eq. (3) as in ../shared/physics.md, the
 //    two-spline force s_ij (8/π)[A f(r/h₁) + B f(r/h₂)] (repulsive core, attractive well at
 //    r = 0.595), with the EOS cut at P = 0 below ρ₀, so all cohesion is in the pair force.
 //    Measured: a soft solid (no Poiseuille flow below a wall stress of ~0.008; the shear wave
@@ -29,11 +35,17 @@
 //    integral (no bulk pressure, only interfaces feel it), on the cut EOS. Measured: elastic too
 //    (a pair potential's energy changes to first order in a rearrangement), and the cut EOS
 //    leaves the drop without bulk cohesion.
+#include <numbers>
 #include <string>
 
 namespace fracsph::solver {
 
-enum class CohesionKind { PairwiseSpline, VdwPair, KernelDifference, DensityDifference };
+enum class CohesionKind { LongRange, PairwiseSpline, VdwPair, KernelDifference, DensityDifference };
+
+// The norm of the poly6 kernel of support H, 315/(64π H³) (∫ψ dV = 1).
+inline double poly6_norm(double support) {
+  return 315.0 / (64.0 * std::numbers::pi * support * support * support);
+}
 
 // The attraction kernel ψ of vdw_pair (normalised, ∫ψ dV = 1, support h = 1).
 enum class AttractionKernel {
@@ -88,6 +100,12 @@ inline double cohesion_force_shape<CohesionKind::PairwiseSpline>(const Cohesion&
 template <>
 inline double cohesion_force_shape<CohesionKind::VdwPair>(const Cohesion& c, double r, double) {
   return r * (c.c[0] + r * (c.c[1] + r * (c.c[2] + r * (c.c[3] + r * c.c[4]))));
+}
+
+// long_range: no pair force of eq. (3) at all (its cohesion is far_attraction.cpp's pass).
+template <>
+inline double cohesion_force_shape<CohesionKind::LongRange>(const Cohesion&, double, double) {
+  return 0.0;
 }
 
 // density_difference has no pair force of this form (its force pass is its own); 0 here so that

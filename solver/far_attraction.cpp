@@ -4,12 +4,12 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "solver/cohesion.hpp"
+#include "solver/pair_lanes.hpp"
+
 namespace fracsph::solver {
 
 namespace {
-// ψ_H = norm (1 − r²/H²)³, the normalised poly6 kernel of support H.
-double poly6_norm(double range) { return 315.0 / (64.0 * std::numbers::pi * range * range * range); }
-
 // Calls pair(j, dx, dy, dz, r2) for each neighbour j of i in far's list within the range
 // (nearest image), in list order.
 template <class Pair>
@@ -37,25 +37,76 @@ void update_far_list(Particles& p, const NeighborList& main, NeighborList& far, 
 // another particle count is never walked).
 bool far_list_ready(const Particles& p, const NeighborList& far) { return far.offsets.size() == p.size() + 1; }
 
-void add_far_attraction(Particles& p, const NeighborList& far, const FarAttraction& a, int threads) {
+namespace {
+// The sum over i's far list [b, e) of −w_ij K ψ_H′(r) e_ij, in the lane scheme of forces.cpp
+// (entry k feeds lane (k − b) mod 8, lanes added in order; past e and beyond H masked by a
+// select), so 1 thread, 2 threads and a restart add the same numbers in the same order.
+template <unsigned kAxes>
+void far_sum(const PackedParticle* __restrict q, const std::uint32_t* __restrict idx, std::uint64_t b, std::uint64_t e,
+             const Periodicity& box, std::size_t i, std::uint32_t nf, double inv_h2, double c, double w_wall,
+             double f[3]) {
+  const double xi = q[i].x, yi = q[i].y, zi = q[i].z;
+  double lx[kPairLanes] = {}, ly[kPairLanes] = {}, lz[kPairLanes] = {};
+  for (std::uint64_t k0 = b; k0 < e; k0 += kPairLanes) {
+    NeighbourLanes nb;
+    load_neighbours<3>(q, idx + k0, nb);
+#pragma omp simd
+    for (int l = 0; l < kPairLanes; ++l) {
+      const std::uint64_t k = k0 + static_cast<std::uint64_t>(l);
+      double dx = xi - nb.f[0][l], dy = yi - nb.f[1][l], dz = zi - nb.f[2][l];
+      box.nearest_image_on<kAxes>(dx, dy, dz);
+      const double t = 1.0 - (dx * dx + dy * dy + dz * dz) * inv_h2;
+      const double w = idx[k] < nf ? c : c * w_wall;
+      const double fr = (k < e) & (t > 0.0) ? -w * t * t : 0.0;  // F/r = −w c t², attractive
+      lx[l] += fr * dx;
+      ly[l] += fr * dy;
+      lz[l] += fr * dz;
+    }
+  }
+  double fx = 0.0, fy = 0.0, fz = 0.0;
+  for (int l = 0; l < kPairLanes; ++l) {
+    fx += lx[l];
+    fy += ly[l];
+    fz += lz[l];
+  }
+  f[0] = fx;
+  f[1] = fy;
+  f[2] = fz;
+}
+}  // namespace
+
+void add_far_attraction(Particles& p, NeighborList& far, const FarAttraction& a, int threads) {
   if (!far_list_ready(p, far)) throw std::logic_error("add_far_attraction: the far list was not built");
-  const std::size_t nf = p.n_fluid();
-  const double h2 = a.range * a.range;
+  const std::size_t n = p.size(), nf = p.n_fluid();
+  if (far.packed.size() != n) far.packed.resize(n);  // only when the particle count changes
+  {
+    PackedParticle* __restrict w = far.packed.data();
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      w[i].x = p.x[i];
+      w[i].y = p.y[i];
+      w[i].z = p.z[i];
+    }
+  }
+  const double inv_h2 = 1.0 / (a.range * a.range);
   // −dφ/dr = w K ψ_H′(r), ψ_H′ = N (−6 r/H²)(1 − r²/H²)².
-  const double c = a.strength * poly6_norm(a.range) * 6.0 / h2;
+  const double c = a.strength * poly6_norm(a.range) * 6.0 * inv_h2;
+  const PackedParticle* __restrict q = far.packed.data();
+  const std::uint32_t* __restrict idx = far.index.data();
+  const std::uint64_t* __restrict off = far.offsets.data();
+  const std::uint8_t* __restrict image_axes = far.image_axes.data();
+  const Periodicity box = far.box;
+  const auto nf32 = static_cast<std::uint32_t>(nf);
+  const double w_wall = a.wall_weight;
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = 0; i < nf; ++i) {
-    double fx = 0.0, fy = 0.0, fz = 0.0;
-    for_each_far_pair(p, far, h2, i, [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
-      const double t = 1.0 - r2 / h2, w = j < nf ? 1.0 : a.wall_weight;
-      const double f = -w * c * t * t;  // (F/r): F = −w c r t², attractive
-      fx += f * dx;
-      fy += f * dy;
-      fz += f * dz;
+    double f[3];
+    with_image_axes(image_axes[i], [&](auto axes) {
+      far_sum<axes()>(q, idx, off[i], off[i + 1], box, i, nf32, inv_h2, c, w_wall, f);
     });
-    p.ax[i] += fx;
-    p.ay[i] += fy;
-    p.az[i] += fz;
+    p.ax[i] += f[0];
+    p.ay[i] += f[1];
+    p.az[i] += f[2];
   }
 }
 

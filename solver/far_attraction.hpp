@@ -1,9 +1,9 @@
 #pragma once
-// A long-range attraction (candidate of docs/liquid-model.md): a pair potential
-// φ_ij = −w_ij K ψ_H(r) over the normalised poly6 kernel ψ_H = 315/(64π H³) (1 − r²/H²)³ of
-// support H (up to 3 h), on a neighbour list of its own (built from the same reference
-// positions as the main one, so valid as long as it is). w_ij = 1 between fluid particles,
-// s_fs/s_ff towards walls. Off (K = 0) unless `fluid.far_attraction` is set.
+// The cohesion of the long_range model (cohesion.hpp, docs/liquid-model.md; replaces the
+// attraction of eq. 3): a pair potential φ_ij = −w_ij K ψ_H(r) over the normalised poly6 kernel
+// ψ_H = 315/(64π H³) (1 − r²/H²)³ of support H (up to 3 h), on a neighbour list of its own (built
+// from the same reference positions as the main one, so valid as long as it is). w_ij = 1
+// between fluid particles, s_fs/s_ff towards walls. Off (K = 0) under the other cohesion models.
 #include "solver/neighbors.hpp"
 #include "solver/particles.hpp"
 
@@ -21,8 +21,8 @@ struct FarAttraction {
 // main.builds).
 void update_far_list(Particles& p, const NeighborList& main, NeighborList& far, const FarAttraction& a, int threads);
 
-// Adds the attraction to ax, ay, az of the fluid particles.
-void add_far_attraction(Particles& p, const NeighborList& far, const FarAttraction& a, int threads);
+// Adds the attraction to ax, ay, az of the fluid particles (far.packed: its scratch).
+void add_far_attraction(Particles& p, NeighborList& far, const FarAttraction& a, int threads);
 
 // Its part of the virial pressure of eq. (7): 1/(3V) Σ r_ij·f_ij over fluid pairs i < j with
 // midpoint within r_virial of centre, V = (4/3)π r_virial³ (diagnostics.hpp: virial_pressure).

@@ -4,8 +4,9 @@
 #include <cmath>
 
 #include "solver/kernel.hpp"
+#include "solver/pair_lanes.hpp"
 
-#if defined(__AVX2__) || defined(__AVX512F__)
+#if defined(__AVX512F__)
 #include <immintrin.h>
 #endif
 
@@ -20,7 +21,7 @@ namespace fracsph::solver {
 //    compiler vectorises it; and since the entry → lane map depends on nothing but the list,
 //    1 thread, 2 threads and a restart add the very same numbers in the same order;
 //  - neighbour data comes from the packed copy nl.packed (one cache line per neighbour), loaded
-//    by load_neighbours().
+//    by load_neighbours() (pair_lanes.hpp).
 namespace {
 
 void pack_positions(const Particles& p, NeighborList& nl, int threads) {
@@ -33,48 +34,6 @@ void pack_positions(const Particles& p, NeighborList& nl, int threads) {
     q[i].y = p.y[i];
     q[i].z = p.z[i];
   }
-}
-
-// The 8 packed records of a lane-chunk's neighbours, field-major: f[field][lane] (fields in
-// PackedParticle order: x, y, z, vx, vy, vz, p_rho2, inv_rho). The arithmetic loops then read
-// contiguous lanes instead of gathering. With AVX2 the records are loaded as 256-bit halves and
-// transposed 4×4, which replaced 64 scalar loads-and-inserts (GCC does not use vgatherdpd on
-// AMD); otherwise plain loads. Both give the same values, so the same sums.
-struct NeighbourLanes {
-  alignas(64) double f[8][kPairLanes];
-};
-static_assert(sizeof(PackedParticle) == 8 * sizeof(double) && kPairLanes == 8);
-
-// fields: how many leading fields are needed (3: positions only, 8: all; the AVX2 path fills
-// fields in groups of 4).
-template <int fields>
-inline void load_neighbours(const PackedParticle* __restrict q, const std::uint32_t* __restrict j, NeighbourLanes& out) {
-#if defined(__AVX2__)
-  // 4×4 transposes of 256-bit halves (the arithmetic loops run on 256-bit vectors: a 512-bit
-  // store read back as two 256-bit halves stalls store forwarding).
-  const double* base = &q[0].x;
-  for (int half = 0; half < 8; half += 4) {      // field groups 0–3 and 4–7
-    if (half == 4 && fields <= 4) break;
-    for (int g = 0; g < 8; g += 4) {              // lanes 0–3 and 4–7
-      __m256d r0 = _mm256_load_pd(base + 8 * static_cast<std::size_t>(j[g + 0]) + half);
-      __m256d r1 = _mm256_load_pd(base + 8 * static_cast<std::size_t>(j[g + 1]) + half);
-      __m256d r2 = _mm256_load_pd(base + 8 * static_cast<std::size_t>(j[g + 2]) + half);
-      __m256d r3 = _mm256_load_pd(base + 8 * static_cast<std::size_t>(j[g + 3]) + half);
-      const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1);  // f0 f0 f2 f2 / f1 f1 f3 f3
-      const __m256d t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
-      _mm256_store_pd(out.f[half + 0] + g, _mm256_permute2f128_pd(t0, t2, 0x20));
-      _mm256_store_pd(out.f[half + 1] + g, _mm256_permute2f128_pd(t1, t3, 0x20));
-      _mm256_store_pd(out.f[half + 2] + g, _mm256_permute2f128_pd(t0, t2, 0x31));
-      _mm256_store_pd(out.f[half + 3] + g, _mm256_permute2f128_pd(t1, t3, 0x31));
-    }
-  }
-#else
-  for (int l = 0; l < 8; ++l) {
-    const PackedParticle& n = q[j[l]];
-    const double v[8] = {n.x, n.y, n.z, n.vx, n.vy, n.vz, n.p_rho2, n.inv_rho};
-    for (int f = 0; f < fields; ++f) out.f[f][l] = v[f];
-  }
-#endif
 }
 
 // The sums of one particle i over its list [b, e). kAxes: the axes on which its pairs may need
@@ -263,6 +222,9 @@ void compute_accelerations(Particles& p, NeighborList& nl, const ForceModel& m, 
     with_image_axes(image_axes[i], [&](auto axes) {
       const std::uint64_t b = off[i], e = off[i] + cnt[i];
       switch (kind) {
+        case CohesionKind::LongRange:  // cohesion in far_attraction.cpp's pass
+          pair_acceleration<axes(), CohesionKind::LongRange>(q, idx, b, e, box, i, t, f);
+          break;
         case CohesionKind::PairwiseSpline:
           pair_acceleration<axes(), CohesionKind::PairwiseSpline>(q, idx, b, e, box, i, t, f);
           break;

@@ -32,6 +32,8 @@ inline double central_pair_force(const Cohesion& c, double p_rho2_i, double p_rh
 inline double central_pair_force_any(const Cohesion& c, double p_rho2_i, double p_rho2_j, double s_ij, double r,
                                      double dw) {
   switch (c.kind) {
+    case CohesionKind::LongRange:
+      return central_pair_force<CohesionKind::LongRange>(c, p_rho2_i, p_rho2_j, s_ij, r, dw);
     case CohesionKind::PairwiseSpline:
       return central_pair_force<CohesionKind::PairwiseSpline>(c, p_rho2_i, p_rho2_j, s_ij, r, dw);
     case CohesionKind::VdwPair: return central_pair_force<CohesionKind::VdwPair>(c, p_rho2_i, p_rho2_j, s_ij, r, dw);

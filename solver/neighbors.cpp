@@ -50,14 +50,17 @@ CellGrid make_grid(const Particles& p, const Periodicity& box, double edge) {
     if (!std::isfinite(g.lo[d]) || !std::isfinite(hi[d]))
       throw std::runtime_error("non-finite particle position in neighbour search");
     if (box.periodic[d]) {
-      // Whole cells tile the period; at least 3, so that the 27 cells around a particle are
-      // distinct and no neighbour is visited twice through the wrap.
+      // Whole cells tile the period: at least 3, so that the 27 cells around a particle are
+      // distinct and no neighbour is visited twice through the wrap, or else one cell spanning
+      // the period (axis_cells lists it once). A period of at least 2 (cutoff + skin) keeps
+      // every neighbour within range to one image.
       g.periodic[d] = true;
       g.lo[d] = box.lo[d];
-      g.n[d] = static_cast<long>(std::floor(box.length[d] / edge));
-      if (g.n[d] < 3)
+      if (box.length[d] < 2.0 * edge)
         throw std::invalid_argument("periodic length " + std::to_string(box.length[d]) +
-                                    " is shorter than 3 (h + skin) = " + std::to_string(3 * edge));
+                                    " is shorter than 2 (interaction range + skin) = " + std::to_string(2 * edge));
+      g.n[d] = std::max(1L, static_cast<long>(std::floor(box.length[d] / edge)));
+      if (g.n[d] < 3) g.n[d] = 1;
       g.edge[d] = box.length[d] / static_cast<double>(g.n[d]);
     } else {
       g.edge[d] = edge;
@@ -106,8 +109,13 @@ void sort_by_cell(const Particles& p, const CellGrid& g, std::size_t first, std:
   std::copy(r.order.begin(), r.order.end(), perm.begin() + static_cast<std::ptrdiff_t>(first));
 }
 
-// Neighbouring cells of c along one axis: c−1, c, c+1, wrapped on a periodic axis.
+// Neighbouring cells of c along one axis: c−1, c, c+1, wrapped on a periodic axis (a periodic
+// axis of one cell: that cell once).
 int axis_cells(const CellGrid& g, int d, long c, long out[3]) {
+  if (g.periodic[d] && g.n[d] == 1) {
+    out[0] = 0;
+    return 1;
+  }
   int k = 0;
   for (long o = -1; o <= 1; ++o) {
     long v = c + o;

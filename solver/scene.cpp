@@ -1,7 +1,9 @@
 #include "solver/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace fracsph::solver {
 
@@ -12,16 +14,23 @@ std::vector<ParamDecl> common_parameters() {
       D::real("cfl", 0.25, 0.01, 2.0, "factor C of the time step (physics.md: Time step)"),
       D::real("time_step.fixed", 0.0, 0.0, 100.0, "fixed time step; 0 = adaptive"),
       D::real("time_step.floor", 1e-5, 1e-12, 1.0, "a time step below this is a collapse: unstable"),
-      D::real("fluid.s_ff", 0.05, 0.0, 1.0, "fluid-fluid strength s_ff of the pairwise force, eq. (3)"),
-      D::choice("fluid.cohesion", "pairwise_spline", {"pairwise_spline", "vdw_pair", "kernel_difference", "density_difference"},
-                "cohesion model (solver/cohesion.hpp, docs/liquid-model.md): pairwise_spline = the two-spline force "
-                "of eq. (3); vdw_pair, kernel_difference and density_difference are measured candidates (none flows)"),
+      D::real("fluid.s_ff", 0.05, 0.0, 1.0,
+              "fluid-fluid strength s_ff of the pairwise force, eq. (3); long_range: the reference of the walls' "
+              "weight s_fs/s_ff"),
+      D::choice("fluid.cohesion", "long_range",
+                {"long_range", "pairwise_spline", "vdw_pair", "kernel_difference", "density_difference"},
+                "cohesion model (solver/cohesion.hpp, docs/liquid-model.md): long_range = a smooth attraction of range "
+                "fluid.far_range (a liquid; the default from physics version 3); pairwise_spline = the two-spline force "
+                "of eq. (3) (physics versions 1-2: a soft solid); vdw_pair, kernel_difference and density_difference "
+                "are measured candidates (none flows)"),
       D::real("fluid.cohesion_strength", 0.01, 0.0, 10.0, "kernel_difference: K of phi = -(s/s_ref) K (psi - W); density_difference: kappa"),
-      D::real("fluid.far_attraction", 0.0, 0.0, 10.0,
-              "candidate: K of a long-range attraction -K psi_H (poly6 kernel of support fluid.far_range); 0 = off"),
-      D::real("fluid.far_range", 2.0, 0.5, 3.0, "candidate: support H of fluid.far_attraction (h)"),
+      D::real("fluid.far_attraction", 0.0011, 0.0, 10.0,
+              "long_range: K of the attraction phi = -w K psi_H (poly6 kernel of support fluid.far_range); sets the "
+              "surface tension (sigma proportional to K)"),
+      D::real("fluid.far_range", 2.0, 0.5, 3.0,
+              "long_range: support H of the attraction (h); periodic axes must be at least 3 (H + skin)"),
       D::real("fluid.far_wall_weight", -1.0, -1.0, 10.0,
-              "candidate: weight of wall particles in fluid.far_attraction; -1 = s_fs/s_ff"),
+              "long_range: weight w of wall particles in the attraction; -1 = s_fs/s_ff (follows the s_fs ramp)"),
       D::choice("fluid.attraction_kernel", "poly6", {"poly6", "wendland_c2", "quartic2"},
                 "vdw_pair: kernel psi of the attraction (wider kernels give a larger surface tension)"),
       D::real("fluid.viscosity", 0.03, 1e-6, 1e4, "dynamic viscosity mu, eq. (2)"),
@@ -45,6 +54,17 @@ const Scene* find_scene(const std::string& name) {
   for (const Scene* s : scene_registry())
     if (s->name() == name) return s;
   return nullptr;
+}
+
+void require_periodic_length(const Params& prm, const std::string& key, double length) {
+  const bool long_range = prm.choice("fluid.cohesion") == "long_range" && prm.real("fluid.far_attraction") > 0.0;
+  const double range = std::max(kernel_support, long_range ? prm.real("fluid.far_range") : 0.0);
+  const double least = 2.0 * (range + prm.real("neighbors.skin"));
+  if (length >= least) return;
+  std::ostringstream m;
+  m << "'" << key << "' gives a periodic length of " << length << " h, shorter than 2 (range + neighbors.skin) = "
+    << least << " h" << (long_range ? " (range = fluid.far_range of the long_range cohesion)" : " (range = h)");
+  throw InvalidParameters({ParamError{key, m.str()}});
 }
 
 void add_lattice_sphere(Particles& p, double radius, double spacing, const double c[3]) {

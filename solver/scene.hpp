@@ -46,6 +46,10 @@ const std::vector<const Scene*>& scene_registry();
 const Scene* find_scene(const std::string& name);
 
 // Fills the simple-cubic lattice sites of spacing Δ inside a sphere of radius R around c.
+// Refuses, naming key, a periodic length (h) too short for the model's neighbour lists: at least
+// 2 (range + skin), range = h, or fluid.far_range under long_range cohesion (neighbors.cpp).
+void require_periodic_length(const Params& prm, const std::string& key, double length);
+
 void add_lattice_sphere(Particles& p, double radius, double spacing, const double centre[3]);
 
 // Mean and standard error of column `col` over rows with time ≥ t_from, the error from

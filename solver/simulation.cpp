@@ -66,7 +66,9 @@ void configure(const Params& prm, SimulationState& s) {
   s.time_step.dt_floor = prm.real("time_step.floor");
   s.time_step.spacing = std::cbrt(1.0 / prm.real("fluid.density"));
   s.neighbors.skin = prm.real("neighbors.skin");
-  s.far_attraction.strength = prm.real("fluid.far_attraction");
+  // The long-range attraction is the long_range model's cohesion, and only its.
+  s.far_attraction.strength =
+      s.model.cohesion.kind == CohesionKind::LongRange ? prm.real("fluid.far_attraction") : 0.0;
   s.far_attraction.range = prm.real("fluid.far_range");
   s.far_attraction.fixed_wall_weight = prm.real("fluid.far_wall_weight");
 }

@@ -1,26 +1,27 @@
-# The liquid-model candidates side by side in the shear-wave test (docs/liquid-model.md): a
-# decaying transverse wave in a periodic box of relaxed, disordered liquid at mu = 1. A liquid
+# The liquid models side by side in the shear-wave test (docs/liquid-model.md): a decaying
+# transverse wave in a periodic box (4.8 h) of relaxed, disordered liquid at mu = 1. A liquid
 # decays at nu k^2 without a sign change (decay_rate_rel_error ~ 0, amplitude_sign_changes 0);
-# a solid oscillates.
+# a solid oscillates. The default of physics version 3 (long_range) is filled at its drop's
+# interior density (40.13), where the SPH pressure balances the attraction's bulk pressure; its
+# last case is at the paper's viscosity (mu = 0.03, three decay times: ~1 h on one core).
 #   fracsph run studies/liquid-model-shear-wave.yaml -j 2
 #   fracsph export campaigns/liquid-model-shear-wave --what results --format md
-# The long-range cases need a box of at least 3 (H + skin): 6.4 h (10 648 particles) with a
-# skin of 0.1 h; they take ~10 min each, the others ~1 min.
 study: liquid-model-shear-wave
 scene: shear_wave
 threads: 1
 fluid: {viscosity: 1.0}
 amplitude: 0.01
-stop: {end_time: 150}
+stop: {end_time: 175}
 cases:
-  - {name: plain-sph, fluid.s_ff: 0.0}
-  - {name: plain-sph-p2, fluid.s_ff: 0.0, fluid.density: 40.9}
+  - {name: plain-sph, fluid.cohesion: pairwise_spline, fluid.s_ff: 0.0}
+  - {name: plain-sph-p2, fluid.cohesion: pairwise_spline, fluid.s_ff: 0.0, fluid.density: 40.9}
   - {name: pairwise-spline, fluid.cohesion: pairwise_spline}
   - {name: pairwise-spline-small-amplitude, fluid.cohesion: pairwise_spline, amplitude: 0.001}
   - {name: vdw-pair, fluid.cohesion: vdw_pair}
   - {name: vdw-pair-repulsion-only, fluid.cohesion: vdw_pair, fluid.s_ff: 0.0}
   - {name: kernel-difference, fluid.cohesion: kernel_difference, fluid.cohesion_strength: 0.01}
-  - {name: far-range-1h, fluid.s_ff: 0.0, fluid.far_attraction: 0.005, fluid.far_range: 1.0, box_h: 6.4,
-     neighbors.skin: 0.1, stop.end_time: 160}
-  - {name: far-range-2h, fluid.s_ff: 0.0, fluid.far_attraction: 0.005, fluid.far_range: 2.0, box_h: 6.4,
-     neighbors.skin: 0.1, stop.end_time: 160}
+  - {name: long-range-1h, fluid.cohesion: long_range, fluid.far_attraction: 0.005, fluid.far_range: 1.0}
+  - {name: long-range, fluid.cohesion: long_range, fluid.density: 40.13}
+  - {name: long-range-small-amplitude, fluid.cohesion: long_range, fluid.density: 40.13, amplitude: 0.001}
+  - {name: long-range-paper-viscosity, fluid.cohesion: long_range, fluid.density: 40.13, fluid.viscosity: 0.03,
+     stop.end_time: 2450}

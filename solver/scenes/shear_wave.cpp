@@ -25,9 +25,9 @@ class ShearWave final : public Scene {
   std::vector<ParamDecl> parameters() const override {
     using D = ParamDecl;
     return {
-        D::real("box_h", 4.0, 3.6, 40.0,
-                "edge of the cubic periodic box (h), at least 3 (h + skin), with fluid.far_attraction 3 (H + skin); "
-                "the wave's wavelength is the box"),
+        D::real("box_h", 4.8, 2.4, 40.0,
+                "edge of the cubic periodic box (h), at least 2 (range + skin): 2.4 h, or 4.4 h with the long_range "
+                "cohesion's H = 2 h; the wave's wavelength is the box"),
         D::real("amplitude", 0.01, 1e-8, 1.0, "initial velocity amplitude U of v_x = U sin(2 pi z / L)"),
         D::real("fluid.viscosity", 1.0, 1e-6, 1e4, "dynamic viscosity mu"),
         D::real("initial.jitter", 0.2, 0.0, 0.45,
@@ -46,6 +46,7 @@ class ShearWave final : public Scene {
     const double dx = s.time_step.spacing;
     const long n = std::max(4L, std::lround(prm.real("box_h") / dx));
     const double length = static_cast<double>(n) * dx;
+    require_periodic_length(prm, "box_h", length);
     for (int d = 0; d < 3; ++d) s.neighbors.box.set(d, 0.0, length);
     const double jitter = prm.real("initial.jitter") * dx;
     const auto seed = static_cast<std::uint64_t>(prm.integer("initial.seed"));

@@ -17,7 +17,9 @@ std::vector<ParamDecl> flow_parameters(double default_g) {
   using D = ParamDecl;
   return {
       D::real("gap_h", 4.0, 1.5, 50.0, "channel: distance between the wall surfaces; film: film thickness (h)"),
-      D::real("period_h", 4.2, 3.6, 100.0, "periodic lengths along x and y (h), at least 3 (h + skin)"),
+      D::real("period_h", 4.8, 2.4, 100.0,
+              "periodic lengths along x and y (h), at least 2 (range + skin): 2.4 h, or 4.4 h with the long_range "
+              "cohesion's H = 2 h"),
       D::real("body_force", default_g, 0.0, 1.0, "driving acceleration g along x (film: |g|, tilted by inclination_deg)"),
       D::real("fluid.viscosity", 1.0, 1e-6, 1e4, "dynamic viscosity mu: high, so the flow develops quickly"),
       D::real("wall.s_fs", 0.05, 0.0, 1.0, "fluid-solid strength s_fs of eq. (3)"),
@@ -47,7 +49,8 @@ class WallFlow : public Scene {
 
   void build(const Params& prm, SimulationState& s) const override {
     const double dx = s.time_step.spacing;
-    const double period = std::ceil(prm.real("period_h") / dx) * dx;  // never below the validated minimum
+    const double period = std::ceil(prm.real("period_h") / dx) * dx;  // never below period_h
+    require_periodic_length(prm, "period_h", period);
     // Fluid layers fill the gap: layer k at z = (k + ½) Δ above the bottom wall surface (z = 0).
     const long layers = std::max(1L, std::lround(prm.real("gap_h") / dx));
     const long n = std::lround(period / dx);

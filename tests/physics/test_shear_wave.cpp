@@ -2,15 +2,13 @@
 // liquid", deliverable 1): a transverse wave v_x = U sin(k z) in a periodic box of relaxed,
 // disordered liquid decays as exp(−ν k² t) in a Newtonian liquid and oscillates in a solid.
 //
-// Plain SPH (no pairwise force, s_ff = 0) is the control: it must decay at ν k² within 5%, with
-// no oscillation. Measured (box 4 h, μ = 1, U = 0.01, 2744 particles, jitter 0.2 Δ relaxed for 100):
-// decay rate 0.0585 against ν k² = 0.0593 (−1.3%).
+// Plain SPH (no cohesion: pairwise_spline with s_ff = 0) is the control. The liquid is the
+// default model of physics version 3 (fluid.cohesion: long_range, docs/liquid-model.md). Both
+// must decay at ν k² within 5%, with no oscillation (box 4.8 h, μ = 1: ν k² ≈ 0.043).
 //
-// Known deviation (docs/liquid-model.md), kept as DISABLED_ tests with the measured numbers rather than loosened: with the pairwise
-// force of eq. (3) (s_ff = 0.05) the same wave oscillates, the liquid is elastic: at μ = 1 the
-// amplitude 0.0091 at t = 102 crosses zero near t = 125 and reaches −0.0013 at t = 137 (fitted
-// decay rate 0.0255, −57%, at U = 0.01; +0.049, −17%, at U = 0.001, both with a sign change).
-// The candidates vdw_pair and kernel_difference oscillate as well (period ~20–45 time units).
+// The pairwise force of eq. (3) (physics versions 1–2) oscillates in the same test (box 4 h:
+// fitted decay −57% at U = 0.01, −17% at U = 0.001, both with a sign change); its numbers are
+// in docs/liquid-model.md, and studies/liquid-model-shear-wave.yaml reruns it.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -20,44 +18,54 @@
 using namespace fracsph::solver;
 
 namespace {
-RunResult wave(double s_ff, double mu, double amplitude, double end_time) {
+// The interior density of a free drop of the long_range model at its default strength (R = 3 h,
+// zero gravity, t = 100–300: 40.13).
+constexpr double kLiquidDensity = 40.13;
+
+// The control (plain SPH: no cohesion at all) or the default long_range liquid. The liquid's box
+// is filled at the interior density of a free drop of that model (fluid.density), where the
+// SPH pressure balances the attraction's bulk pressure, as inside a drop.
+RunResult wave(bool liquid, double mu, double amplitude, double end_time) {
   SceneSpec spec{"shear_wave",
-                 {{"fluid.s_ff", s_ff},
-                  {"fluid.viscosity", mu},
-                  {"amplitude", amplitude},
-                  {"stop.end_time", end_time},
-                  {"threads", 1.0}}};
+                 {{"fluid.viscosity", mu}, {"amplitude", amplitude}, {"stop.end_time", end_time}, {"threads", 1.0}}};
+  if (liquid) {
+    spec.values["fluid.density"] = kLiquidDensity;
+  } else {
+    spec.values["fluid.cohesion"] = std::string("pairwise_spline");
+    spec.values["fluid.s_ff"] = 0.0;
+  }
   const RunResult r = run_scene(spec);
   if (r.status == "ok")
-    std::printf(
-        "shear wave (s_ff = %.2f, mu = %g, U = %g): decay rate %.5f vs nu k^2 %.5f (%+.1f%%), %g sign changes\n", s_ff,
-        mu, amplitude, r.scalars.at("decay_rate"), r.scalars.at("analytic_decay_rate"),
-        100 * r.scalars.at("decay_rate_rel_error"), r.scalars.at("amplitude_sign_changes"));
+    std::printf("shear wave (%s, mu = %g, U = %g): decay rate %.5f vs nu k^2 %.5f (%+.1f%%), %g sign changes\n",
+                liquid ? "long_range liquid" : "plain SPH", mu, amplitude, r.scalars.at("decay_rate"),
+                r.scalars.at("analytic_decay_rate"), 100 * r.scalars.at("decay_rate_rel_error"),
+                r.scalars.at("amplitude_sign_changes"));
   return r;
 }
 }  // namespace
 
 TEST(ShearWave, PlainSphDecaysAtNuKSquaredWithoutOscillating) {
-  // 50 time units after the wave starts: three decay times 1/(ν k²) = 16.9.
-  const RunResult r = wave(0.0, 1.0, 0.01, 150.0);
+  // 50 time units after the wave starts: three decay times 1/(ν k²) = 16.9 (box 4.8 h: 24.3).
+  const RunResult r = wave(false, 1.0, 0.01, 150.0);
   ASSERT_EQ(r.status, "ok") << r.reason;
   EXPECT_NEAR(r.scalars.at("decay_rate_rel_error"), 0.0, 0.05);
   EXPECT_EQ(r.scalars.at("amplitude_sign_changes"), 0.0);
   EXPECT_LT(r.scalars.at("amplitude_end"), 0.1 * r.scalars.at("amplitude_start"));
 }
 
-TEST(ShearWave, DISABLED_PairwiseForceLiquidDecaysAtNuKSquared) {
+TEST(ShearWave, LiquidDecaysAtNuKSquaredWithoutOscillating) {
   for (double u : {0.01, 0.001}) {
-    const RunResult r = wave(0.05, 1.0, u, 150.0);
+    const RunResult r = wave(true, 1.0, u, 175.0);
     ASSERT_EQ(r.status, "ok") << r.reason;
     EXPECT_NEAR(r.scalars.at("decay_rate_rel_error"), 0.0, 0.05) << "U = " << u;
     EXPECT_EQ(r.scalars.at("amplitude_sign_changes"), 0.0) << "U = " << u;
   }
 }
 
-TEST(ShearWave, DISABLED_PairwiseForceLiquidDecaysAtNuKSquaredAtThePapersViscosity) {
-  // μ = 0.03: ν k² = 1.89e-3, three decay times ≈ 1600 time units.
-  const RunResult r = wave(0.05, 0.03, 0.01, 1700.0);
+TEST(ShearWave, DISABLED_LiquidDecaysAtNuKSquaredAtThePapersViscosity) {
+  // μ = 0.03 (the paper's): ν k² = 1.28e-3 in the 4.8 h box, three decay times ≈ 2340 time units,
+  // too long for the test suite (~1 h on one core); the study liquid-model-shear-wave runs it.
+  const RunResult r = wave(true, 0.03, 0.01, 2450.0);
   ASSERT_EQ(r.status, "ok") << r.reason;
   EXPECT_NEAR(r.scalars.at("decay_rate_rel_error"), 0.0, 0.05);
   EXPECT_EQ(r.scalars.at("amplitude_sign_changes"), 0.0);

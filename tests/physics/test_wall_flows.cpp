@@ -23,29 +23,37 @@
 using namespace fracsph::solver;
 
 namespace {
-RunResult flow(const std::string& scene, double s) {
-  SceneSpec spec{scene, {{"fluid.s_ff", s}, {"wall.s_fs", s}, {"stop.end_time", 400.0}, {"threads", 1.0}}};
+// The default liquid (long_range cohesion; walls of weight s_fs/s_ff = 1) with Adami's
+// extrapolated wall velocity, μ = 1, gap 4 h: one viscous time H²/(π² ν) ≈ 64.
+RunResult flow(const std::string& scene, double g, double end_time) {
+  SceneSpec spec{scene,
+                 {{"body_force", g},
+                  {"wall.velocity_model", std::string("extrapolated")},
+                  {"stop.end_time", end_time},
+                  {"threads", 1.0}}};
   const RunResult r = run_scene(spec);
   if (r.status == "ok")
-    std::printf("%s (s = %.2f): mean %.5f vs analytic %.5f (%+.1f%%), profile error %.1f%%, slip length %.3f h\n",
-                scene.c_str(), s, r.scalars.at("mean_velocity"), r.scalars.at("analytic_mean_velocity"),
+    std::printf("%s (g = %g): mean %.6f vs analytic %.6f (%+.1f%%), profile error %.1f%%, slip length %.3f h\n",
+                scene.c_str(), g, r.scalars.at("mean_velocity"), r.scalars.at("analytic_mean_velocity"),
                 100 * r.scalars.at("mean_velocity_rel_error"), 100 * r.scalars.at("profile_max_rel_error"),
                 r.scalars.count("slip_length") ? r.scalars.at("slip_length") : -1.0);
   return r;
 }
 }  // namespace
 
-TEST(WallFlows, DISABLED_PoiseuilleProfileWithinFivePercent) {
-  for (double s : {0.05, 0.0}) {
-    const RunResult r = flow("poiseuille_channel", s);
+// g = 1e-4: a wall stress ρ g H/2 = 0.008, where the pairwise-force liquid did not flow at all
+// (−103%); g = 1.6e-3: sixteen times more.
+TEST(WallFlows, PoiseuilleProfileWithinFivePercent) {
+  for (double g : {1e-4, 1.6e-3}) {
+    const RunResult r = flow("poiseuille_channel", g, 300.0);
     ASSERT_EQ(r.status, "ok") << r.reason;
-    EXPECT_LT(r.scalars.at("profile_max_rel_error"), 0.05) << "s = " << s;
-    EXPECT_NEAR(r.scalars.at("mean_velocity_rel_error"), 0.0, 0.05) << "s = " << s;
+    EXPECT_LT(r.scalars.at("profile_max_rel_error"), 0.05) << "g = " << g;
+    EXPECT_NEAR(r.scalars.at("mean_velocity_rel_error"), 0.0, 0.05) << "g = " << g;
   }
 }
 
-TEST(WallFlows, DISABLED_NusseltFilmMeanSpeedWithinFivePercent) {
-  const RunResult r = flow("nusselt_film", 0.05);
+TEST(WallFlows, NusseltFilmMeanSpeedWithinFivePercent) {
+  const RunResult r = flow("nusselt_film", 2e-4, 300.0);
   ASSERT_EQ(r.status, "ok") << r.reason;
   EXPECT_NEAR(r.scalars.at("mean_velocity_rel_error"), 0.0, 0.05);
 }

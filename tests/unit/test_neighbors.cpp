@@ -110,7 +110,7 @@ TEST(Neighbors, EqualBruteForceWithoutReordering) {
 }
 
 TEST(Neighbors, PeriodicAxesUseTheNearestImage) {
-  // Periodic in x and y (length 4.0 and 3.6 = 3 (h + skin), the shortest allowed), open in z.
+  // Periodic in x and y (length 4.0 and 3.6 = 3 (h + skin), three cells each), open in z.
   Particles p;
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> ux(0.0, 4.0), uy(0.0, 3.6), uz(0.0, 3.0);
@@ -128,9 +128,30 @@ TEST(Neighbors, PeriodicAxesUseTheNearestImage) {
     for (auto j : expect) across += std::abs(p.x[i] - p.x[j]) > 2.0;
   }
   EXPECT_GT(across, 100u);  // pairs that only the wrap makes neighbours were found
+}
+
+TEST(Neighbors, APeriodShorterThanThreeCellsIsOneCell) {
+  // Between 2 and 3 (h + skin) the period is one cell, listed once (not three times through
+  // the wrap); below 2 (h + skin) a neighbour could be in range through two images: refused.
+  Particles p;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> ux(0.0, 2.9), uy(0.0, 4.0);
+  for (int i = 0; i < 900; ++i) p.add(ParticleKind::Fluid, ux(rng), uy(rng), uy(rng));
+  NeighborList nl;
+  nl.box.set(0, 0.0, 2.9);
+  rebuild_neighbor_list(p, nl, 2);
+  std::size_t across = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto expect = brute_force_neighbors(p, nl.box, i, nl.cutoff + nl.skin);
+    EXPECT_EQ(listed_within(p, nl, i, nl.cutoff + nl.skin), expect) << "particle " << i;
+    for (auto j : expect) across += std::abs(p.x[i] - p.x[j]) > 1.45;
+  }
+  EXPECT_GT(across, 100u);
+  Particles q;
+  for (int i = 0; i < 50; ++i) q.add(ParticleKind::Fluid, 0.04 * i, 0.1 * i, 0.0);
   NeighborList too_short;
-  too_short.box.set(0, 0.0, 3.0);
-  EXPECT_THROW(rebuild_neighbor_list(p, too_short, 1), std::invalid_argument);
+  too_short.box.set(0, 0.0, 2.3);
+  EXPECT_THROW(rebuild_neighbor_list(q, too_short, 1), std::invalid_argument);
 }
 
 TEST(Neighbors, ParticleOutsideThePeriodicBoxIsAnError) {

@@ -90,7 +90,7 @@ TEST(Restart, WallSceneOnAPeriodicWallEqualsContinuousRun) {
   auto spec = [] {
     return SceneSpec{"inclined_wall",
                      {{"droplet_radius_h", 1.2},
-                      {"wall.length_h", 4.0},
+                      {"wall.length_h", 4.6},  // ≥ 2 (H + skin) of the long-range attraction
                       {"wall.velocity_model", std::string("extrapolated")},
                       {"ramp.s_fs_time", 1.0},
                       {"relax.time", 2.0},
