@@ -3,7 +3,7 @@
 // attraction of eq. 3): a pair potential φ_ij = −w_ij K ψ_H(r) over the normalised poly6 kernel
 // ψ_H = 315/(64π H³) (1 − r²/H²)³ of support H (up to 3 h), on a neighbour list of its own (built
 // from the same reference positions as the main one, so valid as long as it is). w_ij = 1
-// between fluid particles, s_fs/s_ff towards walls. Off (K = 0) under the other cohesion models.
+// between fluid particles, s_fs/s_fs_ref towards walls. Off (K = 0) under the other cohesion models.
 #include "solver/neighbors.hpp"
 #include "solver/particles.hpp"
 
@@ -12,8 +12,13 @@ namespace fracsph::solver {
 struct FarAttraction {
   double strength = 0.0;     // K
   double range = 2.0;        // H
-  double wall_weight = 0.0;  // w towards walls (s_fs/s_ff, or fixed_wall_weight when ≥ 0)
+  double wall_weight = 0.0;  // w towards walls (s_fs/s_fs_ref, or fixed_wall_weight when ≥ 0)
   double fixed_wall_weight = -1.0;
+  double s_fs_ref = 0.05;  // the s_fs at which a wall attracts like the liquid (w = 1)
+  // w at this s_fs (which may ramp).
+  [[nodiscard]] double weight_at(double s_fs) const {
+    return fixed_wall_weight >= 0.0 ? fixed_wall_weight : s_fs_ref > 0.0 ? s_fs / s_fs_ref : 0.0;
+  }
   [[nodiscard]] bool on() const { return strength > 0.0; }
 };
 

@@ -75,9 +75,7 @@ void evaluate_forces(SimulationState& s, double dt_pred) {
   compute_accelerations(p, s.neighbors, s.model, s.threads);
   if (density_difference) add_density_difference_force(p, s.neighbors, s.model, s.threads);
   if (s.far_attraction.on()) {
-    s.far_attraction.wall_weight = s.far_attraction.fixed_wall_weight >= 0.0 ? s.far_attraction.fixed_wall_weight
-                                   : s.model.s_ff > 0.0                    ? s.model.s_fs / s.model.s_ff  // s_fs may ramp
-                                                                           : 0.0;
+    s.far_attraction.wall_weight = s.far_attraction.weight_at(s.model.s_fs);  // s_fs may ramp
     update_far_list(p, s.neighbors, s.far_neighbors, s.far_attraction, s.threads);
     add_far_attraction(p, s.far_neighbors, s.far_attraction, s.threads);
   }

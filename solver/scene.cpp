@@ -5,6 +5,8 @@
 #include <limits>
 #include <sstream>
 
+#include "solver/far_attraction.hpp"
+
 namespace fracsph::solver {
 
 std::vector<ParamDecl> common_parameters() {
@@ -15,8 +17,7 @@ std::vector<ParamDecl> common_parameters() {
       D::real("time_step.fixed", 0.0, 0.0, 100.0, "fixed time step; 0 = adaptive"),
       D::real("time_step.floor", 1e-5, 1e-12, 1.0, "a time step below this is a collapse: unstable"),
       D::real("fluid.s_ff", 0.05, 0.0, 1.0,
-              "fluid-fluid strength s_ff of the pairwise force, eq. (3); long_range: the reference of the walls' "
-              "weight s_fs/s_ff"),
+              "fluid-fluid strength s_ff of the pairwise force, eq. (3) (not used by the long_range cohesion)"),
       D::choice("fluid.cohesion", "long_range",
                 {"long_range", "pairwise_spline", "vdw_pair", "kernel_difference", "density_difference"},
                 "cohesion model (solver/cohesion.hpp, docs/liquid-model.md): long_range = a smooth attraction of range "
@@ -30,7 +31,11 @@ std::vector<ParamDecl> common_parameters() {
       D::real("fluid.far_range", 2.0, 0.5, 3.0,
               "long_range: support H of the attraction (h); periodic axes must be at least 3 (H + skin)"),
       D::real("fluid.far_wall_weight", -1.0, -1.0, 10.0,
-              "long_range: weight w of wall particles in the attraction; -1 = s_fs/s_ff (follows the s_fs ramp)"),
+              "long_range: weight w of wall particles in the attraction; -1 = s_fs / fluid.far_wall_s_ref (follows "
+              "the s_fs ramp)"),
+      D::real("fluid.far_wall_s_ref", 0.0556, 1e-4, 1.0,
+              "long_range: the s_fs at which a wall attracts like the liquid (w = 1); calibrated so that the static "
+              "angles follow the paper's Fig. 4 (docs/liquid-model.md)"),
       D::choice("fluid.attraction_kernel", "poly6", {"poly6", "wendland_c2", "quartic2"},
                 "vdw_pair: kernel psi of the attraction (wider kernels give a larger surface tension)"),
       D::real("fluid.viscosity", 0.03, 1e-6, 1e4, "dynamic viscosity mu, eq. (2)"),
@@ -65,6 +70,16 @@ void require_periodic_length(const Params& prm, const std::string& key, double l
   m << "'" << key << "' gives a periodic length of " << length << " h, shorter than 2 (range + neighbors.skin) = "
     << least << " h" << (long_range ? " (range = fluid.far_range of the long_range cohesion)" : " (range = h)");
   throw InvalidParameters({ParamError{key, m.str()}});
+}
+
+double wall_attraction_ratio(const Params& prm, double s_fs) {
+  if (prm.choice("fluid.cohesion") == "long_range") {
+    FarAttraction a;
+    a.fixed_wall_weight = prm.real("fluid.far_wall_weight");
+    a.s_fs_ref = prm.real("fluid.far_wall_s_ref");
+    return a.weight_at(s_fs);
+  }
+  return prm.real("fluid.s_ff") > 0.0 ? s_fs / prm.real("fluid.s_ff") : 0.0;
 }
 
 void add_lattice_sphere(Particles& p, double radius, double spacing, const double c[3]) {

@@ -50,6 +50,11 @@ const Scene* find_scene(const std::string& name);
 // 2 (range + skin), range = h, or fluid.far_range under long_range cohesion (neighbors.cpp).
 void require_periodic_length(const Params& prm, const std::string& key, double length);
 
+// How strongly a wall of strength s_fs attracts the liquid, relative to the liquid itself (1 =
+// alike; Young–Dupré cos θ ≈ 2 w − 1): s_fs/s_ff under the pairwise force, the long_range
+// cohesion's wall weight otherwise.
+double wall_attraction_ratio(const Params& prm, double s_fs);
+
 void add_lattice_sphere(Particles& p, double radius, double spacing, const double centre[3]);
 
 // Mean and standard error of column `col` over rows with time ≥ t_from, the error from

@@ -71,6 +71,7 @@ void configure(const Params& prm, SimulationState& s) {
       s.model.cohesion.kind == CohesionKind::LongRange ? prm.real("fluid.far_attraction") : 0.0;
   s.far_attraction.range = prm.real("fluid.far_range");
   s.far_attraction.fixed_wall_weight = prm.real("fluid.far_wall_weight");
+  s.far_attraction.s_fs_ref = prm.real("fluid.far_wall_s_ref");
 }
 
 void set_time_step(SimulationState& s) {

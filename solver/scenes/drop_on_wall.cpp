@@ -16,9 +16,11 @@ std::vector<ParamDecl> drop_on_wall_parameters() {
       D::choice("gravity_mode", "by_g", {"by_g", "by_radius"},
                 "by_g: g from Bo at the given radius; by_radius: radius from Bo at the given g (paper Sec. IV)"),
       D::real("gravity", 1.139e-4, 1e-8, 1.0, "|g| for gravity_mode by_radius (the paper's 0.0001139)"),
-      D::real("fluid.surface_tension", 0.21, 0.01, 10.0,
-              "calibrated sigma for s_ff (zero-gravity droplet: 0.21 at s_ff = 0.05) used to turn Bo into g"),
-      D::real("wall.s_fs", 0.03, 0.0, 1.0, "fluid-solid strength s_fs of the pairwise force, eq. (3)"),
+      D::real("fluid.surface_tension", 0.246, 0.01, 10.0,
+              "measured sigma used to turn Bo into g (zero-gravity drops of the long_range liquid: 0.229 at R = 3 h, 0.263 at "
+              "R = 4 h; the pairwise force of eq. 3 at s_ff = 0.05: 0.21)"),
+      D::real("wall.s_fs", 0.03, 0.0, 1.0, "fluid-solid strength s_fs: of the pairwise force, eq. (3), or (long_range) the wall weight "
+                                               "s_fs / fluid.far_wall_s_ref"),
       D::integer("wall.layers", 5, 1, 40, "wall thickness in lattice layers (5 layers = 1.18 h >= support)"),
       D::real("wall.margin_h", 3.0, 0.0, 100.0, "footprint beyond the base radius the drop is expected to reach"),
       D::choice("wall.velocity_model", "zero", {"zero", "extrapolated"},
@@ -64,10 +66,13 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
   d.volume = static_cast<double>(s.particles.n_fluid()) / prm.real("fluid.density");
   d.gravity = gravity_for(prm, d.volume);
 
-  // Footprint: as far as the drop can spread. Young–Dupré (physics.md), cos θ ≈ 2 s_fs/s_ff − 1,
-  // taken no flatter than 15°, gives the base radius; the margin covers the flattening by gravity.
-  const double ratio = prm.real("fluid.s_ff") > 0.0 ? prm.real("wall.s_fs") / prm.real("fluid.s_ff") : 0.0;
-  const double theta = std::max(15.0 * std::numbers::pi / 180.0, std::acos(std::clamp(2.0 * ratio - 1.0, -1.0, 1.0)));
+  // Footprint: as far as the drop can spread. Young–Dupré (physics.md), cos θ ≈ 2 w − 1 with w the
+  // wall's attraction relative to the liquid's, less 20° (the long_range liquid spreads further
+  // than Young–Dupré on wetting walls: 13° at w = 0.9, where it gives 37°) and no flatter than
+  // 10°, gives the base radius; the margin covers the flattening by gravity.
+  const double ratio = wall_attraction_ratio(prm, prm.real("wall.s_fs"));
+  const double deg = std::numbers::pi / 180.0;
+  const double theta = std::max(10.0 * deg, std::acos(std::clamp(2.0 * ratio - 1.0, -1.0, 1.0)) - 20.0 * deg);
   const double reach = std::max(cap_base_radius(d.volume, theta), d.radius) + prm.real("wall.margin_h");
   const double half_y = std::ceil(reach / spacing) * spacing;
   d.wall.y0 = -half_y;
