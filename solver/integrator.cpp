@@ -52,7 +52,7 @@ TimeStepChoice choose_time_step(const SimulationState& s) {
 
 void evaluate_forces(SimulationState& s, double dt_pred) {
   Particles& p = s.particles;
-  if (neighbor_list_stale(p, s.neighbors, s.threads)) rebuild_neighbor_list(p, s.neighbors, s.threads);
+  if (neighbor_list_stale(p, s.neighbors, s.threads, s.moving_walls)) rebuild_neighbor_list(p, s.neighbors, s.threads);
   compute_density(p, s.neighbors, s.model.eos, s.threads);
   const bool density_difference = s.model.cohesion.kind == CohesionKind::DensityDifference;
   if (density_difference) compute_density_difference(p, s.neighbors, s.model, s.threads);
@@ -64,9 +64,18 @@ void evaluate_forces(SimulationState& s, double dt_pred) {
     p.vsy[i] = p.vy[i] + h * p.ay[i];
     p.vsz[i] = p.vz[i] + h * p.az[i];
   }
-  // Walls are never integrated: their velocity is zero, or (Adami 2012) extrapolated from the
-  // predicted fluid velocities just set, the same time level the viscous term sees.
-  if (s.model.extrapolated_wall_velocity && p.n_wall() > 0) set_extrapolated_wall_velocity(p, s.neighbors, s.threads);
+  // The walls' velocity in the viscous term: their own (zero, or the prescribed one of a moving
+  // wall), or (Adami 2012) extrapolated from the predicted fluid velocities just set, the same
+  // time level the viscous term sees.
+  if (s.model.extrapolated_wall_velocity && p.n_wall() > 0) {
+    set_extrapolated_wall_velocity(p, s.neighbors, s.threads, s.moving_walls);
+  } else if (s.moving_walls) {
+    for (std::size_t i = nf; i < n; ++i) {
+      p.vx[i] = p.wall_vx[i];
+      p.vy[i] = p.wall_vy[i];
+      p.vz[i] = p.wall_vz[i];
+    }
+  }
   for (std::size_t i = nf; i < n; ++i) {
     p.vsx[i] = p.vx[i];
     p.vsy[i] = p.vy[i];
@@ -82,6 +91,25 @@ void evaluate_forces(SimulationState& s, double dt_pred) {
     add_far_attraction(p, s.far_neighbors, s.far_attraction, s.threads);
   }
 }
+
+namespace {
+// Moving walls drift by their prescribed velocity (a rigid motion: no forces act on them), wrapped
+// on periodic axes like the fluid. Element-wise, so any thread count gives the same bits.
+void advect_walls(SimulationState& s) {
+  Particles& p = s.particles;
+  const double dt = s.dt;
+  const Periodicity& box = s.neighbors.box;
+  const std::size_t nf = p.n_fluid(), n = p.size();
+#pragma omp parallel for num_threads(s.threads) schedule(static)
+  for (std::size_t i = nf; i < n; ++i) {
+    const double x = p.x[i] + dt * p.wall_vx[i];
+    p.y[i] = box.wrap(1, p.y[i] + dt * p.wall_vy[i]);
+    p.z[i] = box.wrap(2, p.z[i] + dt * p.wall_vz[i]);
+    p.x[i] = box.wrap(0, x);
+    p.image_x[i] += (p.x[i] < x) - (p.x[i] > x);
+  }
+}
+}  // namespace
 
 void advance(SimulationState& s) {
   Particles& p = s.particles;
@@ -106,6 +134,7 @@ void advance(SimulationState& s) {
       p.y[i] = box.wrap(1, p.y[i]);
       p.z[i] = box.wrap(2, p.z[i]);
     }
+  if (s.moving_walls) advect_walls(s);
   evaluate_forces(s, dt);
   const double keep = s.damping > 0.0 ? 1.0 - s.damping * dt : 1.0;
 #pragma omp parallel for num_threads(s.threads) schedule(static)

@@ -705,6 +705,9 @@ CheckpointMeta read_meta(hid_t f, const std::string& file) {
 void read_fields(hid_t f, Particles& p, std::size_t n, const std::string& file) {
   for (const FieldEntry& e : p.fields()) {
     if ((e.roles & kInCheckpoint) == 0) continue;
+    // A field newer than the checkpoint: zeros (resize() already made them so).
+    if ((e.roles & kOptionalInCheckpoint) != 0 && H5Lexists(f, ("fields/" + e.name).c_str(), H5P_DEFAULT) <= 0)
+      continue;
     std::visit(
         [&](auto* v) {
           using T = typename std::remove_pointer_t<decltype(v)>::value_type;

@@ -234,7 +234,7 @@ void set_image_axes(const Particles& p, NeighborList& nl, int threads) {
 
 }  // namespace
 
-bool neighbor_list_stale(const Particles& p, const NeighborList& nl, int threads) {
+bool neighbor_list_stale(const Particles& p, const NeighborList& nl, int threads, bool walls_move) {
   if (nl.offsets.size() != p.size() + 1) return true;
   const double lim2 = 0.25 * nl.skin * nl.skin;
   const std::size_t nf = p.n_fluid();
@@ -246,6 +246,15 @@ bool neighbor_list_stale(const Particles& p, const NeighborList& nl, int threads
     double dx = p.x[i] - p.x_ref[i], dy = p.y[i] - p.y_ref[i], dz = p.z[i] - p.z_ref[i];
     nl.box.nearest_image(dx, dy, dz);
     stale |= dx * dx + dy * dy + dz * dz > lim2;
+  }
+  if (walls_move) {
+    const std::size_t n = p.size();
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(| : stale)
+    for (std::size_t i = nf; i < n; ++i) {
+      double dx = p.x[i] - p.x_ref[i], dy = p.y[i] - p.y_ref[i], dz = p.z[i] - p.z_ref[i];
+      nl.box.nearest_image(dx, dy, dz);
+      stale |= dx * dx + dy * dy + dz * dz > lim2;
+    }
   }
   return stale != 0;
 }

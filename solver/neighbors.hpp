@@ -71,7 +71,8 @@ struct NeighborList {
   double cutoff = 1.0;  // interaction range (h)
   double skin = 0.2;    // extra range so the list stays valid while particles move < skin/2
   // CSR lists. Fluid particles list fluid and wall neighbours within cutoff + skin; wall
-  // particles list fluid neighbours only (walls never move, their wall–wall part is fixed).
+  // particles list fluid neighbours only (their wall–wall part is fixed: walls are fixed or move
+  // rigidly, see compute_wall_base_density).
   std::vector<std::uint64_t> offsets;
   // index[0, offsets[n]) are the lists, followed by kPairLanes padding entries (index 0); the
   // vector keeps its size from build to build (entries past the padding are stale, never read).
@@ -81,9 +82,10 @@ struct NeighborList {
   // image while these lists live. Bit d is clear when at the build i lay at least cutoff + 2 skin
   // from both faces of axis d. Then no particle within cutoff + skin of i lies through those
   // faces, so the build lists the same candidates from plain differences; a listed neighbour
-  // lay at least skin from the faces, and as no fluid particle moves more than skin/2 before a
-  // rebuild (walls are fixed), neither is wrapped on that axis and their plain difference (below
-  // cutoff + 2 skin, at most half the box) is the nearest image. The pair loops skip
+  // lay at least skin from the faces, and as no particle moves more than skin/2 before a
+  // rebuild (walls are fixed, or moving walls count in the rebuild criterion), neither is
+  // wrapped on that axis and their plain difference (below cutoff + 2 skin, at most half the
+  // box) is the nearest image. The pair loops skip
   // nearest_image() on such axes, where it would add exactly 0 (open axes: always). Set by every
   // build, from x_ref; it needs every x_ref inside the box on a periodic axis, which the build
   // checks (it throws otherwise).
@@ -132,8 +134,10 @@ decltype(auto) with_image_axes(unsigned axes, Call&& call) {
   }
 }
 
-// Is a rebuild needed (some fluid particle moved more than skin/2 since the last build)?
-bool neighbor_list_stale(const Particles& p, const NeighborList& nl, int threads = 1);
+// Is a rebuild needed (some fluid particle moved more than skin/2 since the last build)? With
+// walls_move (moving walls, SimulationState::moving_walls), wall particles count as well: a pair
+// then approaches by at most skin/2 + skin/2, so the lists stay valid as for fluid pairs.
+bool neighbor_list_stale(const Particles& p, const NeighborList& nl, int threads = 1, bool walls_move = false);
 
 // Rebuild: x_ref := x, reorder particles by cell (fluid and walls separately), build lists.
 void rebuild_neighbor_list(Particles& p, NeighborList& nl, int threads, bool reorder = true);

@@ -22,6 +22,13 @@ Particles::Particles() {
   register_field("y_ref", y_ref, state);
   register_field("z_ref", z_ref, state);
   register_field("wall_base_density", rho_wall_base, state);
+  const unsigned added = kInCheckpoint | kOptionalInCheckpoint;
+  register_field("wall_vx", wall_vx, added);
+  register_field("wall_vy", wall_vy, added);
+  register_field("wall_vz", wall_vz, added);
+  register_field("x_window", x_window, added);
+  register_field("y_window", y_window, added);
+  register_field("z_window", z_window, added);
   register_field("vsx", vsx, 0);
   register_field("vsy", vsy, 0);
   register_field("vsz", vsz, 0);

@@ -1,7 +1,8 @@
 #pragma once
-// Structure-of-arrays particle store. Fluid particles occupy [0, n_fluid), fixed wall particles
-// [n_fluid, size()). Every per-particle array is registered by name in one registry, which
-// drives reordering, snapshots and checkpoints, so a new field cannot be forgotten on restart.
+// Structure-of-arrays particle store. Fluid particles occupy [0, n_fluid), wall particles
+// [n_fluid, size()) (fixed, or moving rigidly at a prescribed velocity). Every per-particle
+// array is registered by name in one registry, which drives reordering, snapshots and
+// checkpoints, so a new field cannot be forgotten on restart.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -16,6 +17,9 @@ enum class ParticleKind : std::int32_t { Fluid = 0, Wall = 1 };
 enum FieldRole : unsigned {
   kInSnapshot = 1u << 0,    // written to ParaView snapshots
   kInCheckpoint = 1u << 1,  // state: written to and restored from checkpoints
+  // With kInCheckpoint: a field added after checkpoints without it were written; such a
+  // checkpoint restores it as zeros (the field's owner must treat zeros as "not set").
+  kOptionalInCheckpoint = 1u << 2,
   // Fields without kInCheckpoint are scratch, recomputed before use (e.g. predicted velocity).
 };
 
@@ -36,6 +40,11 @@ class Particles {
   std::vector<double> rho, p;       // density (eq. 4) and pressure (eq. 5)
   std::vector<double> x_ref, y_ref, z_ref;  // positions at the last neighbour-list build
   std::vector<double> rho_wall_base;  // walls: the fixed wall–wall part of their density
+  // Walls: the prescribed velocity of a moving wall (zero for fixed walls and for fluid); the
+  // integrator advects walls by it when SimulationState::moving_walls is set.
+  std::vector<double> wall_vx, wall_vy, wall_vz;
+  // Fluid: the positions at the start of the non-affine window (nonaffine.hpp), x unwrapped.
+  std::vector<double> x_window, y_window, z_window;
   std::vector<double> vsx, vsy, vsz;  // scratch: predicted velocity v* for the viscous term
   std::vector<double> p_rho2, inv_rho;  // scratch of the density pass: P/ρ² and 1/ρ
   std::vector<double> coh_d;  // scratch of the density pass: ρ̃ − ρ of the density_difference cohesion (walls: 0)

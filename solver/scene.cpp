@@ -104,4 +104,9 @@ WindowStats window_stats(const TimeSeries& series, const std::string& col, doubl
 
 double Scene::energy_conserved_from(const Params& prm) const { return prm.real("relax.time"); }
 
+double Scene::nonaffine_window_from(const Params& prm) const {
+  const double t = energy_conserved_from(prm);
+  return std::isfinite(t) ? t : prm.real("relax.time");
+}
+
 }  // namespace fracsph::solver

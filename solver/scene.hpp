@@ -34,6 +34,9 @@ class Scene {
   // From when on the schedules are constant (no damping, no ramp), so the energy budget must
   // balance: the window of the energy drift (energy.hpp). Infinity when it never holds.
   [[nodiscard]] virtual double energy_conserved_from(const Params& prm) const;
+  // Start of the window of the non-affine displacement (nonaffine.hpp), which runs to the end:
+  // the end of the set-up. Default: energy_conserved_from, or relax.time where that never holds.
+  [[nodiscard]] virtual double nonaffine_window_from(const Params& prm) const;
   // Final measurements into the result.
   virtual void finish(const Params& prm, const SimulationState& s, RunResult& out) const = 0;
 };

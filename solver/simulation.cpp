@@ -5,11 +5,13 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "solver/diagnostics.hpp"
 #include "solver/energy.hpp"
 #include "solver/integrator.hpp"
 #include "solver/io_hdf5.hpp"
+#include "solver/nonaffine.hpp"
 #include "solver/scene.hpp"
 #include "solver/stability.hpp"
 #include "solver/version.hpp"
@@ -124,6 +126,7 @@ CheckpointMeta save_meta(const SimulationState& s, const std::string& scene, con
   }
   m.scalars["model.s_fs"] = s.model.s_fs;
   m.scalars["model.extrapolated_wall_velocity"] = s.model.extrapolated_wall_velocity ? 1.0 : 0.0;
+  if (s.moving_walls) m.scalars["model.moving_walls"] = 1.0;  // absent: fixed walls (older checkpoints too)
   m.texts["scene"] = scene;
   m.texts["parameters"] = prm.canonical();
   m.texts["dt_limit"] = s.dt_limit;
@@ -166,6 +169,7 @@ void restore(const std::string& path, const std::string& scene, const Params& pr
   }
   s.model.s_fs = take("model.s_fs");
   s.model.extrapolated_wall_velocity = take("model.extrapolated_wall_velocity") != 0.0;
+  s.moving_walls = m.scalars.count("model.moving_walls") != 0 && take("model.moving_walls") != 0.0;
   s.dt_limit = m.texts["dt_limit"];
   s.scene_state = std::move(m.scalars);
   s.series = std::move(m.series);
@@ -203,6 +207,37 @@ void energy_drift(const SimulationState& s, double from, RunResult& r) {
       "(E + W_visc)(end) - (E + W_visc)(start) over |pair energy(start)|, E = kinetic + EOS internal + pair + "
       "gravity potential, W_visc = -integral of the viscous power (trapezoid over samples), from t = " +
       format_number(at(*first, ct));
+}
+
+// The non-affine window (nonaffine.hpp): its start is the first state at or after the scene's
+// nonaffine_window_from, whose fluid positions are kept in the particles' window fields and its
+// time in scene_state (both checkpointed).
+const char* const kWindowStart = "nonaffine.window_start";
+void capture_window_start(const Scene& scene, const Params& prm, SimulationState& s) {
+  if (s.scene_state.count(kWindowStart) || s.time < scene.nonaffine_window_from(prm)) return;
+  capture_nonaffine_reference(s.particles, s.neighbors.box);
+  s.scene_state[kWindowStart] = s.time;
+}
+
+void nonaffine_results(const SimulationState& s, RunResult& r) {
+  const auto it = s.scene_state.find(kWindowStart);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  r.texts["nonaffine_method"] =
+      "Falk-Langer D2_min: for each fluid particle, its neighbours within h at the window start, their relative "
+      "vectors at the end minus the least-squares affine map of those at the start, mean square per neighbour, halved "
+      "(independent displacements of variance s^2 per axis give ~3 s^2), averaged over the fluid, in units of the "
+      "lattice spacing squared; window from the end of the set-up to the end of the run";
+  if (it == s.scene_state.end()) {
+    r.scalars["nonaffine_msd"] = nan;  // the window never started: named in undefined_results
+    return;
+  }
+  const NonAffineResult na = nonaffine_displacement(s.particles, s.neighbors.box, s.time_step.spacing, s.threads);
+  r.scalars["nonaffine_msd"] = na.particles > 0 ? na.mean_d2min : nan;
+  r.scalars["nonaffine_msd_max"] = na.particles > 0 ? na.max_d2min : nan;
+  r.scalars["nonaffine_particles"] = static_cast<double>(na.particles);
+  r.scalars["nonaffine_mean_neighbors"] = na.mean_neighbors;
+  r.scalars["nonaffine_window_start"] = it->second;
+  r.scalars["nonaffine_window_length"] = s.time - it->second;
 }
 
 void finish_common(const SimulationState& s, double wall_seconds, RunResult& r) {
@@ -292,6 +327,7 @@ RunResult run_scene(const SceneSpec& spec, const RunOptions& opt) {
       evaluate_forces(s, 0.0);
       set_time_step(s);
       sample(scene, prm, s);
+      capture_window_start(scene, prm, s);
     }
   } catch (const std::exception& e) {
     result.status = "failed";
@@ -359,6 +395,7 @@ RunResult run_scene(const SceneSpec& spec, const RunOptions& opt) {
         result.series = s.series;
         return result;
       }
+      capture_window_start(scene, prm, s);
       if (s.step % sample_every == 0) {
         sample(scene, prm, s);
         if (opt.progress) opt.progress(Progress{s.step, s.time, end_time});
@@ -369,6 +406,7 @@ RunResult run_scene(const SceneSpec& spec, const RunOptions& opt) {
     }
     if (s.series.rows.empty() || s.series.rows.back()[1] != static_cast<double>(s.step)) sample(scene, prm, s);
     scene.finish(prm, s, result);
+    nonaffine_results(s, result);
   } catch (const std::exception& e) {
     result.status = "failed";
     result.reason = e.what();

@@ -40,6 +40,10 @@ struct SimulationState {
   double dt = 0.0;            // the step to take next
   std::string dt_limit;       // which limit set dt: sound_speed | viscous | acceleration | fixed
   double damping = 0.0;       // λ_d of the set-up damping in force this step (0 = none)
+  // Wall particles move at their prescribed velocity (Particles::wall_vx…): the integrator
+  // advects them, the neighbour upkeep counts them, and the viscous term sees it (walls.hpp).
+  // Set by the scene's build(); checkpointed. False: walls are fixed, as in every scene but Couette.
+  bool moving_walls = false;
 
   // The scene's own state (schedules, stop rule), checkpointed with everything else.
   std::map<std::string, double> scene_state;

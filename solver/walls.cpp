@@ -28,7 +28,20 @@ void compute_wall_base_density(Particles& p, const Periodicity& box, int threads
   for (std::size_t k = 0; k < walls.size(); ++k) p.rho_wall_base[p.n_fluid() + k] = walls.rho[k];
 }
 
-void set_extrapolated_wall_velocity(Particles& p, const NeighborList& nl, int threads) {
+bool walls_apart_across(const Particles& p, const Periodicity& box, double split) {
+  for (std::size_t i = p.n_fluid(); i < p.size(); ++i) {
+    if (p.z[i] >= split) continue;
+    for (std::size_t j = p.n_fluid(); j < p.size(); ++j) {
+      if (p.z[j] < split) continue;
+      double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+      box.nearest_image(dx, dy, dz);
+      if (dx * dx + dy * dy + dz * dz < kernel_support * kernel_support) return false;
+    }
+  }
+  return true;
+}
+
+void set_extrapolated_wall_velocity(Particles& p, const NeighborList& nl, int threads, bool moving_walls) {
   const std::size_t n = p.size(), nf = p.n_fluid();
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = nf; i < n; ++i) {
@@ -46,9 +59,16 @@ void set_extrapolated_wall_velocity(Particles& p, const NeighborList& nl, int th
       uz += w * p.vsz[j];
     }
     const double inv = wsum > 0.0 ? -1.0 / wsum : 0.0;
-    p.vx[i] = ux * inv;
-    p.vy[i] = uy * inv;
-    p.vz[i] = uz * inv;
+    if (moving_walls) {  // 2 u_w − ṽ (u_w alone where no fluid is near)
+      const double k = wsum > 0.0 ? 2.0 : 1.0;
+      p.vx[i] = ux * inv + k * p.wall_vx[i];
+      p.vy[i] = uy * inv + k * p.wall_vy[i];
+      p.vz[i] = uz * inv + k * p.wall_vz[i];
+    } else {
+      p.vx[i] = ux * inv;
+      p.vy[i] = uy * inv;
+      p.vz[i] = uz * inv;
+    }
   }
 }
 

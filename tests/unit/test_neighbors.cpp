@@ -94,6 +94,21 @@ TEST(Neighbors, StaleAfterHalfSkinDisplacement) {
   EXPECT_TRUE(neighbor_list_stale(p, nl));
 }
 
+TEST(Neighbors, MovingWallsCountInTheRebuildCriterion) {
+  // A wall particle that moved more than skin/2 makes the lists stale only when walls move
+  // (fixed walls are never displaced, so the fluid alone decides for them).
+  Particles p;
+  p.add(ParticleKind::Fluid, 0, 0, 0);
+  p.add(ParticleKind::Wall, 0.5, 0, 0);
+  NeighborList nl;
+  rebuild_neighbor_list(p, nl, 1);
+  p.x[1] += 0.49 * nl.skin;
+  EXPECT_FALSE(neighbor_list_stale(p, nl, 1, true));
+  p.x[1] += 0.02 * nl.skin;
+  EXPECT_FALSE(neighbor_list_stale(p, nl, 1, false));
+  EXPECT_TRUE(neighbor_list_stale(p, nl, 1, true));
+}
+
 TEST(Neighbors, EqualBruteForceWithoutReordering) {
   // The lists must not depend on the particles being sorted by cell (e.g. the particle order
   // restored from a checkpoint, or a caller that keeps its own order).

@@ -157,3 +157,50 @@ TEST(Restart, CandidateCohesionTermsEqualContinuousRunBitwise) {
     expect_identical(straight, second);
   }
 }
+
+// Moving walls (couette_flow): the walls are advected, wrapped on the periodic x axis and count
+// in the neighbour upkeep; the wall speed changes level mid-run (flow-curve mode) and the
+// extrapolated wall velocity uses it. A restart and 2 threads end bit-identical, the
+// non-affine window's reference positions included.
+namespace {
+SceneSpec couette(int threads) {
+  return SceneSpec{"couette_flow",
+                   {{"gap_h", 1.5},
+                    {"period_h", 3.6},
+                    {"wall.layers", 4.0},
+                    {"wall_speed", 0.4},
+                    {"ramp.levels", 2.0},
+                    {"ramp.min_speed", 0.2},
+                    {"ramp.level_time", 0.6},
+                    {"stop.end_time", 1e6},
+                    {"stop.max_steps", 90.0},
+                    {"output.sample_every", 1.0},
+                    {"neighbors.skin", 0.05},
+                    {"threads", static_cast<double>(threads)}}};
+}
+}  // namespace
+
+TEST(Restart, MovingWallsEqualContinuousRunBitwise) {
+  const RunResult straight = run_scene(couette(1));
+  ASSERT_EQ(straight.status, "ok") << straight.reason;
+  ASSERT_GT(straight.scalars.at("neighbor_builds"), 3.0);
+  EXPECT_GE(straight.scalars.at("flow_curve_levels_done"), 2.0);  // the level changed mid-run
+  EXPECT_NEAR(straight.scalars.at("wall_travel_rel_error"), 0.0, 1e-9);
+  ASSERT_TRUE(straight.scalars.count("nonaffine_msd"));
+  const auto ckpt = std::filesystem::temp_directory_path() / ("fracsph_couette_" + std::to_string(::getpid()) + ".h5");
+  RunOptions stop;
+  stop.checkpoint_path = ckpt.string();
+  stop.interrupt_after_steps = 41;
+  const RunResult first = run_scene(couette(1), stop);
+  ASSERT_EQ(first.status, "interrupted") << first.reason;
+  ASSERT_GT(straight.scalars.at("neighbor_builds"), first.scalars.at("neighbor_builds"));
+  RunOptions resume;
+  resume.restart_from = ckpt.string();
+  const RunResult second = run_scene(couette(1), resume);
+  std::filesystem::remove(ckpt);
+  expect_identical(straight, second);
+}
+
+TEST(Threads, MovingWallsOneAndTwoThreadsBitwiseEqual) {
+  expect_identical(run_scene(couette(1)), run_scene(couette(2)));
+}

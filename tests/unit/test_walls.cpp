@@ -61,3 +61,28 @@ TEST(Walls, GravityModeByRadiusDerivesTheRadiusFromBond) {
   EXPECT_NEAR(r.scalars.at("droplet_radius"), 1.76, 0.05);
   EXPECT_NEAR(r.scalars.at("gravity"), 1.139e-4, 1e-12);
 }
+
+TEST(Walls, CouetteWallsShareNoPairAcrossTheGapAndAreRefusedWhenTheyWould) {
+  // Two walls moving oppositely keep their fixed wall–wall densities only if no wall–wall pair
+  // spans the gap (walls_apart_across); the couette_flow scene checks it at build.
+  Particles p;
+  FlatWall w;
+  w.spacing = std::cbrt(1.0 / 39.2);
+  w.x0 = w.y0 = 0.0;
+  w.x1 = w.y1 = 14 * w.spacing;
+  w.layers = 5;
+  w.z_top = -0.5 * w.spacing;
+  add_flat_wall(p, w);
+  FlatWall top = w;
+  top.z_top = 2.0 * w.spacing + 0.5 * w.spacing + 4 * w.spacing;  // inner layers 3 spacings apart: < h
+  add_flat_wall(p, top);
+  Periodicity box;
+  box.set(0, 0.0, w.x1);
+  box.set(1, 0.0, w.y1);
+  EXPECT_FALSE(walls_apart_across(p, box, w.spacing));
+  Particles q;
+  add_flat_wall(q, w);
+  top.z_top = 5.0 * w.spacing + 0.5 * w.spacing + 4 * w.spacing;  // 6 spacings = 1.77 h apart
+  add_flat_wall(q, top);
+  EXPECT_TRUE(walls_apart_across(q, box, 2.5 * w.spacing));
+}

@@ -1,0 +1,41 @@
+// Plane Couette flow between moving walls (couette_flow): plain SPH (no pair force, s_ff =
+// s_fs = 0) with Adami walls at μ = 1 must give the viscosity within 5% from the wall stress
+// (force on the walls per area) over the profile's slope and over U/H, the linear profile within
+// 5%, and walls that travelled exactly ∫U dt. Started from rest, the flow develops from the wall
+// motion alone (the deviation is antisymmetric about the mid-plane: it decays at 4π²ν/H², time
+// constant 8.9 at H = 2.9 h; averaged from t = 49); a wall not moved, or moved at another speed,
+// or a stress measure off by a factor, fails. Measured: viscosity +0.05% (profile slope) and
+// −0.25% (U/H), profile 0.18%, slip 0.004 h; 942 steps, 20 s on one core of the shared machine.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "solver/simulation.hpp"
+
+using namespace fracsph::solver;
+
+TEST(Couette, PlainSphViscosityAndProfileWithinFivePercent) {
+  SceneSpec spec{"couette_flow",
+                 {{"fluid.s_ff", 0.0},
+                  {"wall.s_fs", 0.0},
+                  {"fluid.viscosity", 1.0},
+                  {"wall_speed", 0.04},
+                  {"gap_h", 3.0},
+                  {"period_h", 3.6},
+                  {"stop.end_time", 70.0},
+                  {"measure.window", 0.3},
+                  {"threads", 1.0}}};
+  const RunResult r = run_scene(spec);
+  ASSERT_EQ(r.status, "ok") << r.reason;
+  const auto& s = r.scalars;
+  std::printf(
+      "couette: tau %.6g (analytic %.6g), shear rate %.6g (U/H %.6g), mu from profile %.4f, from U/H %.4f, "
+      "profile error %.2f%%, slip %.4f h, travel error %.2g, nonaffine %.4g, %.1f s\n",
+      s.at("wall_stress"), s.at("analytic_wall_stress"), s.at("shear_rate"), s.at("nominal_shear_rate"),
+      s.at("viscosity_from_profile"), s.at("viscosity_from_stress"), 100 * s.at("profile_max_rel_error"),
+      s.at("slip_length"), s.at("wall_travel_rel_error"), s.at("nonaffine_msd"), s.at("wall_seconds"));
+  EXPECT_NEAR(s.at("wall_travel_rel_error"), 0.0, 1e-9);
+  EXPECT_NEAR(s.at("viscosity_rel_error"), 0.0, 0.05);
+  EXPECT_NEAR(s.at("viscosity_from_stress_rel_error"), 0.0, 0.05);
+  EXPECT_LT(s.at("profile_max_rel_error"), 0.05);
+}
