@@ -60,7 +60,10 @@ find_package(Threads REQUIRED)
 # It is part of every job identity (campaigns rerun only when the physics changes);
 # the git commit is stored beside it as provenance.
 # 2: the pair loops sum each particle's terms in SIMD lane order (issue 6): last bits differ.
-set(FRACSPH_PHYSICS_VERSION 2)
+# 3: the liquid model (docs/liquid-model.md): fluid.cohesion long_range is the default (no pair
+#    force of eq. 3; an attraction of range 2 h, walls weighted s_fs / far_wall_s_ref), sigma
+#    0.246 turns Bo into g, drops settle before gravity, honest sliding velocities.
+set(FRACSPH_PHYSICS_VERSION 3)
 configure_file(solver/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/version.hpp @ONLY)
 # The commit is read at every build, not at configure time (cmake/code_version.cmake).
 set(FRACSPH_CODE_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/code_version.cpp)

@@ -14,7 +14,7 @@ struct FarAttraction {
   double range = 2.0;        // H
   double wall_weight = 0.0;  // w towards walls (s_fs/s_fs_ref, or fixed_wall_weight when ≥ 0)
   double fixed_wall_weight = -1.0;
-  double s_fs_ref = 0.05;  // the s_fs at which a wall attracts like the liquid (w = 1)
+  double s_fs_ref = 0.0575;  // the s_fs at which a wall attracts like the liquid (w = 1)
   // w at this s_fs (which may ramp).
   [[nodiscard]] double weight_at(double s_fs) const {
     return fixed_wall_weight >= 0.0 ? fixed_wall_weight : s_fs_ref > 0.0 ? s_fs / s_fs_ref : 0.0;

@@ -33,7 +33,7 @@ std::vector<ParamDecl> common_parameters() {
       D::real("fluid.far_wall_weight", -1.0, -1.0, 10.0,
               "long_range: weight w of wall particles in the attraction; -1 = s_fs / fluid.far_wall_s_ref (follows "
               "the s_fs ramp)"),
-      D::real("fluid.far_wall_s_ref", 0.0556, 1e-4, 1.0,
+      D::real("fluid.far_wall_s_ref", 0.0575, 1e-4, 1.0,
               "long_range: the s_fs at which a wall attracts like the liquid (w = 1); calibrated so that the static "
               "angles follow the paper's Fig. 4 (docs/liquid-model.md)"),
       D::choice("fluid.attraction_kernel", "poly6", {"poly6", "wendland_c2", "quartic2"},

@@ -1,8 +1,8 @@
 #include "solver/wall_stress.hpp"
 
 #include <cmath>
-#include <numbers>
 
+#include "solver/cohesion.hpp"
 #include "solver/kernel.hpp"
 
 namespace fracsph::solver {
@@ -35,7 +35,7 @@ WallForces forces_on_walls(const Particles& p, const NeighborList& nl, const For
   }
   if (far.on() && far_nl.offsets.size() == p.size() + 1) {
     const double h2 = far.range * far.range;
-    const double c = far.strength * 315.0 / (64.0 * std::numbers::pi * far.range * far.range * far.range) * 6.0 / h2;
+    const double c = far.strength * poly6_norm(far.range) * 6.0 / h2;
     for (std::size_t i = 0; i < nf; ++i)
       for (auto k = far_nl.begin(i); k < far_nl.end(i); ++k) {
         const std::uint32_t j = far_nl.index[k];

@@ -45,8 +45,9 @@ RunResult wave(bool liquid, double mu, double amplitude, double end_time) {
 }  // namespace
 
 TEST(ShearWave, PlainSphDecaysAtNuKSquaredWithoutOscillating) {
-  // 50 time units after the wave starts: three decay times 1/(ν k²) = 16.9 (box 4.8 h: 24.3).
-  const RunResult r = wave(false, 1.0, 0.01, 150.0);
+  // 75 time units after the wave starts: three decay times 1/(ν k²) = 22 (box 4.8 h). Measured at
+  // 150 (2.2 decay times): −1.0%, no sign change.
+  const RunResult r = wave(false, 1.0, 0.01, 175.0);
   ASSERT_EQ(r.status, "ok") << r.reason;
   EXPECT_NEAR(r.scalars.at("decay_rate_rel_error"), 0.0, 0.05);
   EXPECT_EQ(r.scalars.at("amplitude_sign_changes"), 0.0);
