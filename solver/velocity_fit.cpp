@@ -1,7 +1,9 @@
 #include "solver/velocity_fit.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace fracsph::solver {
@@ -117,6 +119,64 @@ TerminalVelocityFit fit_terminal_velocity(const std::vector<double>& t, const st
   }
   f.ok = std::isfinite(f.v_inf) && std::isfinite(f.v_inf_stderr);
   return f;
+}
+
+namespace {
+std::string g3(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+}  // namespace
+
+SlidingVelocity classify_sliding(const TerminalVelocityFit& fit, const LineFit& last, double sound_speed,
+                                 double steady_fraction, double max_mach) {
+  SlidingVelocity v;
+  v.fit = fit;
+  v.last = last;
+  v.velocity_last = last.ok ? last.slope : 0.0;
+  v.velocity_terminal = fit.ok ? fit.v_inf : 0.0;
+  if (fit.ok && sound_speed > 0.0) {
+    v.terminal_mach = std::abs(fit.v_inf) / sound_speed;
+    v.supersonic_fit = v.terminal_mach > max_mach;
+  }
+  const std::string band = "[" + g3(steady_fraction) + ", " + g3(1.0 / steady_fraction) + "]";
+  if (!last.ok) {
+    v.reason = "no velocity_last: " + std::to_string(last.points) + " sample(s) in the last window (3 needed)";
+  } else if (!fit.ok) {
+    v.reason = "no terminal-velocity fit: " + std::to_string(fit.points) + " sample(s) at full gravity (6 needed)";
+  } else if (!(fit.v_inf > 0.0)) {
+    v.reason = "velocity_terminal = " + g3(fit.v_inf) + " <= 0: the fit found no sliding";
+  } else {
+    v.ratio = v.velocity_last / fit.v_inf;
+    v.steady = v.ratio >= steady_fraction && v.ratio <= 1.0 / steady_fraction;
+    v.reason = "velocity_last = " + g3(v.velocity_last) + " is " + g3(v.ratio) +
+               " of velocity_terminal = " + g3(fit.v_inf) +
+               (v.steady ? " (in " + band + "): steady"
+                         : " (outside " + band + "): the run ended before the terminal velocity");
+  }
+  if (v.supersonic_fit)
+    v.reason += "; supersonic_fit: velocity_terminal is " + g3(v.terminal_mach) + " of the sound speed " +
+                g3(sound_speed) + " (> " + g3(max_mach) + ")";
+  return v;
+}
+
+SlidingVelocity measure_sliding(const std::vector<double>& t, const std::vector<double>& x, double t_start,
+                                double window, double sound_speed, double tau_min, double tau_max) {
+  const std::size_t n = std::min(t.size(), x.size());
+  std::vector<double> ft, fx, lt, lx;
+  const double t_end = n > 0 ? t[n - 1] : 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (t[i] >= t_start) {
+      ft.push_back(t[i]);
+      fx.push_back(x[i]);
+    }
+    if (t[i] >= std::max(t_start, t_end - window)) {
+      lt.push_back(t[i]);
+      lx.push_back(x[i]);
+    }
+  }
+  return classify_sliding(fit_terminal_velocity(ft, fx, tau_min, tau_max), fit_line(lt, lx), sound_speed);
 }
 
 }  // namespace fracsph::solver
