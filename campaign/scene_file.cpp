@@ -210,7 +210,7 @@ std::optional<std::string> end_time_before_setup(const std::string& scene, const
   const double end = resolved.real("stop.end_time");
   if (!std::isfinite(setup) || setup <= 0.0 || end > setup) return std::nullopt;
   std::string keys;
-  for (const char* k : {"relax.time", "ramp.gravity_time", "ramp.s_fs_time"})
+  for (const char* k : {"relax.time", "ramp.gravity_time", "ramp.s_fs_time", "settle.window", "settle.max_time"})
     if (resolved.has(k))
       keys += (keys.empty() ? "" : ", ") + std::string(k) + " = " + solver::format_number(resolved.real(k));
   return "key 'stop.end_time': " + solver::format_number(end) +

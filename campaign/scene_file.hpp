@@ -28,7 +28,8 @@ solver::SceneSpec scene_spec_from_document(const Document& doc,
 solver::SceneSpec load_scene_file(const std::string& path);
 
 // A run whose stop.end_time is not past the end of its scene's set-up (relax.time, and the
-// ramp.* times of a drop on a wall) measures nothing after the set-up (a zero-gravity drop
+// ramp.* times and the shortest settling, min(settle.window, settle.max_time), of a drop on a
+// wall) measures nothing after the set-up (a zero-gravity drop
 // reported sigma from one damped sample, with standard error 0): the message for key
 // 'stop.end_time' (naming the keys and the bound), or nothing if the run is long enough.
 // RESOLVED holds every key of the scene (solver::resolve_params succeeded).

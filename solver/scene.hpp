@@ -33,7 +33,13 @@ class Scene {
   }
   // From when on the schedules are constant (no damping, no ramp), so the energy budget must
   // balance: the window of the energy drift (energy.hpp). Infinity when it never holds.
+  // From the parameters alone (the earliest it can be, for checks of stop.end_time before a
+  // run), and in a run (energy_window_start), where a scene whose set-up ends at a time it
+  // decides while running (a drop on a wall waits until it has settled) reads it from the state.
   [[nodiscard]] virtual double energy_conserved_from(const Params& prm) const;
+  [[nodiscard]] virtual double energy_window_start(const Params& prm, const SimulationState&) const {
+    return energy_conserved_from(prm);
+  }
   // Final measurements into the result.
   virtual void finish(const Params& prm, const SimulationState& s, RunResult& out) const = 0;
 };

@@ -355,7 +355,7 @@ RunResult run_scene(const SceneSpec& spec, const RunOptions& opt) {
         result.texts["unstable_quantity"] = bad->quantity;
         result.texts["stop_reason"] = "unstable";
         finish_common(s, wall(), result);
-        energy_drift(s, scene.energy_conserved_from(prm), result);
+        energy_drift(s, scene.energy_window_start(prm, s), result);
         result.series = s.series;
         return result;
       }
@@ -379,7 +379,7 @@ RunResult run_scene(const SceneSpec& spec, const RunOptions& opt) {
   result.status = "ok";
   result.texts["stop_reason"] = stop_reason;
   finish_common(s, wall(), result);
-  energy_drift(s, scene.energy_conserved_from(prm), result);
+  energy_drift(s, scene.energy_window_start(prm, s), result);
   result.series = std::move(s.series);
   return result;
 }

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <numbers>
+#include <string>
 
 #include "solver/scene.hpp"
 
@@ -24,8 +27,14 @@ std::vector<ParamDecl> drop_on_wall_parameters() {
       D::choice("wall.velocity_model", "zero", {"zero", "extrapolated"},
                 "wall velocity in the viscous term: zero (no slip at the particles) or extrapolated (Adami 2012)"),
       D::real("ramp.s_fs_time", 100.0, 0.0, 1e6, "s_fs rises linearly from 0 over this time (damped)"),
-      D::real("relax.time", 150.0, 0.0, 1e8, "set-up with damping: covers the s_fs ramp and settling"),
-      D::real("ramp.gravity_time", 100.0, 0.0, 1e6, "gravity rises linearly over this time after set-up"),
+      D::real("relax.time", 150.0, 0.0, 1e8, "set-up with damping: covers the s_fs ramp"),
+      D::real("settle.tolerance", 0.01, 0.0, 1.0,
+              "after set-up, gravity waits until the drop height drifts by at most this (relative) over settle.window"),
+      D::real("settle.window", 30.0, 1.0, 1e6,
+              "time over which the height drift is measured (a least-squares line through the samples)"),
+      D::real("settle.max_time", 300.0, 0.0, 1e8,
+              "longest wait after set-up: then gravity comes on anyway and settled = 0 is recorded"),
+      D::real("ramp.gravity_time", 100.0, 0.0, 1e6, "gravity rises linearly over this time once the drop has settled"),
   };
 }
 
@@ -101,17 +110,120 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
   return d;
 }
 
-double drop_on_wall_settled_time(const Params& prm) { return prm.real("relax.time") + prm.real("ramp.gravity_time"); }
+double drop_on_wall_setup_end(const Params& prm) {
+  return std::max(prm.real("relax.time"), prm.real("ramp.s_fs_time"));
+}
+
+std::optional<double> drop_on_wall_settle_time(const SimulationState& s) {
+  const auto it = s.scene_state.find("settle.time");
+  if (it == s.scene_state.end()) return std::nullopt;
+  return it->second;
+}
+
+double drop_on_wall_gravity_up_time(const Params& prm, const SimulationState& s) {
+  const auto t = drop_on_wall_settle_time(s);
+  return t ? *t + prm.real("ramp.gravity_time") : std::numeric_limits<double>::infinity();
+}
+
+double drop_on_wall_earliest_gravity_up_time(const Params& prm) {
+  return drop_on_wall_setup_end(prm) + std::min(prm.real("settle.window"), prm.real("settle.max_time")) +
+         prm.real("ramp.gravity_time");
+}
+
+namespace {
+// Relative drift of the droplet height over [t − window, t]: |slope| · window / mean of a
+// least-squares line through the samples (−1 with fewer than 3 samples).
+struct HeightDrift {
+  double drift = -1.0;
+  std::size_t samples = 0;
+};
+HeightDrift height_drift(const TimeSeries& series, double t, double window) {
+  HeightDrift d;
+  const int ct = series.column("time"), ch = series.column("droplet_height");
+  if (ct < 0 || ch < 0) return d;
+  double st = 0, sh = 0;
+  std::vector<const std::vector<double>*> rows;
+  for (auto it = series.rows.rbegin(); it != series.rows.rend(); ++it) {
+    const double tt = (*it)[static_cast<std::size_t>(ct)];
+    if (tt < t - window) break;
+    if (tt > t || !std::isfinite((*it)[static_cast<std::size_t>(ch)])) continue;
+    rows.push_back(&*it);
+  }
+  d.samples = rows.size();
+  if (rows.size() < 3) return d;
+  const double n = static_cast<double>(rows.size());
+  for (auto it = rows.rbegin(); it != rows.rend(); ++it) {  // in time order
+    st += (**it)[static_cast<std::size_t>(ct)];
+    sh += (**it)[static_cast<std::size_t>(ch)];
+  }
+  const double mt = st / n, mh = sh / n;
+  double stt = 0, sth = 0;
+  for (auto it = rows.rbegin(); it != rows.rend(); ++it) {
+    const double dt = (**it)[static_cast<std::size_t>(ct)] - mt;
+    stt += dt * dt;
+    sth += dt * ((**it)[static_cast<std::size_t>(ch)] - mh);
+  }
+  if (!(stt > 0.0) || !(mh > 0.0)) return d;
+  d.drift = std::abs(sth / stt) * window / mh;
+  return d;
+}
+
+void decide_settling(const Params& prm, SimulationState& s) {
+  if (s.scene_state.count("settle.time")) return;
+  const double t = s.time, setup = drop_on_wall_setup_end(prm), window = prm.real("settle.window");
+  const bool sampled_now = !s.series.rows.empty() && s.series.rows.back()[1] == static_cast<double>(s.step);
+  const bool timed_out = t >= setup + prm.real("settle.max_time");
+  if (t < setup || !(sampled_now || timed_out)) return;
+  const HeightDrift d = height_drift(s.series, t, window);
+  const bool settled = t - window >= setup && d.drift >= 0.0 && d.drift <= prm.real("settle.tolerance");
+  if (!settled && !timed_out) return;
+  s.scene_state["settle.time"] = t;
+  s.scene_state["settle.settled"] = settled ? 1.0 : 0.0;
+  s.scene_state["settle.drift"] = d.drift;
+  s.scene_state["settle.samples"] = static_cast<double>(d.samples);
+}
+
+std::string g3(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+}  // namespace
 
 void drop_on_wall_schedule(const Params& prm, SimulationState& s, double gravity, const double direction[3]) {
   const double t = s.time;
   const double t_sfs = prm.real("ramp.s_fs_time");
   s.model.s_fs = prm.real("wall.s_fs") * (t_sfs > 0.0 ? std::min(1.0, t / t_sfs) : 1.0);
-  const double relax = prm.real("relax.time");
-  s.damping = t < relax ? prm.real("relax.damping") : 0.0;
+  s.damping = t < prm.real("relax.time") ? prm.real("relax.damping") : 0.0;
+  decide_settling(prm, s);
+  const auto settle = drop_on_wall_settle_time(s);
   const double t_g = prm.real("ramp.gravity_time");
-  const double ramp = t < relax ? 0.0 : (t_g > 0.0 ? std::min(1.0, (t - relax) / t_g) : 1.0);
+  const double ramp = !settle ? 0.0 : (t_g > 0.0 ? std::clamp((t - *settle) / t_g, 0.0, 1.0) : 1.0);
   for (int k = 0; k < 3; ++k) s.model.gravity[k] = gravity * ramp * direction[k];
+}
+
+void drop_on_wall_settle_results(const Params& prm, const SimulationState& s, RunResult& out) {
+  const auto settle = drop_on_wall_settle_time(s);
+  const double window = prm.real("settle.window"), tol = prm.real("settle.tolerance");
+  if (!settle) {
+    out.scalars["settled"] = 0.0;
+    out.texts["settle_reason"] = "the run ended at t = " + g3(s.time) +
+                                 " while the drop was still settling (set-up ended at " +
+                                 g3(drop_on_wall_setup_end(prm)) + "): gravity never came on";
+    return;
+  }
+  const double drift = s.scene_state.at("settle.drift");
+  const bool settled = s.scene_state.at("settle.settled") != 0.0;
+  out.scalars["settle_time"] = *settle;
+  out.scalars["settled"] = settled ? 1.0 : 0.0;
+  if (drift >= 0.0) out.scalars["settle_height_drift"] = drift;
+  const std::string measured = drift >= 0.0 ? "height drift " + g3(drift) + " over the last " + g3(window)
+                                            : "height drift not measurable (fewer than 3 samples in the window)";
+  out.texts["settle_reason"] =
+      settled ? "settled at t = " + g3(*settle) + ": " + measured + " <= settle.tolerance " + g3(tol)
+              : "not settled: settle.max_time " + g3(prm.real("settle.max_time")) +
+                    " after set-up passed at t = " + g3(*settle) + " with " + measured + " (settle.tolerance " +
+                    g3(tol) + "); gravity came on anyway";
 }
 
 }  // namespace fracsph::solver

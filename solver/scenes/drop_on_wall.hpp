@@ -1,10 +1,13 @@
 #pragma once
 // What the wall scenes (sessile_droplet, inclined_wall) share: the drop, the wall under it, the
 // Bond-number scaling of eq. (8), and the set-up schedule of the paper — s_fs ramped from 0
-// while velocities are damped, then gravity ramped up, then the measurement.
+// while velocities are damped, the drop left to settle, then gravity ramped up, then the
+// measurement.
+#include <optional>
 #include <vector>
 
 #include "solver/params.hpp"
+#include "solver/simulation.hpp"
 #include "solver/state.hpp"
 #include "solver/walls.hpp"
 
@@ -31,10 +34,33 @@ double gravity_for(const Params& prm, double volume);
 // scene_state entries gravity, wall_surface and volume.
 DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double periodic_length_x);
 
-// s_fs ramp and damping during set-up, then gravity |g| ramped along `direction` (unit vector).
+// The schedule (issue 13: settled drops before gravity). Set-up: s_fs ramped from 0 over
+// ramp.s_fs_time while velocities are damped until relax.time; it ends at
+// drop_on_wall_setup_end. Then the undamped drop settles: gravity stays off until its height
+// (the droplet_height sample) drifts by at most settle.tolerance over settle.window — the change
+// of a least-squares line through the samples of the window, relative to their mean, the window
+// lying after set-up — or until settle.max_time after set-up has passed (then settled = 0).
+// That moment, the settle time, is kept in scene_state (so a restarted run continues
+// bit-identically); gravity |g| then rises along `direction` (unit vector) over
+// ramp.gravity_time. The check runs when a sample is new, so the settle time is a sample time.
 void drop_on_wall_schedule(const Params& prm, SimulationState& s, double gravity, const double direction[3]);
 
-// Time at which set-up and gravity ramp are over.
-double drop_on_wall_settled_time(const Params& prm);
+// End of the set-up: max(relax.time, ramp.s_fs_time).
+double drop_on_wall_setup_end(const Params& prm);
+
+// The settle time, once decided (scene_state), else nullopt (still settling).
+std::optional<double> drop_on_wall_settle_time(const SimulationState& s);
+
+// When gravity is fully on: settle time + ramp.gravity_time; +inf while still settling. Every
+// scheduled measurement (velocity fit, static angle, s_fs sweep, energy window) starts from it.
+double drop_on_wall_gravity_up_time(const Params& prm, const SimulationState& s);
+
+// The earliest gravity_up_time any run of these parameters can have (set-up end + the shorter of
+// settle.window and settle.max_time + ramp.gravity_time): the bound for stop.end_time checks.
+double drop_on_wall_earliest_gravity_up_time(const Params& prm);
+
+// The result fields of settling: settle_time, settled (0/1), settle_height_drift (the drift at
+// the settle time) and the text settle_reason.
+void drop_on_wall_settle_results(const Params& prm, const SimulationState& s, RunResult& out);
 
 }  // namespace fracsph::solver

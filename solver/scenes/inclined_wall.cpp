@@ -1,8 +1,10 @@
 // Scene inclined_wall (paper Sec. IV, Fig. 5–6): the drop of sessile_droplet on a wall inclined
 // by α, simplest as a horizontal wall with gravity rotated by α (physics.md). The wall is
 // periodic along the slope, so the domain does not grow with the distance travelled. The static
-// contact angle is measured before gravity; then the front is tracked and the terminal
-// velocity found by the exponential fit of velocity_fit.hpp.
+// contact angle is measured once the drop has settled, before gravity; then the front is tracked,
+// its velocity over the last window measured (velocity_last, what Ca and Re use) and the terminal
+// velocity v∞ found by the exponential fit of velocity_fit.hpp (velocity_terminal), with the
+// verdict steady / supersonic_fit of classify_sliding.
 #include <limits>
 #include <cmath>
 #include <numbers>
@@ -32,15 +34,19 @@ class InclinedWall final : public Scene {
     d.push_back(D::real("wall.length_h", 0.0, 0.0, 1e4,
                         "period of the wall along the slope; 0 = 4 R + 10 h (the drop never meets itself)"));
     d.push_back(D::real("stop.end_time", 3000.0, 0.0, 1e8, "simulated time at which the run stops"));
-    d.push_back(D::real("stop.terminal_velocity_rel_tol", 0.02, 0.0, 1.0,
-                        "stop once the fitted terminal velocity is known to this relative tolerance (0 = off)"));
+    d.push_back(
+        D::real("stop.terminal_velocity_rel_tol", 0.02, 0.0, 1.0,
+                "stop once the fitted terminal velocity is known to this relative tolerance and the drop is steady "
+                "(velocity_last within 0.9 of it) (0 = off)"));
     d.push_back(D::real("measure.front_quantile", 0.99, 0.5, 1.0,
                         "front = this quantile of the fluid positions along the slope (one stray particle does not move it)"));
     d.push_back(D::real("measure.min_fit_time", 300.0, 10.0, 1e6,
                         "sliding time at full gravity before the terminal velocity is fitted"));
     d.push_back(D::real("measure.convergence_lag", 100.0, 1.0, 1e6,
                         "v_inf counts as converged when the fit now and the fit this much earlier agree"));
-    d.push_back(D::real("measure.last_velocity_window", 100.0, 1.0, 1e6, "window of the last measured velocity"));
+    d.push_back(
+        D::real("measure.last_velocity_window", 100.0, 1.0, 1e6,
+                "window at the end of the run over which velocity_last (the measured front velocity) is taken"));
     return d;
   }
 
@@ -94,35 +100,55 @@ class InclinedWall final : public Scene {
     if (tol <= 0.0 || s.series.rows.empty()) return std::nullopt;
     // Refit only right after every fifth sample: the fits are cheap, but not per step.
     if (s.series.rows.back()[1] != static_cast<double>(s.step) || s.series.rows.size() % 5 != 0) return std::nullopt;
-    if (converged(prm, s.series, s.time)) return "terminal_velocity_converged";
+    // The fit must have converged and the drop be steady by the measured velocity (not only by v∞).
+    if (converged(prm, s, s.time) && measure(prm, s, s.series).steady) return "terminal_velocity_converged";
     return std::nullopt;
   }
 
   [[nodiscard]] double energy_conserved_from(const Params& prm) const override {
-    // After the set-up (damping, s_fs ramp) and the gravity ramp.
-    return std::max(drop_on_wall_settled_time(prm), prm.real("ramp.s_fs_time"));
+    // The earliest the set-up (damping, s_fs ramp), the settling and the gravity ramp can be over.
+    return drop_on_wall_earliest_gravity_up_time(prm);
+  }
+  [[nodiscard]] double energy_window_start(const Params& prm, const SimulationState& s) const override {
+    return drop_on_wall_gravity_up_time(prm, s);  // +inf while still settling
   }
   void finish(const Params& prm, const SimulationState& s, RunResult& out) const override {
     const double mu = prm.real("fluid.viscosity"), sigma = prm.real("fluid.surface_tension");
     const double rho = prm.real("fluid.density"), volume = s.scene_state.at("volume");
     const double alpha = prm.real("inclination_deg") * std::numbers::pi / 180.0;
-    const double t0 = sliding_start(prm);
-    const TerminalVelocityFit fit = fit_front(s.series, t0, s.time);
     const double window = prm.real("measure.last_velocity_window");
-    const LineFit last = fit_line(column(s.series, "time", s.time - window, s.time),
-                                  column(s.series, "front_x", s.time - window, s.time));
-    const LineFit com = fit_line(column(s.series, "time", s.time - window, s.time),
-                                 column(s.series, "centre_x", s.time - window, s.time));
-    const double v = fit.ok ? fit.v_inf : last.slope;
+    const double c = sound_speed(s);
+    const SlidingVelocity sv = measure(prm, s, s.series);
+    const TerminalVelocityFit& fit = sv.fit;
+    const LineFit com =
+        fit_line(column(s.series, "time", std::max(sliding_start(prm, s), s.time - window), s.time),
+                 column(s.series, "centre_x", std::max(sliding_start(prm, s), s.time - window), s.time));
+    // Measured (velocity_last) and extrapolated (velocity_terminal = v∞) side by side; Ca and Re
+    // from the measured one, as the paper's velocities were measured; *_terminal from v∞.
+    const double v = sv.velocity_last;
+    out.scalars["velocity_last"] = sv.velocity_last;
+    out.scalars["velocity_last_stderr"] = sv.last.slope_stderr;
+    out.scalars["velocity_last_points"] = sv.last.points;
+    if (fit.ok) {
+      out.scalars["velocity_terminal"] = fit.v_inf;
+      out.scalars["velocity_terminal_stderr"] = fit.v_inf_stderr;
+      out.scalars["velocity_terminal_mach"] = sv.terminal_mach;
+      if (fit.v_inf > 0.0) out.scalars["velocity_last_over_terminal"] = sv.ratio;
+      out.scalars["capillary_number_terminal"] = mu * fit.v_inf / sigma;
+      out.scalars["reynolds_number_terminal"] = rho * fit.v_inf * std::cbrt(volume) / mu;
+    }
     out.scalars["front_velocity"] = v;
-    out.scalars["front_velocity_stderr"] = fit.ok ? fit.v_inf_stderr : last.slope_stderr;
+    out.scalars["front_velocity_stderr"] = sv.last.slope_stderr;
     out.scalars["velocity_time_constant"] = fit.tau;
     out.scalars["velocity_time_constant_stderr"] = fit.tau_stderr;
     out.scalars["velocity_fit_points"] = fit.points;
     out.scalars["velocity_fit_rms"] = fit.rms;
     out.scalars["velocity_fit_tau_at_bound"] = fit.tau_at_bound ? 1.0 : 0.0;
-    out.scalars["last_velocity"] = last.slope;
-    out.scalars["last_velocity_stderr"] = last.slope_stderr;
+    out.scalars["velocity_fit_converged"] = converged(prm, s, s.time) ? 1.0 : 0.0;
+    out.scalars["sound_speed"] = c;
+    out.scalars["steady"] = sv.steady ? 1.0 : 0.0;
+    out.scalars["supersonic_fit"] = sv.supersonic_fit ? 1.0 : 0.0;
+    out.texts["steady_reason"] = sv.reason;
     out.scalars["centre_of_mass_velocity"] = com.slope;
     out.scalars["capillary_number"] = mu * v / sigma;                           // Ca = μ v / σ
     out.scalars["bond_number"] = prm.real("bond");                              // eq. (8)
@@ -130,35 +156,50 @@ class InclinedWall final : public Scene {
     out.scalars["reynolds_number"] = rho * v * std::cbrt(volume) / mu;          // eq. (11)
     if (prm.real("bond") * std::sin(alpha) > 0.0)
       out.scalars["ca_over_bo_sin_alpha"] = mu * v / sigma / (prm.real("bond") * std::sin(alpha));
-    out.scalars["steady"] = converged(prm, s.series, s.time) ? 1.0 : 0.0;
     out.scalars["gravity"] = s.scene_state.at("gravity");
     out.scalars["surface_tension_used"] = sigma;
     out.scalars["droplet_radius"] = drop_radius_for(prm);
     out.scalars["s_fs"] = prm.real("wall.s_fs");
     out.scalars["inclination_deg"] = prm.real("inclination_deg");
-    // Static contact angle: the end of set-up, before gravity (for the scaling table).
-    const double relax = prm.real("relax.time");
-    out.scalars["static_contact_angle_fit_deg"] = window_mean(s.series, "contact_angle_fit_deg", relax - 30.0, relax);
-    out.scalars["static_contact_angle_cap_deg"] = window_mean(s.series, "contact_angle_cap_deg", relax - 30.0, relax);
-    out.scalars["contact_angle_deg"] = out.scalars["static_contact_angle_fit_deg"];
-    // How settled the drop was when gravity came on: the relative change of its height over the
-    // 30 time units before. Much above 1% means set-up was too short for a static angle.
-    const double h_end = window_mean(s.series, "droplet_height", relax - 10.0, relax);
-    const double h_before = window_mean(s.series, "droplet_height", relax - 40.0, relax - 30.0);
-    out.scalars["static_height_drift"] = std::abs(h_end - h_before) / h_end;
+    // Settling (settle_time, settled, static_height_drift: the drift over settle.window before
+    // gravity) and the static contact angle over that same window, before gravity came on.
+    drop_on_wall_settle_results(prm, s, out);
+    if (out.scalars.count("settle_height_drift"))
+      out.scalars["static_height_drift"] = out.scalars["settle_height_drift"];
+    if (const auto settle = drop_on_wall_settle_time(s)) {
+      const double t0 = *settle - prm.real("settle.window");
+      out.scalars["static_contact_angle_fit_deg"] = window_mean(s.series, "contact_angle_fit_deg", t0, *settle);
+      out.scalars["static_contact_angle_cap_deg"] = window_mean(s.series, "contact_angle_cap_deg", t0, *settle);
+      out.scalars["contact_angle_deg"] = out.scalars["static_contact_angle_fit_deg"];
+    }
     // Shape at the end (the moving drop).
     out.scalars["droplet_height"] = window_mean(s.series, "droplet_height", s.time - window, s.time);
     out.scalars["base_length"] = window_mean(s.series, "base_length", s.time - window, s.time);
     out.scalars["film_fraction"] = window_mean(s.series, "film_fraction", s.time - window, s.time);
     out.scalars["fluid_below_wall"] = s.series.rows.empty() ? 0.0 : s.series.rows.back()[static_cast<std::size_t>(s.series.column("below_wall"))];
     out.texts["front_velocity_method"] =
-        "front = measure.front_quantile of the unwrapped fluid x along the slope; front_velocity = v_inf of "
-        "x(t) = x0 + v_inf t - B (1 - exp(-t/tau)) fitted (golden section on tau, least squares) from full gravity on; "
-        "last_velocity = linear fit over measure.last_velocity_window";
+        "front = measure.front_quantile of the unwrapped fluid x along the slope; velocity_last (= front_velocity, "
+        "what capillary_number and reynolds_number use) = least-squares slope of the front over the last "
+        "measure.last_velocity_window at full gravity (the measured mean front velocity); velocity_terminal = v_inf of "
+        "x(t) = x0 + v_inf t - B (1 - exp(-t/tau)) fitted (golden section on tau, least squares) from full gravity on "
+        "(capillary_number_terminal, reynolds_number_terminal); steady = velocity_last within [0.9, 1/0.9] of "
+        "velocity_terminal; supersonic_fit = velocity_terminal > 0.1 sound_speed (the EOS sound speed at the "
+        "liquid's rest density)";
   }
 
  private:
-  static double sliding_start(const Params& prm) { return drop_on_wall_settled_time(prm); }
+  static double sliding_start(const Params& prm, const SimulationState& s) {
+    return drop_on_wall_gravity_up_time(prm, s);
+  }
+
+  // The liquid's sound speed at rest, c = sqrt(dP/drho) at the EOS's zero-pressure density (the
+  // time step uses each particle's own density).
+  static double sound_speed(const SimulationState& s) { return std::sqrt(s.model.eos.sound_speed2(s.model.eos.rho0)); }
+
+  static SlidingVelocity measure(const Params& prm, const SimulationState& s, const TimeSeries& series) {
+    return measure_sliding(column(series, "time", -1e300, s.time), column(series, "front_x", -1e300, s.time),
+                           sliding_start(prm, s), prm.real("measure.last_velocity_window"), sound_speed(s));
+  }
 
   static std::vector<double> column(const TimeSeries& s, const std::string& name, double t0, double t1) {
     std::vector<double> out;
@@ -175,10 +216,11 @@ class InclinedWall final : public Scene {
 
   // Converged: the fit over the sliding phase now and the one that ended convergence_lag earlier
   // agree within the tolerance, and the standard error is within it too.
-  static bool converged(const Params& prm, const TimeSeries& s, double now) {
-    const double t0 = sliding_start(prm), tol = prm.real("stop.terminal_velocity_rel_tol");
+  static bool converged(const Params& prm, const SimulationState& st, double now) {
+    const TimeSeries& s = st.series;
+    const double t0 = sliding_start(prm, st), tol = prm.real("stop.terminal_velocity_rel_tol");
     const double lag = prm.real("measure.convergence_lag");
-    if (tol <= 0.0 || now - lag < t0 + prm.real("measure.min_fit_time")) return false;
+    if (tol <= 0.0 || !std::isfinite(t0) || now - lag < t0 + prm.real("measure.min_fit_time")) return false;
     const TerminalVelocityFit a = fit_front(s, t0, now), b = fit_front(s, t0, now - lag);
     if (!a.ok || !b.ok || a.v_inf <= 0.0) return false;
     return std::abs(a.v_inf - b.v_inf) <= tol * a.v_inf && a.v_inf_stderr <= tol * a.v_inf;

@@ -1,5 +1,6 @@
 // Scene sessile_droplet (paper Sec. III.A, Fig. 3–4): an equilibrated drop on a flat wall;
-// s_fs and gravity ramped up as the paper does; static contact angle once the drop is stationary.
+// s_fs ramped up as the paper does, the drop left to settle, then gravity ramped up (the schedule
+// of drop_on_wall.hpp, as inclined_wall's); static contact angle once the drop is stationary.
 #include <cmath>
 #include <limits>
 
@@ -44,8 +45,9 @@ class SessileDroplet final : public Scene {
 
   void update_schedules(const Params& prm, SimulationState& s) const override {
     drop_on_wall_schedule(prm, s, s.scene_state.at("gravity"), kDown);
-    // The sweep begins once set-up (the s_fs ramp from 0) and the gravity ramp are over.
-    if (sweeping(prm) && s.time >= drop_on_wall_settled_time(prm)) s.model.s_fs = swept_s_fs(prm, s.time);
+    // The sweep begins once set-up (the s_fs ramp from 0), settling and the gravity ramp are over.
+    const double up = drop_on_wall_gravity_up_time(prm, s);
+    if (sweeping(prm) && s.time >= up) s.model.s_fs = swept_s_fs(prm, up, s.time);
   }
 
   std::vector<std::string> sample_columns() const override {
@@ -64,11 +66,12 @@ class SessileDroplet final : public Scene {
   // the gravity ramp leaves behind).
   std::optional<std::string> stop_reason(const Params& prm, const SimulationState& s) const override {
     if (sweeping(prm)) {
-      if (s.time >= level_end(prm, levels(prm) - 1)) return "sweep_done";
+      if (s.time >= level_end(prm, drop_on_wall_gravity_up_time(prm, s), levels(prm) - 1)) return "sweep_done";
       return std::nullopt;
     }
     const double tol = prm.real("stop.height_rel_tol"), window = prm.real("stop.window");
-    if (tol <= 0.0 || s.time < drop_on_wall_settled_time(prm) + 2.0 * window || s.series.rows.empty()) return std::nullopt;
+    if (tol <= 0.0 || s.time < drop_on_wall_gravity_up_time(prm, s) + 2.0 * window || s.series.rows.empty())
+      return std::nullopt;
     if (s.series.rows.back()[1] != static_cast<double>(s.step)) return std::nullopt;  // nothing new since the last sample
     const WindowStats recent = window_stats(s.series, "droplet_height", s.time - window);
     const WindowStats both = window_stats(s.series, "droplet_height", s.time - 2.0 * window);
@@ -80,13 +83,19 @@ class SessileDroplet final : public Scene {
   }
 
   [[nodiscard]] double energy_conserved_from(const Params& prm) const override {
-    // After the set-up (damping, s_fs ramp) and the gravity ramp; never while s_fs is swept.
+    // The earliest the set-up (damping, s_fs ramp), the settling and the gravity ramp can be
+    // over; never while s_fs is swept.
     if (sweeping(prm)) return std::numeric_limits<double>::infinity();
-    return std::max(drop_on_wall_settled_time(prm), prm.real("ramp.s_fs_time"));
+    return drop_on_wall_earliest_gravity_up_time(prm);
+  }
+  [[nodiscard]] double energy_window_start(const Params& prm, const SimulationState& s) const override {
+    if (sweeping(prm)) return std::numeric_limits<double>::infinity();
+    return drop_on_wall_gravity_up_time(prm, s);  // +inf while still settling
   }
   void finish(const Params& prm, const SimulationState& s, RunResult& out) const override {
     // Averages over the last stop.window (the stationary state), each estimate reported.
-    const double from = std::max(drop_on_wall_settled_time(prm), s.time - prm.real("stop.window"));
+    const double up = drop_on_wall_gravity_up_time(prm, s);
+    const double from = std::max(up, s.time - prm.real("stop.window"));
     const WindowStats cap = window_stats(s.series, "contact_angle_cap_deg", from);
     const WindowStats fit = window_stats(s.series, "contact_angle_fit_deg", from);
     const WindowStats h = window_stats(s.series, "droplet_height", from);
@@ -107,13 +116,14 @@ class SessileDroplet final : public Scene {
     out.scalars["surface_tension_used"] = prm.real("fluid.surface_tension");
     out.scalars["droplet_radius"] = drop_radius_for(prm);
     out.scalars["s_fs"] = prm.real("wall.s_fs");
-    out.scalars["measure_from_time"] = from;
+    if (std::isfinite(from)) out.scalars["measure_from_time"] = from;
+    drop_on_wall_settle_results(prm, s, out);
     const DropShape now = sessile_drop_shape(s.particles, s.particles.x, s.scene_state.at("wall_surface"), s.time_step.spacing);
     out.scalars["fluid_below_wall"] = static_cast<double>(now.below_wall);
     if (sweeping(prm))
       for (int k = 0; k < levels(prm); ++k) {
         const std::string n = std::to_string(k);
-        const double t1 = level_end(prm, k), t0 = t1 - prm.real("sweep.measure_time");
+        const double t1 = level_end(prm, up, k), t0 = t1 - prm.real("sweep.measure_time");
         out.scalars["sweep_s_fs_" + n] = level_s_fs(prm, k);
         out.scalars["sweep_contact_angle_fit_deg_" + n] = window_mean(s.series, "contact_angle_fit_deg", t0, t1);
         out.scalars["sweep_contact_angle_cap_deg_" + n] = window_mean(s.series, "contact_angle_cap_deg", t0, t1);
@@ -135,21 +145,22 @@ class SessileDroplet final : public Scene {
     const double v = prm.real("wall.s_fs") - k * prm.real("sweep.s_fs_step");
     return k == levels(prm) - 1 ? prm.real("sweep.s_fs_min") : v;
   }
-  // Level k ends at settled + first_hold + k · hold_time; the schedule is a function of time
-  // alone, so a restarted run does exactly what a continuous one does.
-  static double level_end(const Params& prm, int k) {
-    return drop_on_wall_settled_time(prm) + prm.real("sweep.first_hold") + k * prm.real("sweep.hold_time");
+  // Level k ends at up + first_hold + k · hold_time, up = when gravity is fully on (the settle
+  // time, kept in the checkpoint, + ramp.gravity_time): a function of time and state alone, so a
+  // restarted run does exactly what a continuous one does.
+  static double level_end(const Params& prm, double up, int k) {
+    return up + prm.real("sweep.first_hold") + k * prm.real("sweep.hold_time");
   }
-  static double swept_s_fs(const Params& prm, double t) {
-    const int k = level_at(prm, t);
+  static double swept_s_fs(const Params& prm, double up, double t) {
+    const int k = level_at(prm, up, t);
     if (k == 0) return level_s_fs(prm, 0);
     const double ramp = prm.real("sweep.ramp_time");
-    const double f = ramp > 0.0 ? std::min(1.0, (t - level_end(prm, k - 1)) / ramp) : 1.0;
+    const double f = ramp > 0.0 ? std::min(1.0, (t - level_end(prm, up, k - 1)) / ramp) : 1.0;
     return level_s_fs(prm, k - 1) + f * (level_s_fs(prm, k) - level_s_fs(prm, k - 1));
   }
-  static int level_at(const Params& prm, double t) {
+  static int level_at(const Params& prm, double up, double t) {
     int k = 0;
-    while (k + 1 < levels(prm) && t >= level_end(prm, k)) ++k;
+    while (k + 1 < levels(prm) && t >= level_end(prm, up, k)) ++k;
     return k;
   }
 };

@@ -67,9 +67,9 @@ TEST(ContactAngle, IndependentOfResolutionAtFixedBond) {
   EXPECT_NEAR(theta[0], theta[1], 0.10 * theta[1]);
 }
 
-// Sliding drops (R = 2 h, s_fs = 0.03, μ = 0.03, zero-velocity wall, v∞ from the exponential
-// fit): Ca/(Bo sin α) in the provisional band 0.028–0.048, and Ca linear in Bo sin α within 10%
-// (the same ratio at Bo sin α = 0.25 and 0.87).
+// Sliding drops (R = 2 h, s_fs = 0.03, μ = 0.03, zero-velocity wall, Ca from the measured
+// velocity_last since issue 13, before from v∞ of the exponential fit): Ca/(Bo sin α) in the provisional band
+// 0.028–0.048, and Ca linear in Bo sin α within 10% (the same ratio at Bo sin α = 0.25 and 0.87).
 TEST(SlidingDrop, CapillaryNumberLinearInBondSinAlphaAndInBand) {
   const double bond[2] = {0.5, 1.0}, alpha[2] = {30.0, 60.0};
   double ratio[2];
@@ -88,12 +88,15 @@ TEST(SlidingDrop, CapillaryNumberLinearInBondSinAlphaAndInBand) {
                                     {"threads", 1.0}}});
     expect_wall_kept(r);
     ratio[k] = r.scalars.at("ca_over_bo_sin_alpha");
-    std::printf("Bo = %.2f, alpha = %.0f: v_inf = %.4f +- %.4f (last %.4f), tau = %.0f, Ca = %.4f, "
-                "Ca/(Bo sin a) = %.4f, film %.3f, stop %s at t = %.0f\n",
-                bond[k], alpha[k], r.scalars.at("front_velocity"), r.scalars.at("front_velocity_stderr"),
-                r.scalars.at("last_velocity"), r.scalars.at("velocity_time_constant"), r.scalars.at("capillary_number"),
-                ratio[k], r.scalars.at("film_fraction"), r.texts.at("stop_reason").c_str(),
-                r.scalars.at("simulated_time"));
+    std::printf(
+        "Bo = %.2f, alpha = %.0f: v_last = %.4f +- %.4f (v_inf %.4f), tau = %.0f, Ca = %.4f, "
+        "Ca/(Bo sin a) = %.4f, film %.3f, steady %.0f, settled at %.0f, stop %s at t = %.0f\n",
+        bond[k], alpha[k], r.scalars.at("velocity_last"), r.scalars.at("velocity_last_stderr"),
+        r.scalars.count("velocity_terminal") ? r.scalars.at("velocity_terminal") : -1.0,
+        r.scalars.at("velocity_time_constant"), r.scalars.at("capillary_number"), ratio[k],
+        r.scalars.at("film_fraction"), r.scalars.at("steady"),
+        r.scalars.count("settle_time") ? r.scalars.at("settle_time") : -1.0, r.texts.at("stop_reason").c_str(),
+        r.scalars.at("simulated_time"));
     EXPECT_GE(ratio[k], 0.028);
     EXPECT_LE(ratio[k], 0.048);
     EXPECT_LT(r.scalars.at("film_fraction"), 0.05);  // slides as one cluster

@@ -94,6 +94,7 @@ TEST(Restart, WallSceneOnAPeriodicWallEqualsContinuousRun) {
                       {"wall.velocity_model", std::string("extrapolated")},
                       {"ramp.s_fs_time", 1.0},
                       {"relax.time", 2.0},
+                      {"settle.max_time", 0.0},  // gravity right after set-up, as before settling existed
                       {"ramp.gravity_time", 1.0},
                       {"bond", 3.0},
                       {"stop.end_time", 1e6},
@@ -112,6 +113,50 @@ TEST(Restart, WallSceneOnAPeriodicWallEqualsContinuousRun) {
   const RunResult second = run_scene(spec(), resume);
   std::filesystem::remove(ckpt);
   expect_identical(straight, second);
+}
+
+// A drop interrupted while it settles (after set-up, before gravity): the settle decision, made
+// after the restart, and everything after it come out bit-identical — for a drop that settles
+// (tolerance 1: at the first full settle.window) and one that runs into settle.max_time.
+TEST(Restart, DropRestartedWhileSettlingEqualsContinuousRun) {
+  for (double tolerance : {1.0, 0.0}) {
+    auto spec = [&] {
+      return SceneSpec{"inclined_wall",
+                       {{"droplet_radius_h", 1.2},
+                        {"wall.length_h", 4.0},
+                        {"ramp.s_fs_time", 0.5},
+                        {"relax.time", 1.0},
+                        {"settle.window", 1.0},
+                        {"settle.tolerance", tolerance},
+                        {"settle.max_time", 1.5},
+                        {"ramp.gravity_time", 0.5},
+                        {"bond", 3.0},
+                        {"stop.end_time", 1e6},
+                        {"stop.max_steps", 110.0},
+                        {"output.sample_every", 1.0},
+                        {"neighbors.skin", 0.05}}};
+    };
+    const RunResult straight = run_scene(spec());
+    ASSERT_EQ(straight.status, "ok") << straight.reason;
+    ASSERT_TRUE(straight.scalars.count("settle_time")) << straight.texts.at("settle_reason");
+    EXPECT_EQ(straight.scalars.at("settled"), tolerance > 0.0 ? 1.0 : 0.0) << straight.texts.at("settle_reason");
+    const auto ckpt =
+        std::filesystem::temp_directory_path() / ("fracsph_settle_restart_" + std::to_string(::getpid()) + ".h5");
+    RunOptions stop;
+    stop.checkpoint_path = ckpt.string();
+    stop.interrupt_after_steps = 35;
+    const RunResult first = run_scene(spec(), stop);
+    ASSERT_EQ(first.status, "interrupted") << first.reason;
+    // The checkpoint lies after the set-up and before the settle decision.
+    ASSERT_GT(first.scalars.at("simulated_time"), 1.0);
+    ASSERT_LT(first.scalars.at("simulated_time"), straight.scalars.at("settle_time"));
+    RunOptions resume;
+    resume.restart_from = ckpt.string();
+    const RunResult second = run_scene(spec(), resume);
+    std::filesystem::remove(ckpt);
+    expect_identical(straight, second);
+    EXPECT_EQ(straight.texts.at("settle_reason"), second.texts.at("settle_reason"));
+  }
 }
 
 // The candidate cohesion terms with lists or passes of their own (docs/liquid-model.md): the

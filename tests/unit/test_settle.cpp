@@ -1,0 +1,103 @@
+// Settled drops before gravity (issue 13): on a wall, gravity waits after the set-up until the
+// drop height has stopped drifting (settle.tolerance over settle.window) or settle.max_time has
+// passed; the settle time is state (checkpointed), and results record it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "campaign/scene_file.hpp"
+#include "solver/simulation.hpp"
+
+using namespace fracsph::solver;
+
+namespace {
+// A small drop with a short set-up (damped until t = 1, s_fs ramp over 0.5), sampled every step.
+SceneSpec small_wall_drop(const std::string& scene, double tolerance, double max_time, double steps) {
+  return SceneSpec{scene,
+                   {{"droplet_radius_h", 1.2},
+                    {"ramp.s_fs_time", 0.5},
+                    {"relax.time", 1.0},
+                    {"settle.window", 1.0},
+                    {"settle.tolerance", tolerance},
+                    {"settle.max_time", max_time},
+                    {"ramp.gravity_time", 0.5},
+                    {"bond", 3.0},
+                    {"stop.end_time", 1e6},
+                    {"stop.max_steps", steps},
+                    {"output.sample_every", 1.0},
+                    {"neighbors.skin", 0.05}}};
+}
+
+// Gravity of each sample against its time.
+void expect_gravity_off_until(const RunResult& r, double settle_time) {
+  const int ct = r.series.column("time"), cg = r.series.column("gravity");
+  ASSERT_GE(cg, 0);
+  bool on = false;
+  for (const auto& row : r.series.rows) {
+    const double t = row[static_cast<std::size_t>(ct)], g = row[static_cast<std::size_t>(cg)];
+    if (t <= settle_time) {
+      EXPECT_EQ(g, 0.0) << "gravity before the settle time, t = " << t;
+    }
+    on = on || g > 0.0;
+  }
+  EXPECT_TRUE(on) << "gravity never came on";
+}
+}  // namespace
+
+TEST(Settle, GravityWaitsForTheWindowAfterSetUpThenRecordsSettled) {
+  for (const char* scene : {"inclined_wall", "sessile_droplet"}) {
+    // Tolerance 1: the first sample that closes a full window after set-up passes.
+    const RunResult r = run_scene(small_wall_drop(scene, 1.0, 100.0, 150.0));
+    ASSERT_EQ(r.status, "ok") << r.reason;
+    ASSERT_TRUE(r.scalars.count("settle_time")) << scene << ": " << r.texts.at("settle_reason");
+    const double t = r.scalars.at("settle_time");
+    EXPECT_GE(t, 1.0 + 1.0) << scene;  // set-up end + settle.window
+    EXPECT_LT(t, 2.2) << scene;        // and the first sample after it (dt < 0.2)
+    EXPECT_EQ(r.scalars.at("settled"), 1.0) << scene;
+    EXPECT_LE(r.scalars.at("settle_height_drift"), 1.0) << scene;
+    EXPECT_EQ(r.texts.at("settle_reason").rfind("settled at t = ", 0), 0u) << r.texts.at("settle_reason");
+    expect_gravity_off_until(r, t);
+  }
+}
+
+TEST(Settle, MaxTimeBringsGravityAnywayAndRecordsNotSettled) {
+  // Tolerance 0: a drop never drifts by exactly nothing; gravity at set-up end + max_time = 1.5.
+  const RunResult r = run_scene(small_wall_drop("inclined_wall", 0.0, 0.5, 150.0));
+  ASSERT_EQ(r.status, "ok") << r.reason;
+  const double t = r.scalars.at("settle_time");
+  EXPECT_GE(t, 1.5);
+  EXPECT_LT(t, 1.7);
+  EXPECT_EQ(r.scalars.at("settled"), 0.0);
+  EXPECT_EQ(r.texts.at("settle_reason").rfind("not settled: settle.max_time 0.5 after set-up passed", 0), 0u)
+      << r.texts.at("settle_reason");
+  expect_gravity_off_until(r, t);
+  // The static angle is taken over the window before gravity; the drift it had then is recorded.
+  EXPECT_TRUE(r.scalars.count("static_contact_angle_cap_deg"));
+  EXPECT_TRUE(r.scalars.count("static_height_drift"));
+}
+
+TEST(Settle, RunEndingWhileSettlingHasNoSettleTimeAndNoEnergyWindow) {
+  const RunResult r = run_scene(small_wall_drop("inclined_wall", 0.0, 100.0, 40.0));
+  ASSERT_EQ(r.status, "ok") << r.reason;
+  EXPECT_EQ(r.scalars.count("settle_time"), 0u);
+  EXPECT_EQ(r.scalars.at("settled"), 0.0);
+  EXPECT_NE(r.texts.at("settle_reason").find("still settling"), std::string::npos) << r.texts.at("settle_reason");
+  EXPECT_EQ(r.scalars.at("steady"), 0.0);
+  EXPECT_EQ(r.scalars.count("energy_drift"), 0u);
+  EXPECT_EQ(r.texts.at("energy_drift_method").rfind("not measured", 0), 0u) << r.texts.at("energy_drift_method");
+}
+
+TEST(Settle, EndTimeMustPassTheShortestSettling) {
+  // relax.time 150 + min(settle.window 30, settle.max_time 300) + ramp.gravity_time 100 = 280.
+  for (const auto& [end, refused] : {std::pair{270.0, true}, std::pair{290.0, false}}) {
+    Params prm;
+    ASSERT_TRUE(resolve_params(scene_parameters("inclined_wall"), {{"stop.end_time", end}}, prm).empty());
+    const auto why = fracsph::campaign::end_time_before_setup("inclined_wall", prm);
+    ASSERT_EQ(why.has_value(), refused) << end;
+    if (why) {
+      EXPECT_NE(why->find("above 280"), std::string::npos) << *why;
+      EXPECT_NE(why->find("settle.window = 30"), std::string::npos) << *why;
+    }
+  }
+}
