@@ -569,19 +569,24 @@ void parse_exclude(Checker& c, const nlohmann::json& ex, Study& study) {
   for (const auto& [k, v] : ex.items()) {
     const std::string p = json_pointer_append("/exclude", k);
     double x = 0;
-    if (k == "min_capillary_number" || k == "max_film_fraction") {
+    if (k == "min_capillary_number" || k == "max_film_fraction" || k == "max_terminal_mach") {
       if (!number_of(c, v, p, "key 'exclude." + k + "'", x)) continue;
       if (x < 0 || x > 1) {
         c.add(p, "key 'exclude." + k + "': expected a number in [0, 1], got " + solver::format_number(x));
         continue;
       }
-      (k == "min_capillary_number" ? r.min_capillary_number : r.max_film_fraction) = x;
-    } else if (k == "require_steady") {
-      if (!v.is_boolean()) c.add(p, "key 'exclude.require_steady': expected true or false, got " + describe(v));
-      else r.require_steady = v.get<bool>();
+      (k == "min_capillary_number" ? r.min_capillary_number
+       : k == "max_film_fraction"  ? r.max_film_fraction
+                                   : r.max_terminal_mach) = x;
+    } else if (k == "require_steady" || k == "require_settled") {
+      if (!v.is_boolean())
+        c.add(p, "key 'exclude." + k + "': expected true or false, got " + describe(v));
+      else
+        (k == "require_steady" ? r.require_steady : r.require_settled) = v.get<bool>();
     } else {
-      c.add(p, "key 'exclude': unknown key '" + k + "' (allowed: min_capillary_number, max_film_fraction, "
-                                                     "require_steady)");
+      c.add(p, "key 'exclude': unknown key '" + k +
+                   "' (allowed: min_capillary_number, max_film_fraction, "
+                   "require_steady, max_terminal_mach, require_settled)");
     }
   }
 }

@@ -13,7 +13,8 @@
 //        expect: {status: ok, dt_limit: viscous}}  # name itself and state the verdict it must get
 //   series_points: 200                   # optional; time-series samples kept per job
 //   fit: {law: ca_vs_bo_sin_alpha, group_by: wall.s_fs}   # optional: the scaling-law fit
-//   exclude: {min_capillary_number: 1e-6, max_film_fraction: 0.1, require_steady: true}
+//   exclude: {min_capillary_number: 1e-6, max_film_fraction: 0.1, require_steady: true,
+//             max_terminal_mach: 0.1, require_settled: true}
 //   convergence: {quantity: surface_tension, axis: droplet_radius_h, finest: max}
 //
 // One of grid or cases is required; with both, every case runs at every grid point.
@@ -66,7 +67,9 @@ struct FitSpec {
 struct ExclusionRules {
   double min_capillary_number = 1e-6;  // below: the drop never moved (below onset)
   double max_film_fraction = 0.1;      // above: the drop left a strong tail or broke up
-  bool require_steady = true;          // the terminal velocity must have converged
+  bool require_steady = true;          // the drop must be steady: velocity_last within 0.9 of v∞ (result steady)
+  double max_terminal_mach = 0.1;      // above: v∞ of the fit beyond this fraction of the sound speed
+  bool require_settled = true;         // the drop must have settled before gravity (result settled)
 };
 
 // Error against run time over one grid axis: quantity, axis, which end is the finest.

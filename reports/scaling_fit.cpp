@@ -69,7 +69,9 @@ nlohmann::json opt(const std::optional<double>& v) {
   return v && std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
-// The reason a job cannot be a point of the law, or nullopt when it can.
+// The reason a job cannot be a point of the law, or nullopt when it can. The point's Ca is the
+// result's capillary_number: from the measured velocity (velocity_last) since issue 13; the
+// extrapolated one (v∞ of the fit, capillary_number_terminal) is carried beside it.
 std::optional<std::string> exclusion_reason(const JobRecord& j, const campaign::ExclusionRules& r, ScalingPoint& p) {
   if (j.state != "done") return "state " + j.state + (j.reason.empty() ? "" : ": " + j.reason);
   const auto ca = j.scalar("capillary_number");
@@ -79,14 +81,32 @@ std::optional<std::string> exclusion_reason(const JobRecord& j, const campaign::
     if (bo && alpha) x = *bo * std::sin(*alpha * std::numbers::pi / 180.0);
   }
   if (!ca || !x) return "no capillary_number or Bo sin(alpha) in the result (scene " + j.scene + " is not a sliding drop)";
-  p = ScalingPoint{j.id, *x, *ca};
-  if (r.require_steady) {
-    if (auto steady = j.scalar("steady"); steady && *steady == 0.0)
-      return "terminal velocity not converged (steady = false, stop: " + j.text("stop_reason").value_or("?") + ")";
-  }
+  p = ScalingPoint{};
+  p.job = j.id;
+  p.bo_sin_alpha = *x;
+  p.capillary_number = *ca;
+  p.capillary_number_terminal = j.scalar("capillary_number_terminal");
+  p.velocity_last = j.scalar("velocity_last");
+  p.velocity_terminal = j.scalar("velocity_terminal");
   if (*ca < r.min_capillary_number)
     return "never moved (below onset): Ca = " + solver::format_number(*ca) + " < min_capillary_number " +
            solver::format_number(r.min_capillary_number);
+  if (auto mach = j.scalar("velocity_terminal_mach"); mach && *mach > r.max_terminal_mach)
+    return "supersonic_fit: velocity_terminal" +
+           (p.velocity_terminal ? " = " + solver::format_number(*p.velocity_terminal) : std::string()) + " is " +
+           solver::format_number(*mach) + " of the sound speed > max_terminal_mach " +
+           solver::format_number(r.max_terminal_mach) + " (an extrapolation beyond weakly compressible flow)";
+  if (r.require_steady) {
+    if (auto steady = j.scalar("steady"); steady && *steady == 0.0) {
+      const auto why = j.text("steady_reason");
+      return "not steady (steady = 0, stop: " + j.text("stop_reason").value_or("?") + ")" +
+             (why ? ": " + *why : std::string(": terminal velocity not converged"));
+    }
+  }
+  if (r.require_settled) {
+    if (auto settled = j.scalar("settled"); settled && *settled == 0.0)
+      return "not settled before gravity (settled = 0): " + j.text("settle_reason").value_or("?");
+  }
   if (auto film = j.scalar("film_fraction"); film && *film > r.max_film_fraction)
     return "left a tail or broke up: film_fraction = " + solver::format_number(*film) + " > max_film_fraction " +
            solver::format_number(r.max_film_fraction);
@@ -116,6 +136,9 @@ nlohmann::json ScalingFit::to_json() const {
     j["points"].push_back({{"job", points[i].job},
                            {"bo_sin_alpha", points[i].bo_sin_alpha},
                            {"capillary_number", points[i].capillary_number},
+                           {"capillary_number_terminal", opt(points[i].capillary_number_terminal)},
+                           {"velocity_last", opt(points[i].velocity_last)},
+                           {"velocity_terminal", opt(points[i].velocity_terminal)},
                            {"residual", line ? nlohmann::json(line->residuals[i]) : nlohmann::json(nullptr)}});
   j["excluded"] = nlohmann::json::array();
   for (const auto& e : excluded) j["excluded"].push_back({{"job", e.job}, {"reason", e.reason}});
@@ -157,7 +180,8 @@ std::vector<ScalingFit> fit_scaling_law(const CampaignData& c) {
     int n = 0;
     for (const auto& j : c.jobs) {
       if (j.state != "done" || j.value_text(spec.group_by) != g) continue;
-      if (const auto drift = j.scalar("static_height_drift"); drift && *drift > kSettledHeightDrift) {
+      const auto drift = j.scalar("static_height_drift"), settled = j.scalar("settled");
+      if ((drift && *drift > kSettledHeightDrift) || (settled && *settled == 0.0)) {
         ++fit.static_contact_angle_unsettled;
         continue;
       }
@@ -193,7 +217,9 @@ std::size_t store_fits(const std::string& dir, const CampaignData& c, const std:
     payload["law"] = c.study.fit_spec.value_or(campaign::FitSpec{}).law;
     payload["exclusion_rules"] = {{"min_capillary_number", c.study.exclusion.min_capillary_number},
                                   {"max_film_fraction", c.study.exclusion.max_film_fraction},
-                                  {"require_steady", c.study.exclusion.require_steady}};
+                                  {"require_steady", c.study.exclusion.require_steady},
+                                  {"max_terminal_mach", c.study.exclusion.max_terminal_mach},
+                                  {"require_settled", c.study.exclusion.require_settled}};
     db.prepare("INSERT INTO fits(study, group_key, payload, code_version, created) VALUES (?, ?, ?, ?, ?)")
         .bind(1, c.study.name)
         .bind(2, f.group_key + "=" + f.group_value)

@@ -28,9 +28,12 @@ LineFit least_squares_line(const std::vector<double>& x, const std::vector<doubl
 // The 97.5% quantile of Student's t with dof degrees of freedom (two-sided 95% interval).
 double student_t_975(int dof);
 
+// A point of the law: Ca from the measured velocity (result capillary_number, from
+// velocity_last), with the extrapolated one (v∞ of the fit) beside it where the result has it.
 struct ScalingPoint {
   std::string job;
   double bo_sin_alpha = 0, capillary_number = 0;
+  std::optional<double> capillary_number_terminal, velocity_last, velocity_terminal;
 };
 struct Exclusion {
   std::string job, reason;
@@ -54,9 +57,10 @@ struct ScalingFit {
   [[nodiscard]] nlohmann::json to_json() const;
 };
 
-// An inclined-wall drop whose height changed by more than this (relative, over the 30 time units
+// An inclined-wall drop whose height changed by more than this (relative, over the settle.window
 // before gravity; result static_height_drift) had not reached its static shape: its angle is not
-// a static contact angle (measured: 1.5–15% at the default 150 time units of set-up).
+// a static contact angle (measured: 1.5–15% at the default 150 time units of set-up, before
+// gravity waited for settling; since then such a drop also has settled = 0).
 inline constexpr double kSettledHeightDrift = 0.01;
 
 // One fit per group of the campaign's jobs (study fit spec, or the defaults for a sliding-drop

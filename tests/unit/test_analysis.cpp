@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <random>
 #include <sstream>
@@ -226,13 +227,61 @@ TEST(ScalingFit, StrictRulesExcludeUnsteadyAndTailedDrops) {
     for (const auto& e : f.excluded) reasons.push_back(e.reason);
   ASSERT_EQ(reasons.size(), 4u);
   EXPECT_EQ(std::count_if(reasons.begin(), reasons.end(),
-                          [](const std::string& r) { return r.rfind("terminal velocity not converged", 0) == 0; }),
+                          [](const std::string& r) { return r.rfind("not steady (steady = 0", 0) == 0; }),
             1);
   EXPECT_EQ(std::count_if(reasons.begin(), reasons.end(),
                           [](const std::string& r) { return r.rfind("left a tail or broke up", 0) == 0; }),
             1);
   // Without noise the line is exact.
   EXPECT_NEAR(*fits[1].gamma(), kGamma3, 1e-12);
+  fs::remove_all(dir);
+}
+
+// Issue 13: Ca from the measured velocity, v∞ beside it; a supersonic fit, an unsteady drop
+// and an unsettled one are excluded with their reasons (require_settled can be turned off).
+TEST(ScalingFit, ExcludesSupersonicUnsteadyAndUnsettledDropsWithTheReason) {
+  const auto dir = synthetic_sliding_campaign("issue13", 0.0);
+  auto c = load_campaign(dir.string());
+  for (auto& j : c.jobs) {
+    const double ca = j.scalars["capillary_number"];
+    j.scalars["velocity_last"] = ca * 0.21 / 0.03;
+    j.scalars["velocity_terminal"] = 1.05 * j.scalars["velocity_last"];
+    j.scalars["capillary_number_terminal"] = 1.05 * ca;
+    j.scalars["velocity_terminal_mach"] = 0.01;
+    j.scalars["settled"] = 1.0;
+  }
+  c.jobs[0].scalars["velocity_terminal_mach"] = 0.15;
+  c.jobs[1].scalars["steady"] = 0.0;
+  c.jobs[1].texts["steady_reason"] = "velocity_last = 0.01 is 0.5 of velocity_terminal = 0.02 (outside [0.9, 1.11])";
+  c.jobs[2].scalars["settled"] = 0.0;
+  c.jobs[2].texts["settle_reason"] = "not settled: settle.max_time 300 after set-up passed";
+  auto reasons_of = [](const std::vector<ScalingFit>& fits) {
+    std::map<std::string, std::string> r;
+    for (const auto& f : fits)
+      for (const auto& e : f.excluded) r[e.job] = e.reason;
+    return r;
+  };
+  const auto fits = fit_scaling_law(c);
+  auto reasons = reasons_of(fits);
+  EXPECT_EQ(reasons[c.jobs[0].id].rfind("supersonic_fit: velocity_terminal = ", 0), 0u) << reasons[c.jobs[0].id];
+  EXPECT_NE(reasons[c.jobs[0].id].find("> max_terminal_mach 0.1"), std::string::npos) << reasons[c.jobs[0].id];
+  EXPECT_EQ(reasons[c.jobs[1].id].rfind("not steady (steady = 0", 0), 0u) << reasons[c.jobs[1].id];
+  EXPECT_NE(reasons[c.jobs[1].id].find("is 0.5 of velocity_terminal"), std::string::npos) << reasons[c.jobs[1].id];
+  EXPECT_EQ(reasons[c.jobs[2].id],
+            "not settled before gravity (settled = 0): not settled: settle.max_time 300 after set-up passed");
+  EXPECT_EQ(reasons.size(), 5u);  // with the unstable job and the one that never moved
+  // The points carry both velocities; the line is through the measured Ca (exact without noise).
+  const auto j = fits[1].to_json();
+  ASSERT_FALSE(j["points"].empty());
+  EXPECT_TRUE(j["points"][0]["velocity_last"].is_number());
+  EXPECT_NEAR(j["points"][0]["capillary_number_terminal"].get<double>(),
+              1.05 * j["points"][0]["capillary_number"].get<double>(), 1e-12);
+  EXPECT_NEAR(*fits[1].gamma(), kGamma3, 1e-12);
+  // Rules off: all three come back.
+  c.study.exclusion.require_settled = false;
+  c.study.exclusion.require_steady = false;
+  c.study.exclusion.max_terminal_mach = 0.2;
+  EXPECT_EQ(reasons_of(fit_scaling_law(c)).size(), 2u);
   fs::remove_all(dir);
 }
 

@@ -121,6 +121,35 @@ TEST(Study, SafeNames) {
 
 // Every file of the corpus: a clear error naming the file (and a line or pointer), exit 2 from
 // the command line, and nothing written anywhere.
+// The exclusion keys of issue 13 beside the older ones: parsed, defaulted, range-checked.
+TEST(Study, ExclusionKeysOfSlidingVelocitiesAndSettling) {
+  const fs::path d = temp_dir("exclude13");
+  const std::string head = "study: s\nscene: inclined_wall\ngrid:\n  bond: [0.5, 1.0]\n";
+  const Study defaults = load_study(write(d / "a.yaml", head).string());
+  EXPECT_EQ(defaults.exclusion.max_terminal_mach, 0.1);
+  EXPECT_TRUE(defaults.exclusion.require_settled);
+  EXPECT_TRUE(defaults.exclusion.require_steady);
+  const Study s =
+      load_study(write(d / "b.yaml", head + "exclude: {max_terminal_mach: 0.2, require_settled: false}\n").string());
+  EXPECT_EQ(s.exclusion.max_terminal_mach, 0.2);
+  EXPECT_FALSE(s.exclusion.require_settled);
+  EXPECT_TRUE(s.exclusion.require_steady);
+  const std::pair<const char*, const char*> bad[] = {
+      {"exclude: {max_terminal_mach: 1.5}\n", "key 'exclude.max_terminal_mach': expected a number in [0, 1], got 1.5"},
+      {"exclude: {require_settled: 1}\n", "key 'exclude.require_settled': expected true or false"},
+      {"exclude: {require_setled: true}\n", "require_steady, max_terminal_mach, require_settled)"},
+  };
+  for (const auto& [text, expected] : bad) {
+    try {
+      (void)load_study(write(d / "c.yaml", head + text).string());
+      ADD_FAILURE() << text << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  }
+  fs::remove_all(d);
+}
+
 TEST(Study, BadStudyCorpus) {
   const fs::path corpus = fs::path(FRACSPH_TEST_DATA_DIR) / "bad_studies";
   const fs::path work = temp_dir("corpus");
