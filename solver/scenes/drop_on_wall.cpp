@@ -31,7 +31,7 @@ std::vector<ParamDecl> drop_on_wall_parameters() {
       D::real("settle.tolerance", 0.01, 0.0, 1.0,
               "after set-up, gravity waits until the drop height drifts by at most this (relative) over settle.window"),
       D::real("settle.window", 30.0, 1.0, 1e6,
-              "time over which the height drift is measured (a least-squares line through the samples)"),
+              "time over which the height drift is measured (a least-squares line and the means of its thirds)"),
       D::real("settle.max_time", 300.0, 0.0, 1e8,
               "longest wait after set-up: then gravity comes on anyway and settled = 0 is recorded"),
       D::real("ramp.gravity_time", 100.0, 0.0, 1e6, "gravity rises linearly over this time once the drop has settled"),
@@ -131,8 +131,12 @@ double drop_on_wall_earliest_gravity_up_time(const Params& prm) {
 }
 
 namespace {
-// Relative drift of the droplet height over [t − window, t]: |slope| · window / mean of a
-// least-squares line through the samples (−1 with fewer than 3 samples).
+// Relative drift of the droplet height over [t − window, t], relative to its mean there: the
+// larger of the change along a least-squares line through the samples (|slope| · window) and
+// the spread (max − min) of the means of the window's three thirds. The line alone is fooled at
+// the turning point of an oscillation (measured: R = 2 h, s_fs = 0.03 passed 1% at t = 229, in a
+// trough of the spreading drop's 90-time-unit oscillation, at 68° against 77.6° once
+// stationary); the thirds are not. −1 with fewer than 3 samples or an empty third.
 struct HeightDrift {
   double drift = -1.0;
   std::size_t samples = 0;
@@ -141,30 +145,38 @@ HeightDrift height_drift(const TimeSeries& series, double t, double window) {
   HeightDrift d;
   const int ct = series.column("time"), ch = series.column("droplet_height");
   if (ct < 0 || ch < 0) return d;
-  double st = 0, sh = 0;
-  std::vector<const std::vector<double>*> rows;
+  std::vector<double> ts, hs;  // newest first
   for (auto it = series.rows.rbegin(); it != series.rows.rend(); ++it) {
-    const double tt = (*it)[static_cast<std::size_t>(ct)];
+    const double tt = (*it)[static_cast<std::size_t>(ct)], h = (*it)[static_cast<std::size_t>(ch)];
     if (tt < t - window) break;
-    if (tt > t || !std::isfinite((*it)[static_cast<std::size_t>(ch)])) continue;
-    rows.push_back(&*it);
+    if (tt > t || !std::isfinite(h)) continue;
+    ts.push_back(tt);
+    hs.push_back(h);
   }
-  d.samples = rows.size();
-  if (rows.size() < 3) return d;
-  const double n = static_cast<double>(rows.size());
-  for (auto it = rows.rbegin(); it != rows.rend(); ++it) {  // in time order
-    st += (**it)[static_cast<std::size_t>(ct)];
-    sh += (**it)[static_cast<std::size_t>(ch)];
+  d.samples = ts.size();
+  if (ts.size() < 3) return d;
+  const double n = static_cast<double>(ts.size());
+  double mt = 0, mh = 0;
+  for (std::size_t i = ts.size(); i-- > 0;) {  // in time order
+    mt += ts[i] / n;
+    mh += hs[i] / n;
   }
-  const double mt = st / n, mh = sh / n;
-  double stt = 0, sth = 0;
-  for (auto it = rows.rbegin(); it != rows.rend(); ++it) {
-    const double dt = (**it)[static_cast<std::size_t>(ct)] - mt;
-    stt += dt * dt;
-    sth += dt * ((**it)[static_cast<std::size_t>(ch)] - mh);
+  double stt = 0, sth = 0, third_sum[3] = {0, 0, 0};
+  int third_n[3] = {0, 0, 0};
+  for (std::size_t i = ts.size(); i-- > 0;) {
+    stt += (ts[i] - mt) * (ts[i] - mt);
+    sth += (ts[i] - mt) * (hs[i] - mh);
+    const int k = std::clamp(static_cast<int>(3.0 * (ts[i] - (t - window)) / window), 0, 2);
+    third_sum[k] += hs[i];
+    ++third_n[k];
   }
-  if (!(stt > 0.0) || !(mh > 0.0)) return d;
-  d.drift = std::abs(sth / stt) * window / mh;
+  if (!(stt > 0.0) || !(mh > 0.0) || third_n[0] == 0 || third_n[1] == 0 || third_n[2] == 0) return d;
+  double lo = 1e300, hi = -1e300;
+  for (int k = 0; k < 3; ++k) {
+    lo = std::min(lo, third_sum[k] / third_n[k]);
+    hi = std::max(hi, third_sum[k] / third_n[k]);
+  }
+  d.drift = std::max(std::abs(sth / stt) * window, hi - lo) / mh;
   return d;
 }
 

@@ -37,9 +37,11 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
 // The schedule (issue 13: settled drops before gravity). Set-up: s_fs ramped from 0 over
 // ramp.s_fs_time while velocities are damped until relax.time; it ends at
 // drop_on_wall_setup_end. Then the undamped drop settles: gravity stays off until its height
-// (the droplet_height sample) drifts by at most settle.tolerance over settle.window — the change
-// of a least-squares line through the samples of the window, relative to their mean, the window
-// lying after set-up — or until settle.max_time after set-up has passed (then settled = 0).
+// (the droplet_height sample) drifts by at most settle.tolerance over settle.window — the larger
+// of the change along a least-squares line through the window's samples and the spread of the
+// means of its three thirds (an oscillation's turning point fools the line), relative to the
+// mean height, the window lying after set-up — or until settle.max_time after set-up has passed
+// (then settled = 0).
 // That moment, the settle time, is kept in scene_state (so a restarted run continues
 // bit-identically); gravity |g| then rises along `direction` (unit vector) over
 // ramp.gravity_time. The check runs when a sample is new, so the settle time is a sample time.
