@@ -26,3 +26,4 @@ stop: {end_time: 1100}
 cases:
   - {name: plain-sph, fluid.cohesion: pairwise_spline, fluid.s_ff: 0.0, wall.s_fs: 0.0}
   - {name: pairwise-spline, fluid.cohesion: pairwise_spline, fluid.s_ff: 0.05, wall.s_fs: 0.05}
+  - {name: long-range, fluid.cohesion: long_range, wall.s_fs: 0.05}

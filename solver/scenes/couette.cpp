@@ -37,7 +37,9 @@ class CouetteFlow : public Scene {
     using D = ParamDecl;
     return {
         D::real("gap_h", 4.0, 1.5, 50.0, "distance between the wall surfaces (h)"),
-        D::real("period_h", 4.2, 3.6, 100.0, "periodic lengths along x and y (h), at least 3 (h + skin)"),
+        D::real("period_h", 4.8, 2.4, 100.0,
+                "periodic lengths along x and y (h), at least 2 (range + skin): 2.4 h, or 4.4 h with the long_range "
+                "cohesion's H = 2 h"),
         D::real("wall_speed", 0.04, 1e-6, 1.0,
                 "relative speed U of the walls (top +U/2, bottom -U/2 along x); flow curve: the top level"),
         D::choice("initial.profile", "rest", {"rest", "linear"},
@@ -66,6 +68,7 @@ class CouetteFlow : public Scene {
   void build(const Params& prm, SimulationState& s) const override {
     const double dx = s.time_step.spacing;
     const double period = std::ceil(prm.real("period_h") / dx) * dx;
+    require_periodic_length(prm, "period_h", period);
     const long layers = std::max(1L, std::lround(prm.real("gap_h") / dx));
     const long n = std::lround(period / dx);
     const double gap = static_cast<double>(layers) * dx;

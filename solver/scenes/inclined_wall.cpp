@@ -61,6 +61,7 @@ class InclinedWall final : public Scene {
         << " for this drop (R = " << r << " h); got " << len;
       throw InvalidParameters({ParamError{"wall.length_h", m.str()}});
     }
+    require_periodic_length(prm, "wall.length_h", len);
     build_drop_on_wall(prm, s, len);
   }
 

@@ -14,18 +14,27 @@
 
 using namespace fracsph::solver;
 
-TEST(Couette, PlainSphViscosityAndProfileWithinFivePercent) {
+namespace {
+RunResult couette(bool liquid, double wall_speed) {
   SceneSpec spec{"couette_flow",
-                 {{"fluid.s_ff", 0.0},
-                  {"wall.s_fs", 0.0},
-                  {"fluid.viscosity", 1.0},
-                  {"wall_speed", 0.04},
+                 {{"fluid.viscosity", 1.0},
+                  {"wall_speed", wall_speed},
                   {"gap_h", 3.0},
-                  {"period_h", 3.6},
                   {"stop.end_time", 70.0},
                   {"measure.window", 0.3},
                   {"threads", 1.0}}};
-  const RunResult r = run_scene(spec);
+  if (!liquid) {  // plain SPH: no cohesion at all
+    spec.values["fluid.cohesion"] = std::string("pairwise_spline");
+    spec.values["fluid.s_ff"] = 0.0;
+    spec.values["wall.s_fs"] = 0.0;
+    spec.values["period_h"] = 3.6;
+  }
+  return run_scene(spec);
+}
+}  // namespace
+
+TEST(Couette, PlainSphViscosityAndProfileWithinFivePercent) {
+  const RunResult r = couette(false, 0.04);
   ASSERT_EQ(r.status, "ok") << r.reason;
   const auto& s = r.scalars;
   std::printf(
@@ -35,6 +44,22 @@ TEST(Couette, PlainSphViscosityAndProfileWithinFivePercent) {
       s.at("viscosity_from_profile"), s.at("viscosity_from_stress"), 100 * s.at("profile_max_rel_error"),
       s.at("slip_length"), s.at("wall_travel_rel_error"), s.at("nonaffine_msd"), s.at("wall_seconds"));
   EXPECT_NEAR(s.at("wall_travel_rel_error"), 0.0, 1e-9);
+  EXPECT_NEAR(s.at("viscosity_rel_error"), 0.0, 0.05);
+  EXPECT_NEAR(s.at("viscosity_from_stress_rel_error"), 0.0, 0.05);
+  EXPECT_LT(s.at("profile_max_rel_error"), 0.05);
+}
+
+// The default liquid (long_range cohesion, walls of weight s_fs/s_ref = 0.87) at the issue's
+// lowest wall stress, μ U/H = 1e-3 (U = 0.00294): where the pairwise-force liquid had a yield
+// stress (~0.008), this one must shear with the viscosity μ within 5%.
+TEST(Couette, LiquidViscosityWithinFivePercentAtWallStress1e3) {
+  const RunResult r = couette(true, 0.002944);
+  ASSERT_EQ(r.status, "ok") << r.reason;
+  const auto& s = r.scalars;
+  std::printf("couette (long_range): tau %.6g (analytic %.6g), mu from profile %.4f, from U/H %.4f, profile error "
+              "%.2f%%, slip %.4f h\n",
+              s.at("wall_stress"), s.at("analytic_wall_stress"), s.at("viscosity_from_profile"),
+              s.at("viscosity_from_stress"), 100 * s.at("profile_max_rel_error"), s.at("slip_length"));
   EXPECT_NEAR(s.at("viscosity_rel_error"), 0.0, 0.05);
   EXPECT_NEAR(s.at("viscosity_from_stress_rel_error"), 0.0, 0.05);
   EXPECT_LT(s.at("profile_max_rel_error"), 0.05);

@@ -123,7 +123,7 @@ TEST(Restart, DropRestartedWhileSettlingEqualsContinuousRun) {
     auto spec = [&] {
       return SceneSpec{"inclined_wall",
                        {{"droplet_radius_h", 1.2},
-                        {"wall.length_h", 4.0},
+                        {"wall.length_h", 4.6},
                         {"ramp.s_fs_time", 0.5},
                         {"relax.time", 1.0},
                         {"settle.window", 1.0},
@@ -211,7 +211,7 @@ namespace {
 SceneSpec couette(int threads) {
   return SceneSpec{"couette_flow",
                    {{"gap_h", 1.5},
-                    {"period_h", 3.6},
+                    {"period_h", 4.6},  // ≥ 2 (H + skin) of the long-range attraction
                     {"wall.layers", 4.0},
                     {"wall_speed", 0.4},
                     {"ramp.levels", 2.0},
