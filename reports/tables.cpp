@@ -120,7 +120,8 @@ std::string Table::html() const {
   out += "</tr>\n";
   for (const auto& r : rows) {
     out += "<tr>";
-    for (const auto& c : r) out += "<td>" + escape_html(display(c)) + "</td>";
+    for (const auto& c : r)
+      out += (std::holds_alternative<double>(c) ? "<td class=\"num\">" : "<td>") + escape_html(display(c)) + "</td>";
     out += "</tr>\n";
   }
   return out + "</table>\n";
