@@ -40,7 +40,17 @@ bool finite_point(const Series& s, std::size_t i, const Plot& p) {
   return true;
 }
 
+std::string range(const std::optional<double>& floor) {
+  return floor ? "[" + solver::format_number(*floor) + "<*:*]" : "[*:*]";
+}
+
 }  // namespace
+
+std::string series_color(std::size_t k) {
+  static const char* const palette[] = {"#0072b2", "#d55e00", "#009e73", "#cc79a7",
+                                        "#e69f00", "#56b4e9", "#7b3294", "#000000"};
+  return palette[k % (sizeof palette / sizeof palette[0])];
+}
 
 std::optional<std::string> gnuplot_executable() {
   const char* path = std::getenv("PATH");
@@ -58,12 +68,26 @@ std::string gnuplot_script(const Plot& p, const std::string& terminal, const std
   g << "# " << p.title << " (fracsph report; rerun with: gnuplot " << p.name << ".gp)\n";
   if (terminal == "svg") g << "set terminal svg size 720,480 dynamic enhanced font 'sans,13' background '#ffffff'\n";
   else g << "set terminal pngcairo size 960,640 enhanced font 'sans,13'\n";
-  g << "set output " << quoted(output) << "\n";
+  g << "set encoding utf8\nset output " << quoted(output) << "\n";
   g << "set title " << quoted(p.title) << " noenhanced\n";
   g << "set xlabel " << quoted(p.x_label) << " noenhanced\nset ylabel " << quoted(p.y_label) << " noenhanced\n";
   g << "set grid\nset key below noenhanced\nset offsets graph 0.04, graph 0.04, graph 0.06, graph 0.06\n";
+  // A floor holds when every measured point is at or above it; data below it contradict the
+  // physics and are shown rather than cut off. Lines (fits, references) do not count.
+  auto holds = [&](const std::optional<double>& floor, bool x_axis) {
+    if (!floor) return false;
+    for (const auto& s : p.series)
+      if (s.markers)
+        for (double v : x_axis ? s.x : s.y)
+          if (std::isfinite(v) && v < *floor) return false;
+    return true;
+  };
   if (p.log_x) g << "set logscale x\n";
+  else if (holds(p.x_floor, true))
+    g << "set xrange " << range(p.x_floor) << "\n";
   if (p.log_y) g << "set logscale y\n";
+  else if (holds(p.y_floor, false))
+    g << "set yrange " << range(p.y_floor) << "\n";
   std::vector<std::string> clauses;
   int k = 0;
   for (const auto& s : p.series) {
@@ -80,14 +104,25 @@ std::string gnuplot_script(const Plot& p, const std::string& terminal, const std
     ++k;
     const std::string block = "$d" + std::to_string(k);
     g << block << " << EOD\n" << data.str() << "EOD\n";
-    const int pt = 5 + 2 * ((k - 1) % 5);  // filled square, circle, triangles, diamond
+    // Measured data: filled square, circle, triangles, diamond; a published value: open circles.
+    const int pt = s.reference ? 6 : 5 + 2 * ((k - 1) % 5);
+    const std::string color = "lc rgb " + quoted(s.color.empty() ? series_color(k - 1) : s.color);
+    const std::string marker = "pt " + std::to_string(pt) + " ps 1.2 " + color;
+    const std::string dash = s.reference ? " dt 2" : "";
+    const bool bars = s.markers && !s.y_error.empty();
     std::string style;
-    if (s.markers && !s.y_error.empty()) style = "with yerrorbars pt " + std::to_string(pt) + " ps 1.2 lc " + std::to_string(k);
-    else if (s.markers && s.line) style = "with linespoints pt " + std::to_string(pt) + " ps 1.2 lc " + std::to_string(k);
-    else if (s.markers) style = "with points pt " + std::to_string(pt) + " ps 1.2 lc " + std::to_string(k);
-    else style = "with lines lw 2 lc " + std::to_string(k);
-    clauses.push_back(block + " using 1:2" + (s.y_error.empty() || !s.markers ? "" : ":3") + " " + style + " title " +
-                      quoted(s.title));
+    if (bars && s.line)
+      style = "with yerrorlines lw 2" + dash + " " + marker;
+    else if (bars)
+      style = "with yerrorbars " + marker;
+    else if (s.markers && s.line)
+      style = "with linespoints lw 2" + dash + " " + marker;
+    else if (s.markers)
+      style = "with points " + marker;
+    else
+      style = "with lines lw 2" + dash + " " + color;
+    clauses.push_back(block + " using 1:2" + (bars ? ":3" : "") + " " + style + " " +
+                      (s.title.empty() ? std::string("notitle") : "title " + quoted(s.title)));
   }
   if (clauses.empty()) return "";
   g << "plot ";

@@ -29,10 +29,191 @@ std::string fmt(double v, int digits = 4) {
 }
 
 struct Section {
-  std::string title, text;           // text: Markdown paragraphs (no tables)
+  std::string title, text;  // text: Markdown paragraphs (no tables; `code` spans only)
   std::vector<Table> tables;
   std::vector<std::string> plots;    // plot names
 };
+
+// The reader's name of a table column (Greek letters, units); the exports keep the field names,
+// and a column not named here (a new result field) keeps its own.
+std::string display_column(const std::string& c) {
+  static const std::map<std::string, std::string> names = {
+      {"wall.s_fs", "s_fs"},
+      {"fluid.s_ff", "s_ff"},
+      {"droplet_radius_h", "R / h"},
+      {"droplet_radius", "R"},
+      {"bond", "Bo"},
+      {"inclination_deg", "α (°)"},
+      {"contact_angle_deg", "θ (°)"},
+      {"fit_deg", "θ hull fit (°)"},
+      {"cap_deg", "θ cap (°)"},
+      {"spread_deg", "|fit − cap| (°)"},
+      {"static_contact_angle_deg", "static θ (°)"},
+      {"static_contact_angle_stderr", "static θ s.e. (°)"},
+      {"static_contact_angle_unsettled", "unsettled drops"},
+      {"gamma", "γ"},
+      {"gamma_stderr", "γ s.e."},
+      {"gamma_ci95", "γ ±95%"},
+      {"delta_theta", "Δθ"},
+      {"delta_theta_stderr", "Δθ s.e."},
+      {"delta_theta_ci95", "Δθ ±95%"},
+      {"r_squared", "R²"},
+      {"n_excluded", "n excluded"},
+      {"virial_pressure", "P₀"},
+      {"virial_pressure_stderr", "P₀ s.e."},
+      {"surface_tension", "σ"},
+      {"surface_tension_stderr", "σ s.e."},
+      {"capillary_number", "Ca"},
+      {"bond_sin_alpha", "Bo sin α"},
+      {"wall_seconds", "wall time (s)"},
+      {"dt_limit", "dt limit"},
+      {"mach_max", "Mach max"},
+      {"density_min", "ρ min"},
+      {"density_max", "ρ max"},
+      {"energy_drift", "energy drift"},
+      {"relative_error_vs_finest", "rel. error vs finest"},
+      {"relative_error_vs_extrapolated", "rel. error vs extrapolated"},
+  };
+  const auto it = names.find(c);
+  return it == names.end() ? c : it->second;
+}
+
+std::string escape_html(const std::string& s) {
+  std::string out;
+  for (char ch : s) {
+    if (ch == '<')
+      out += "&lt;";
+    else if (ch == '>')
+      out += "&gt;";
+    else if (ch == '&')
+      out += "&amp;";
+    else if (ch == '"')
+      out += "&quot;";
+    else
+      out += ch;
+  }
+  return out;
+}
+
+// The report's Markdown as HTML: escaped text with `code` spans (all the report's prose uses).
+std::string inline_html(const std::string& md) {
+  std::string out;
+  bool code = false;
+  std::size_t from = 0;
+  for (std::size_t at = md.find('`'); at != std::string::npos; at = md.find('`', from)) {
+    out += escape_html(md.substr(from, at - from)) + (code ? "</code>" : "<code>");
+    code = !code;
+    from = at + 1;
+  }
+  out += escape_html(md.substr(from));
+  if (code) out += "</code>";
+  return out;
+}
+
+bool is_number(const Cell& c) { return std::holds_alternative<double>(c); }
+
+std::string cell_text(const Cell& c) {
+  if (std::holds_alternative<double>(c)) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", std::get<double>(c));
+    return buf;
+  }
+  if (std::holds_alternative<std::string>(c)) return std::get<std::string>(c);
+  return "";
+}
+
+// Rows that repeat one set-up, shown once: rows equal in every column except `job` and the
+// `merged` ones (parameters that the row's results do not depend on) become one row with a
+// column `jobs` (how many), the first job, and the distinct values of the merged columns. Only
+// rows holding a measured number (in a column not among `parameters`) are merged: jobs without
+// a result stay one per row.
+Table group_identical_rows(const Table& t, const std::set<std::string>& merged,
+                           const std::set<std::string>& parameters) {
+  std::vector<std::size_t> key_cols, merged_cols;
+  std::size_t job_col = t.columns.size();
+  for (std::size_t k = 0; k < t.columns.size(); ++k) {
+    if (t.columns[k] == "job")
+      job_col = k;
+    else if (merged.count(t.columns[k]))
+      merged_cols.push_back(k);
+    else
+      key_cols.push_back(k);
+  }
+  Table out;
+  out.title = t.title;
+  out.columns = t.columns;
+  out.columns.insert(out.columns.begin() + static_cast<std::ptrdiff_t>(job_col < t.columns.size() ? job_col + 1 : 0),
+                     "jobs");
+  std::vector<std::vector<std::string>> group_keys;
+  std::vector<std::vector<std::vector<std::string>>> merged_values;  // per group, per merged column
+  std::vector<std::vector<Cell>> first_rows;
+  std::vector<int> counts;
+  for (const auto& r : t.rows) {
+    std::vector<std::string> key;
+    bool measured = false;
+    for (std::size_t k : key_cols) {
+      // Exact text of numbers (17 digits): only bit-identical results group.
+      if (is_number(r[k])) {
+        char buf[40];
+        std::snprintf(buf, sizeof buf, "%.17g", std::get<double>(r[k]));
+        key.emplace_back(buf);
+      } else {
+        key.push_back((std::holds_alternative<std::string>(r[k]) ? "s:" : "-:") + cell_text(r[k]));
+      }
+    }
+    for (std::size_t k : key_cols)
+      if (is_number(r[k]) && !parameters.count(t.columns[k])) measured = true;
+    std::size_t g = group_keys.size();
+    if (measured)
+      for (std::size_t i = 0; i < group_keys.size(); ++i)
+        if (group_keys[i] == key) g = i;
+    if (g == group_keys.size()) {
+      group_keys.push_back(measured ? key : std::vector<std::string>{"unmerged " + std::to_string(g)});
+      merged_values.emplace_back(merged_cols.size());
+      first_rows.push_back(r);
+      counts.push_back(0);
+    }
+    ++counts[g];
+    for (std::size_t m = 0; m < merged_cols.size(); ++m) {
+      auto& vals = merged_values[g][m];
+      const std::string v = cell_text(r[merged_cols[m]]);
+      if (std::find(vals.begin(), vals.end(), v) == vals.end()) vals.push_back(v);
+    }
+  }
+  for (std::size_t g = 0; g < first_rows.size(); ++g) {
+    std::vector<Cell> row = first_rows[g];
+    for (std::size_t m = 0; m < merged_cols.size(); ++m) {
+      if (merged_values[g][m].size() < 2) continue;
+      std::string joined;
+      for (const auto& v : merged_values[g][m]) joined += (joined.empty() ? "" : ", ") + v;
+      row[merged_cols[m]] = joined;
+    }
+    row.insert(row.begin() + static_cast<std::ptrdiff_t>(job_col < t.columns.size() ? job_col + 1 : 0),
+               Cell{static_cast<double>(counts[g])});
+    out.add_row(std::move(row));
+  }
+  return out;
+}
+
+// Drops the columns that are empty in every row but job, state and reason (a study without cases
+// states no expectations, a scene may not measure the energy drift).
+Table without_empty_columns(const Table& t) {
+  std::vector<std::size_t> keep;
+  for (std::size_t k = 0; k < t.columns.size(); ++k) {
+    bool any = false;
+    for (const auto& r : t.rows) any = any || !cell_text(r[k]).empty();
+    if (any || t.columns[k] == "job" || t.columns[k] == "state" || t.columns[k] == "reason") keep.push_back(k);
+  }
+  Table out;
+  out.title = t.title;
+  for (std::size_t k : keep) out.columns.push_back(t.columns[k]);
+  for (const auto& r : t.rows) {
+    std::vector<Cell> row;
+    for (std::size_t k : keep) row.push_back(r[k]);
+    out.add_row(std::move(row));
+  }
+  return out;
+}
 
 std::optional<double> contact_angle(const JobRecord& j) {
   if (auto th = j.scalar("static_contact_angle_fit_deg"); th && std::isfinite(*th)) return th;
@@ -41,9 +222,35 @@ std::optional<double> contact_angle(const JobRecord& j) {
   return std::nullopt;
 }
 
+// The standard error of that angle where the scene stores one (a sessile drop's window average
+// of the estimate it used); an inclined-wall drop's static angle has none.
+std::optional<double> contact_angle_stderr(const JobRecord& j) {
+  if (j.scalar("static_contact_angle_fit_deg") || j.scalar("static_contact_angle_cap_deg")) return std::nullopt;
+  const bool cap = j.text("contact_angle_estimate_used").value_or("hull_fit") == "spherical_cap";
+  auto e = j.scalar(cap ? "contact_angle_cap_stderr" : "contact_angle_fit_stderr");
+  if (e && std::isfinite(*e) && *e >= 0) return e;
+  return std::nullopt;
+}
+
+// The standard error of a drop's capillary number: Ca = μ v / σ with μ and σ set, so
+// s.e.(Ca) = Ca s.e.(v) / v, from the stored front_velocity_stderr.
+std::optional<double> capillary_number_stderr(const JobRecord& j) {
+  auto ca = j.scalar("capillary_number");
+  auto v = j.scalar("front_velocity");
+  auto ev = j.scalar("front_velocity_stderr");
+  if (!ca || !v || !ev || *v == 0 || !std::isfinite(*ev) || *ev < 0) return std::nullopt;
+  return std::abs(*ca * *ev / *v);
+}
+
+// A parameter's name as the legend shows it.
+std::string display_key(const std::string& key) {
+  if (key == "droplet_radius_h") return "R / h";
+  return display_column(key);
+}
+
 // Series of done jobs grouped by the text of one parameter (for one marker series per group).
 template <class F>
-std::vector<Series> grouped(const CampaignData& c, const std::string& key, const std::string& label, F&& point) {
+std::vector<Series> grouped(const CampaignData& c, const std::string& key, F&& point) {
   std::map<double, Series> by_number;
   std::map<std::string, Series> by_text;
   for (const auto& j : c.jobs) {
@@ -52,7 +259,7 @@ std::vector<Series> grouped(const CampaignData& c, const std::string& key, const
     if (!point(j, x, y, e)) continue;
     const auto num = j.number(key);
     Series& s = num ? by_number[*num] : by_text[j.value_text(key)];
-    s.title = label + " = " + j.value_text(key);
+    s.title = display_key(key) + " = " + j.value_text(key);
     s.x.push_back(x);
     s.y.push_back(y);
     if (e >= 0) s.y_error.push_back(e);
@@ -60,18 +267,24 @@ std::vector<Series> grouped(const CampaignData& c, const std::string& key, const
   std::vector<Series> out;
   for (auto& [k, s] : by_number) out.push_back(std::move(s));
   for (auto& [k, s] : by_text) out.push_back(std::move(s));
-  for (auto& s : out)
-    if (s.y_error.size() != s.y.size()) s.y_error.clear();
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    if (out[k].y_error.size() != out[k].y.size()) out[k].y_error.clear();
+    out[k].color = series_color(k);
+  }
   return out;
 }
 
-Series reference_line(const std::string& title, double x0, double x1, double y) {
+constexpr const char* kReferenceColor = "#444444";
+
+Series reference_line(const std::string& title, double x0, double x1, double y0, double y1) {
   Series s;
   s.title = title;
   s.x = {x0, x1};
-  s.y = {y, y};
+  s.y = {y0, y1};
   s.markers = false;
   s.line = true;
+  s.reference = true;
+  s.color = kReferenceColor;
   return s;
 }
 
@@ -90,17 +303,19 @@ std::optional<Section> surface_tension_section(const CampaignData& c, std::vecto
   if (t.rows.empty()) return std::nullopt;
   Section s;
   s.title = "Surface tension from the virial pressure (paper Fig. 2)";
-  s.text = "sigma = P0 R / 2 (Young-Laplace, eq. 6), P0 the virial pressure inside the drop (eq. 7), R from the "
-           "interior density and the particle count. sigma should not depend on the drop radius. Paper: sigma = 0.25 "
-           "at s_ff = 0.05; physics.md band 0.20-0.30.";
-  auto sigma = grouped(c, "fluid.s_ff", "s_ff", [](const JobRecord& j, double& x, double& y, double& e) {
+  s.text =
+      "σ = P₀ R / 2 (Young–Laplace, eq. 6), P₀ the virial pressure inside the drop (eq. 7), R from the "
+      "interior density and the particle count; error bars are ± one standard error (block averages). "
+      "σ should not depend on the drop radius. Paper: σ = 0.25 at s_ff = 0.05 (dashed); physics.md band "
+      "0.20–0.30.";
+  auto sigma = grouped(c, "fluid.s_ff", [](const JobRecord& j, double& x, double& y, double& e) {
     auto r = j.number("droplet_radius_h");
     auto v = j.scalar("surface_tension");
     if (!r || !v || !std::isfinite(*v)) return false;
     x = *r, y = *v, e = j.scalar("surface_tension_stderr").value_or(0.0);
     return true;
   });
-  auto p0 = grouped(c, "fluid.s_ff", "s_ff", [](const JobRecord& j, double& x, double& y, double& e) {
+  auto p0 = grouped(c, "fluid.s_ff", [](const JobRecord& j, double& x, double& y, double& e) {
     auto r = j.number("droplet_radius_h");
     auto v = j.scalar("virial_pressure");
     if (!r || !v || !std::isfinite(*v)) return false;
@@ -109,52 +324,73 @@ std::optional<Section> surface_tension_section(const CampaignData& c, std::vecto
   });
   if (!sigma.empty()) {
     auto [lo, hi] = x_range(sigma);
-    sigma.push_back(reference_line("paper (s_ff = 0.05): 0.25", lo, hi, 0.25));
+    sigma.push_back(reference_line("paper: σ = 0.25 at s_ff = 0.05", lo, hi, 0.25, 0.25));
     plots.push_back({"fig2_surface_tension", "Surface tension against drop radius", "drop radius R / h",
-                     "surface tension sigma", false, false, sigma});
+                     "surface tension σ", false, false, 0.0, 0.0, sigma});
     s.plots.push_back("fig2_surface_tension");
   }
   if (!p0.empty()) {
-    plots.push_back({"fig2_virial_pressure", "Virial pressure P0 against drop radius", "drop radius R / h",
-                     "virial pressure P0", false, false, p0});
+    plots.push_back({"fig2_virial_pressure", "Virial pressure P₀ against drop radius", "drop radius R / h",
+                     "virial pressure P₀", false, false, 0.0, 0.0, p0});
     s.plots.push_back("fig2_virial_pressure");
   }
   s.tables.push_back(std::move(t));
   return s;
 }
 
-std::optional<Section> contact_angle_section(const CampaignData& c, std::vector<Plot>& plots) {
+std::optional<Section> contact_angle_section(const CampaignData& c, const std::vector<ScalingFit>& fits,
+                                             std::vector<Plot>& plots) {
   Table t = contact_angles_table(c);
   bool any = false;
   for (const auto& j : c.jobs) any = any || (j.state == "done" && contact_angle(j));
   if (t.rows.empty() || !any) return std::nullopt;
   Section s;
   s.title = "Static contact angles (paper Fig. 4)";
-  s.text = "theta from the hull fit at the wall where it exists, else the spherical cap 2 atan(H/a); both estimates "
-           "and their spread are in the table. Inclined-wall jobs give their static angle, measured before gravity "
-           "acts; the column settled says whether the drop had stopped changing shape by then (height drift at most "
-           "1% over the last 30 time units); unsettled angles are plotted but not averaged into the scaling table. "
-           "Paper: 25 deg at s_fs = 0.05, 60 deg at 0.03, 120-140 deg at 0.001 (dashed).";
-  auto series = grouped(c, "droplet_radius_h", "R/h", [](const JobRecord& j, double& x, double& y, double&) {
+  s.text =
+      "θ from the hull fit at the wall where it exists, else the spherical cap 2 atan(H/a); both estimates "
+      "and their spread are in the table, error bars are ± one standard error where the run stores one. "
+      "Inclined-wall jobs give their static angle, measured before gravity acts, so the jobs of one wall and "
+      "drop differ only in Bo and α there: the table shows each such set-up once, with the number of jobs. "
+      "The column settled says whether the drop had stopped changing shape by then (height drift at most "
+      "1% over the last 30 time units); unsettled angles are plotted but not averaged into the scaling table. "
+      "Paper: 25° at s_fs = 0.05, 60° at 0.03, 120–140° at 0.001 (dashed).";
+  auto series = grouped(c, "droplet_radius_h", [](const JobRecord& j, double& x, double& y, double& e) {
     auto sfs = j.number("wall.s_fs");
     auto th = contact_angle(j);
     if (!sfs || !th) return false;
-    x = *sfs, y = *th;
+    x = *sfs, y = *th, e = contact_angle_stderr(j).value_or(-1.0);
     return true;
   });
   if (!series.empty()) {
+    // The systems' static angles of the scaling table (mean over settled drops ± standard error).
+    Series mean;
+    mean.title = "mean per system (settled drops)";
+    mean.color = "#000000";
+    for (const auto& f : fits) {
+      if (f.group_key != "wall.s_fs" || !f.static_contact_angle_deg || !f.static_contact_angle_stderr) continue;
+      char* end = nullptr;
+      const double x = std::strtod(f.group_value.c_str(), &end);
+      if (end == f.group_value.c_str()) continue;
+      mean.x.push_back(x);
+      mean.y.push_back(*f.static_contact_angle_deg);
+      mean.y_error.push_back(*f.static_contact_angle_stderr);
+    }
+    if (!mean.x.empty()) series.push_back(mean);
     Series paper;
-    paper.title = "paper (s_fs = 0.001, 0.03, 0.05)";
+    paper.title = "paper: 120–140° at s_fs = 0.001, 60° at 0.03, 25° at 0.05";
     paper.x = {0.001, 0.03, 0.05};
     paper.y = {130, 60, 25};
-    paper.markers = false;
+    paper.y_error = {10, 0, 0};
     paper.line = true;
+    paper.reference = true;
+    paper.color = kReferenceColor;
     series.push_back(paper);
-    plots.push_back({"fig4_contact_angle", "Static contact angle against fluid-solid strength", "s_fs",
-                     "contact angle theta (deg)", false, false, series});
+    plots.push_back({"fig4_contact_angle", "Static contact angle against fluid–solid strength",
+                     "fluid–solid strength s_fs", "contact angle θ (°)", false, false, 0.0, 0.0, series});
     s.plots.push_back("fig4_contact_angle");
   }
-  s.tables.push_back(std::move(t));
+  t.title = "Static contact angles (identical set-ups once; jobs: how many)";
+  s.tables.push_back(group_identical_rows(t, {"bond"}, {"wall.s_fs", "droplet_radius_h"}));
   return s;
 }
 
@@ -163,26 +399,49 @@ std::optional<Section> sliding_section(const CampaignData& c, const std::vector<
   bool any = false;
   for (const auto& j : c.jobs) any = any || j.scalar("capillary_number").has_value();
   if (!any) return std::nullopt;
+  std::map<std::string, const JobRecord*> by_id;
+  for (const auto& j : c.jobs) by_id[j.id] = &j;
   Section s;
   s.title = "Sliding drops and the scaling law (paper Fig. 5, eq. 10)";
-  s.text = "Ca = mu v / sigma with v the terminal front velocity (exponential fit dv/dt = a - lambda v), against "
-           "Bo sin(alpha); one least-squares line Ca = gamma Bo sin(alpha) - delta_theta per fluid-solid system, "
-           "95% intervals from Student's t. Excluded points are listed with the reason. The paper's drops slide at "
-           "Ca/(Bo sin alpha) of about 0.002-0.003 (physics.md); this model at this resolution is 10-15x faster "
-           "(README, \"Known deviations\").";
-  Plot p{"fig5_scaling", "Capillary number against Bo sin(alpha)", "Bo sin(alpha)", "Ca", false, false, {}};
-  for (const auto& f : fits) {
+  s.text =
+      "Ca = μ v / σ with v the terminal front velocity (exponential fit dv/dt = a − λ v), against "
+      "Bo sin α; error bars are ± one standard error of Ca (from that of v). One least-squares line "
+      "Ca = γ Bo sin α − Δθ per fluid–solid system, in the colour of its points, 95% intervals from "
+      "Student's t. Excluded points are listed with the reason. The paper's drops slide at "
+      "Ca/(Bo sin α) of about 0.002–0.003 (physics.md; dashed); this model at this resolution is 10–15× "
+      "faster (README, \"Known deviations\").";
+  Plot p{"fig5_scaling",
+         "Capillary number against Bo sin α",
+         "Bo sin α",
+         "capillary number Ca",
+         false,
+         false,
+         0.0,
+         0.0,
+         {}};
+  std::vector<std::string> colors(fits.size());
+  std::size_t drawn = 0;
+  for (std::size_t i = 0; i < fits.size(); ++i) {
+    const auto& f = fits[i];
     Series pts;
-    pts.title = f.group_key + " = " + f.group_value;
+    pts.title = display_key(f.group_key) + " = " + f.group_value;
+    pts.color = colors[i] = series_color(drawn);
+    bool errors = true;
     for (const auto& pt : f.points) {
       pts.x.push_back(pt.bo_sin_alpha);
       pts.y.push_back(pt.capillary_number);
+      const auto it = by_id.find(pt.job);
+      const auto e = it == by_id.end() ? std::nullopt : capillary_number_stderr(*it->second);
+      errors = errors && e.has_value();
+      pts.y_error.push_back(e.value_or(0.0));
     }
-    if (!pts.x.empty()) p.series.push_back(pts);
+    if (!errors) pts.y_error.clear();
+    if (!pts.x.empty()) p.series.push_back(pts), ++drawn;
   }
   // Excluded but done jobs are still shown, in their own series, so every done job has a marker.
   Series excl;
   excl.title = "excluded from the fits";
+  excl.color = "#999999";
   for (const auto& f : fits)
     for (const auto& e : f.excluded)
       for (const auto& j : c.jobs)
@@ -192,23 +451,37 @@ std::optional<Section> sliding_section(const CampaignData& c, const std::vector<
           if (ca && x) excl.x.push_back(*x), excl.y.push_back(*ca);
         }
   if (!excl.x.empty()) p.series.push_back(excl);
-  for (const auto& f : fits) {
-    if (!f.line) continue;
+  double x_max = 0;
+  for (std::size_t i = 0; i < fits.size(); ++i) {
+    const auto& f = fits[i];
     double lo = 1e300, hi = -1e300;
     for (const auto& pt : f.points) lo = std::min(lo, pt.bo_sin_alpha), hi = std::max(hi, pt.bo_sin_alpha);
+    if (!f.points.empty()) x_max = std::max(x_max, hi);
+    if (!f.line) continue;
+    const auto& l = *f.line;
+    auto pm = [](double v, const std::optional<double>& e) { return fmt(v) + (e ? " ± " + fmt(*e, 2) : ""); };
     Series line;
-    line.title = "fit " + f.group_value + ": gamma = " + fmt(f.line->slope) + ", dtheta = " + fmt(-f.line->intercept);
+    line.title = "fit " + display_key(f.group_key) + " = " + f.group_value + ": γ = " + pm(l.slope, l.slope_stderr) +
+                 ", Δθ = " + pm(-l.intercept, l.intercept_stderr);
     line.x = {lo, hi};
-    line.y = {f.line->slope * lo + f.line->intercept, f.line->slope * hi + f.line->intercept};
+    line.y = {l.slope * lo + l.intercept, l.slope * hi + l.intercept};
     line.markers = false;
     line.line = true;
+    line.color = colors[i];
     p.series.push_back(line);
   }
   if (!p.series.empty()) {
+    if (x_max > 0) {
+      p.series.push_back(reference_line("paper: Ca / (Bo sin α) = 0.002–0.003", 0, x_max, 0, 0.002 * x_max));
+      Series upper = reference_line("", 0, x_max, 0, 0.003 * x_max);
+      p.series.push_back(upper);
+    }
     plots.push_back(p);
     s.plots.push_back(p.name);
   }
-  s.tables.push_back(fits_table(fits));
+  Table ft = fits_table(fits);
+  ft.title = "Scaling-law fits: Ca = γ Bo sin α − Δθ (paper eq. 10; s.e.: standard error)";
+  s.tables.push_back(std::move(ft));
   Table ex = exclusions_table(fits);
   if (!ex.rows.empty()) s.tables.push_back(std::move(ex));
   return s;
@@ -218,7 +491,7 @@ std::optional<Section> convergence_section(const CampaignData& c, std::vector<Pl
   auto cs = convergence_series(c);
   if (!cs) return std::nullopt;
   Section s;
-  s.title = "Error against run time: " + cs->quantity + " over " + cs->axis;
+  s.title = "Error against run time: " + display_column(cs->quantity) + " over " + display_column(cs->axis);
   s.text = "Relative error of " + cs->quantity + " against the finest level (" + cs->axis + " = " +
            fmt(cs->levels.back().axis_value) + "), against the wall time each run took.";
   if (cs->observed_order && cs->extrapolated)
@@ -238,8 +511,15 @@ std::optional<Section> convergence_section(const CampaignData& c, std::vector<Pl
     if (l.relative_error > 0) err.x.push_back(l.wall_seconds), err.y.push_back(l.relative_error);
   }
   if (!err.x.empty()) {
-    plots.push_back({"convergence", "Error against run time (" + cs->axis + ")", "wall seconds",
-                     "relative error of " + cs->quantity, true, true, {err}});
+    plots.push_back({"convergence",
+                     "Error against run time (" + display_column(cs->axis) + ")",
+                     "wall time (s)",
+                     "relative error of " + display_column(cs->quantity),
+                     true,
+                     true,
+                     std::nullopt,
+                     std::nullopt,
+                     {err}});
     s.plots.push_back("convergence");
   }
   s.tables.push_back(std::move(t));
@@ -249,13 +529,19 @@ std::optional<Section> convergence_section(const CampaignData& c, std::vector<Pl
 Section stability_section(const CampaignData& c, int& failed) {
   Section s;
   s.title = "Stability";
-  s.text = "Every job: its state, the verdict its study case states (if any) and whether it was met, the limit "
-           "that governed dt for most steps, the largest Mach number, the density range and, where the scene "
-           "measures it, the energy drift. An unstable run names the step, time and quantity that diverged.";
+  s.text =
+      "One row per job: its parameters, state and reason; where the study states a verdict, whether it was "
+      "met; the limit that set dt for most steps, the largest Mach number, the density range and the energy "
+      "drift where the scene measures it. An unstable run's reason names the step, time and quantity that "
+      "diverged.";
   Table t;
-  t.title = "Stability";
-  t.columns = {"job", "case", "state", "expected", "verdict", "dt_limit", "mach_max", "density_min", "density_max",
-               "energy_drift", "reason"};
+  t.title = "Stability of every job";
+  const auto keys = c.varying_keys();
+  t.columns = {"job"};
+  for (const auto& k : keys) t.columns.push_back(k);
+  for (const char* col : {"case", "state", "expected", "verdict", "dt_limit", "mach_max", "density_min", "density_max",
+                          "energy_drift", "reason"})
+    t.columns.emplace_back(col);
   for (const auto& j : c.jobs) {
     std::string expected, verdict;
     if (!j.expect.empty()) {
@@ -265,15 +551,26 @@ Section stability_section(const CampaignData& c, int& failed) {
       verdict = miss.empty() ? "met" : "NOT MET: " + miss;
       if (!miss.empty()) ++failed;
     }
-    t.add_row({j.id.substr(0, 12), j.case_name, j.state, expected, verdict, Cell{j.text("dt_limit").value_or("")},
-               number_cell(j.scalar("mach_max")), number_cell(j.scalar("density_min")),
-               number_cell(j.scalar("density_max")), number_cell(j.scalar("energy_drift")), j.reason});
+    std::vector<Cell> row = {j.id};
+    for (const auto& k : keys) {
+      if (auto v = j.number(k))
+        row.emplace_back(*v);
+      else
+        row.emplace_back(j.value_text(k));
+    }
+    for (Cell cell :
+         {Cell{j.case_name}, Cell{j.state}, Cell{expected}, Cell{verdict}, Cell{j.text("dt_limit").value_or("")},
+          number_cell(j.scalar("mach_max")), number_cell(j.scalar("density_min")), number_cell(j.scalar("density_max")),
+          number_cell(j.scalar("energy_drift")), Cell{j.reason}})
+      row.push_back(std::move(cell));
+    t.add_row(std::move(row));
   }
-  s.tables.push_back(std::move(t));
+  s.tables.push_back(without_empty_columns(t));
   return s;
 }
 
-std::string summary_text(const CampaignData& c) {
+// The report's header: one Markdown list item each (`code` spans only).
+std::vector<std::string> summary_items(const CampaignData& c) {
   std::map<std::string, int> states;
   std::set<std::string> versions;
   double wall = 0;
@@ -282,21 +579,24 @@ std::string summary_text(const CampaignData& c) {
     if (!j.code_version.empty()) versions.insert(j.code_version);
     wall += j.wall_seconds;
   }
-  std::ostringstream o;
-  o << "- Campaign: `" << c.dir << "` (study `" << c.study.name << "`, stored " << c.created << ", study file SHA-256 "
-    << c.study.text_hash.substr(0, 16) << "...)\n";
-  o << "- Jobs: " << c.jobs.size();
-  for (const auto& [k, n] : states) o << ", " << n << " " << k;
-  o << "\n- Wall time of the runs: " << fmt(wall, 5) << " s (sum over jobs)\n";
-  o << "- Code versions of the results: ";
+  std::vector<std::string> items;
+  items.push_back("Campaign: `" + c.dir + "` (study `" + c.study.name + "`, stored " + c.created +
+                  ", study file SHA-256 " + c.study.text_hash.substr(0, 16) + "...)");
+  std::string jobs = "Jobs: " + std::to_string(c.jobs.size());
+  for (const auto& [k, n] : states) jobs += ", " + std::to_string(n) + " " + k;
+  items.push_back(jobs);
+  items.push_back("Wall time of the runs: " + fmt(wall, 5) + " s (sum over jobs)");
+  std::string v = "Code versions of the results: ";
   bool first = true;
-  for (const auto& v : versions) o << (first ? "" : ", ") << "`" << v << "`", first = false;
-  if (versions.empty()) o << "none yet";
-  o << "\n- This report: `fracsph report " << c.dir << "` by fracsph `" << code_version << "` (physics version "
-    << physics_version << ") at " << campaign::iso_time(campaign::unix_now()) << "\n";
-  o << "- Reproduce: `fracsph run " << c.dir << "` (resumes; runs only what is not done), then `fracsph report "
-    << c.dir << "`\n";
-  return o.str();
+  for (const auto& ver : versions) v += (first ? "" : ", ") + ("`" + ver + "`"), first = false;
+  if (versions.empty()) v += "none yet";
+  items.push_back(v);
+  items.push_back("This report: `fracsph report " + c.dir + "` by fracsph `" + std::string(code_version) +
+                  "` (physics version " + std::to_string(physics_version) + ") at " +
+                  campaign::iso_time(campaign::unix_now()));
+  items.push_back("Reproduce: `fracsph run " + c.dir +
+                  "` (resumes; runs only what is not done), then `fracsph report " + c.dir + "`");
+  return items;
 }
 
 std::string read_file(const fs::path& p) {
@@ -383,7 +683,7 @@ ReportOutput write_report(const CampaignData& c, const std::vector<ScalingFit>& 
   std::vector<Plot> plots;
   std::vector<Section> sections;
   if (auto s = surface_tension_section(c, plots)) sections.push_back(std::move(*s));
-  if (auto s = contact_angle_section(c, plots)) sections.push_back(std::move(*s));
+  if (auto s = contact_angle_section(c, fits, plots)) sections.push_back(std::move(*s));
   if (auto s = sliding_section(c, fits, plots)) sections.push_back(std::move(*s));
   if (auto s = convergence_section(c, plots)) sections.push_back(std::move(*s));
   sections.push_back(stability_section(c, out.expectations_failed));
@@ -400,19 +700,29 @@ ReportOutput write_report(const CampaignData& c, const std::vector<ScalingFit>& 
 
   const std::string title = "fracsph report: " + c.study.name;
   std::ostringstream md, html;
-  md << "# " << title << "\n\n" << summary_text(c) << "\n";
-  html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" << title
+  const auto summary = summary_items(c);
+  md << "# " << title << "\n\n";
+  for (const auto& item : summary) md << "- " << item << "\n";
+  md << "\n";
+  // Wide tables scroll inside their own box (.table-wrap) rather than widening the page; plots
+  // shrink to the column.
+  html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" << escape_html(title)
        << "</title>\n<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em}"
-          "table{border-collapse:collapse;font-size:13px;margin:1em 0}td,th{border:1px solid #bbb;padding:2px 6px}"
-          "th{background:#eee}code{background:#f4f4f4}</style></head><body>\n<h1>"
-       << title << "</h1>\n<pre>" << summary_text(c) << "</pre>\n";
+          ".table-wrap{overflow-x:auto;max-width:100%;margin:1em 0}"
+          "table{border-collapse:collapse;font-size:13px}td,th{border:1px solid #bbb;padding:2px 6px}"
+          "td.num{white-space:nowrap;text-align:right}"
+          "th{background:#eee}code{background:#f4f4f4}figure{margin:1em 0}figure svg{max-width:100%;height:auto}"
+          "ul.summary{line-height:1.5}</style></head><body>\n<h1>"
+       << escape_html(title) << "</h1>\n<ul class=\"summary\">\n";
+  for (const auto& item : summary) html << "<li>" << inline_html(item) << "</li>\n";
+  html << "</ul>\n";
   for (const auto& w : out.warnings) {
     md << "> warning: " << w << "\n\n";
-    html << "<p><b>warning:</b> " << w << "</p>\n";
+    html << "<p><b>warning:</b> " << escape_html(w) << "</p>\n";
   }
   for (const auto& s : sections) {
     md << "## " << s.title << "\n\n" << s.text << "\n\n";
-    html << "<h2>" << s.title << "</h2>\n<p>" << s.text << "</p>\n";
+    html << "<h2>" << escape_html(s.title) << "</h2>\n<p>" << inline_html(s.text) << "</p>\n";
     for (const auto& p : s.plots) {
       if (!rendered.count(p)) continue;
       md << "![" << p << "](" << p << ".png)\n\n";
@@ -422,13 +732,16 @@ ReportOutput write_report(const CampaignData& c, const std::vector<ScalingFit>& 
       html << "<figure>" << (at == std::string::npos ? svg : svg.substr(at)) << "</figure>\n";
     }
     for (auto t : s.tables) {
-      // Job ids shortened to 12 hex digits for reading; exports keep them whole.
-      for (std::size_t k = 0; k < t.columns.size(); ++k)
+      // Job ids shortened to 12 hex digits for reading (exports keep them whole); columns under
+      // the reader's names.
+      for (std::size_t k = 0; k < t.columns.size(); ++k) {
         if (t.columns[k] == "job")
           for (auto& row : t.rows)
             if (std::holds_alternative<std::string>(row[k])) row[k] = std::get<std::string>(row[k]).substr(0, 12);
+        t.columns[k] = display_column(t.columns[k]);
+      }
       md << "**" << t.title << "**\n\n" << t.markdown() << "\n";
-      html << "<h3>" << t.title << "</h3>\n" << t.html();
+      html << "<h3>" << escape_html(t.title) << "</h3>\n<div class=\"table-wrap\">\n" << t.html() << "</div>\n";
     }
   }
   html << "</body></html>\n";

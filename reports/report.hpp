@@ -3,7 +3,11 @@
 // SVG) and the plots as SVG, PNG and gnuplot scripts. Sections appear when the campaign holds
 // their data: surface tension (paper Fig. 2), contact angles (Fig. 4), sliding drops with the
 // scaling-law fits (Fig. 5), error against run time (a study with `convergence`), stability
-// (every job: verdict, what limited dt, Mach number, density range, energy drift).
+// (a table of every job: its parameters, state, verdict, what limited dt, Mach number, density
+// range, energy drift, reason). Plots draw ± one stored standard error as error bars, a fit
+// line in the colour of its points, the paper's values dashed, and keep nonnegative quantities
+// on nonnegative axes; tables show the reader's names (θ, γ, Δθ, σ, α, Bo, Ca) and scroll in
+// their own box; identical static set-ups in the contact-angle table are shown once with a count.
 #include <string>
 #include <vector>
 

@@ -3,7 +3,9 @@
 // plots hold one marker per done job and the fitted lines.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <numbers>
 #include <random>
@@ -81,6 +83,71 @@ int svg_series(const std::string& svg) {
   return n;
 }
 
+// The plot group gnuplot wrote for the series whose legend title starts with `title`: from its
+// <g id="gnuplot_plot_N" ><title>…</title> to the next group (or the end). Empty if none.
+std::string svg_group(const std::string& svg, const std::string& title) {
+  const std::string open = "<g id=\"gnuplot_plot_";
+  for (std::size_t at = svg.find(open); at != std::string::npos; at = svg.find(open, at + 1)) {
+    const std::size_t t = svg.find("<title>", at);
+    if (t == std::string::npos || svg.compare(t + 7, title.size(), title) != 0) continue;
+    const std::size_t next = svg.find(open, at + 1);
+    return svg.substr(at, next == std::string::npos ? std::string::npos : next - at);
+  }
+  return "";
+}
+// Every value of attr='…' in a piece of SVG (gnuplot quotes these with single quotes), spaces
+// dropped ("rgb(  0, 114, 178)" -> "rgb(0,114,178)").
+std::vector<std::string> svg_attr(const std::string& svg, const std::string& attr) {
+  std::vector<std::string> out;
+  const std::string key = " " + attr + "='";
+  for (std::size_t at = svg.find(key); at != std::string::npos; at = svg.find(key, at + 1)) {
+    const std::size_t from = at + key.size(), end = svg.find('\'', from);
+    std::string v;
+    for (char ch : svg.substr(from, end - from))
+      if (ch != ' ') v += ch;
+    out.push_back(v);
+  }
+  return out;
+}
+// The colour of a marker series' points (the <use> markers, without gnuplot's white underlay).
+std::string marker_color(const std::string& group) {
+  for (const auto& c : svg_attr(group, "color"))
+    if (c != "#FFFFFF" && c != "white") return c;
+  return "";
+}
+// Error bars: the path segments gnuplot draws in a marker series' group (a series of plain
+// points has only <use> markers).
+int svg_paths(const std::string& group) {
+  int n = 0;
+  for (std::size_t at = group.find("<path "); at != std::string::npos; at = group.find("<path ", at + 1)) ++n;
+  return n;
+}
+// The axis tick labels: <text><tspan …> 0.02</tspan></text>, as numbers.
+std::vector<double> svg_tick_values(const std::string& svg) {
+  std::vector<double> out;
+  const std::string key = "<text><tspan font-family=\"sans\" >";
+  for (std::size_t at = svg.find(key); at != std::string::npos; at = svg.find(key, at + 1)) {
+    const std::size_t from = at + key.size();
+    const std::string v = svg.substr(from, svg.find('<', from) - from);
+    char* end = nullptr;
+    const double d = std::strtod(v.c_str(), &end);
+    if (end != v.c_str()) out.push_back(d);
+  }
+  return out;
+}
+// The HTML of the table that follows <h3>TITLE… in a report.
+std::string html_table_after(const std::string& html, const std::string& h3_title) {
+  const std::size_t h = html.find("<h3>" + h3_title);
+  if (h == std::string::npos) return "";
+  const std::size_t from = html.find("<table", h), to = html.find("</table>", h);
+  return from == std::string::npos ? "" : html.substr(from, to - from);
+}
+int count_of(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
 constexpr double kGamma1 = 0.0357, kDelta1 = 0.0021;  // s_fs = 0.01
 constexpr double kGamma3 = 0.0210, kDelta3 = 0.0010;  // s_fs = 0.03
 
@@ -113,13 +180,18 @@ fs::path synthetic_sliding_campaign(const std::string& name, double noise) {
     nlohmann::json result = {{"status", status},
                              {"reason", reason},
                              {"capillary_number", ca},
+                             // Ca = mu v / sigma at mu / sigma = 0.1; v known to 5%
+                             {"front_velocity", 10.0 * ca},
+                             {"front_velocity_stderr", 0.5 * std::abs(ca)},
                              {"bond_sin_alpha", x},
                              {"bond_number", bo},
                              {"steady", 1.0},
                              {"film_fraction", 0.0},
                              // every fourth drop had not settled when gravity came on: its
                              // angle (150°) must not enter the system's static angle
-                             {"static_contact_angle_fit_deg", k % 4 == 1 ? 150.0 : sfs < 0.02 ? 120.0 : 77.0},
+                             {"static_contact_angle_fit_deg", k % 4 == 1   ? 150.0
+                                                              : sfs < 0.02 ? 120.0
+                                                                           : 77.0},
                              {"static_height_drift", k % 4 == 1 ? 0.05 : 0.002},
                              {"dt_limit", "sound_speed"},
                              {"code_version", "synthetic"}};
@@ -300,13 +372,112 @@ TEST(Report, SlidingPlotHasOneMarkerPerDoneJobAndTheFittedLines) {
   // 23 done jobs (one unstable): 22 fitted + 1 excluded (never moved) as markers, one key sample
   // per marker series (2 systems + the excluded series), and two fitted lines.
   EXPECT_EQ(svg_markers(svg), 23 + 3);
-  EXPECT_EQ(svg_series(svg), 3 + 2);
+  // ... and the paper's band Ca / (Bo sin alpha) = 0.002-0.003 (two dashed lines).
+  EXPECT_EQ(svg_series(svg), 3 + 2 + 2);
   const auto html = slurp(dir / "report" / "report.html");
   EXPECT_NE(html.find("<svg"), std::string::npos);
   EXPECT_EQ(html.find("<?xml"), std::string::npos);
   const auto md = slurp(dir / "report" / "report.md");
   EXPECT_NE(md.find("![fig5_scaling](fig5_scaling.png)"), std::string::npos);
   EXPECT_NE(md.find("| 0.03 |"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// What a paper's reader sees: the header as HTML, tables in scrolling boxes, fit lines in the
+// colour of their points, error bars from the stored standard errors, physical axis ranges,
+// Greek letters, the paper's values dashed, identical set-ups once, stability as a job table.
+TEST(Report, ReadsAsAPaperInHtmlAndSvg) {
+  const auto dir = synthetic_sliding_campaign("paper", 2e-4);
+  const auto r = fracsph::testing::run_fracsph("report " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto html = slurp(dir / "report" / "report.html");
+  const auto fig4 = slurp(dir / "report" / "fig4_contact_angle.svg");
+  const auto fig5 = slurp(dir / "report" / "fig5_scaling.svg");
+  ASSERT_FALSE(html.empty());
+  ASSERT_FALSE(fig4.empty());
+  ASSERT_FALSE(fig5.empty());
+
+  // The header is an HTML list with code spans, not Markdown in <pre>; no backtick reaches the page.
+  EXPECT_EQ(html.find("<pre"), std::string::npos);
+  EXPECT_NE(html.find("<ul class=\"summary\">\n<li>Campaign: <code>"), std::string::npos) << html.substr(0, 1500);
+  EXPECT_EQ(html.find("- Campaign:"), std::string::npos);
+  EXPECT_EQ(html.find('`'), std::string::npos);
+  EXPECT_NE(html.find("<code>fracsph export "), std::string::npos);
+
+  // Every table scrolls inside its own box.
+  EXPECT_NE(html.find(".table-wrap{overflow-x:auto"), std::string::npos);
+  const int tables = count_of(html, "<table>");
+  EXPECT_GE(tables, 4);
+  EXPECT_EQ(count_of(html, "<div class=\"table-wrap\">\n<table>"), tables);
+
+  // Each fit line has the colour of its points; the two systems differ.
+  for (const std::string sfs : {"0.01", "0.03"}) {
+    const auto pts = svg_group(fig5, "s_fs = " + sfs);
+    const auto fit = svg_group(fig5, "fit s_fs = " + sfs + ": γ = ");
+    ASSERT_FALSE(pts.empty()) << sfs;
+    ASSERT_FALSE(fit.empty()) << sfs;
+    const auto strokes = svg_attr(fit, "stroke");
+    ASSERT_FALSE(strokes.empty()) << fit;
+    EXPECT_EQ(strokes.back(), marker_color(pts)) << sfs;
+    EXPECT_NE(marker_color(pts), "");
+  }
+  EXPECT_NE(marker_color(svg_group(fig5, "s_fs = 0.01")), marker_color(svg_group(fig5, "s_fs = 0.03")));
+
+  // Error bars where a standard error is stored: Ca (from that of the front velocity) per drop,
+  // and each system's mean static angle in Fig. 4; the excluded drop's series has none.
+  EXPECT_GT(svg_paths(svg_group(fig5, "s_fs = 0.01")), 0);
+  EXPECT_GT(svg_paths(svg_group(fig5, "s_fs = 0.03")), 0);
+  EXPECT_EQ(svg_paths(svg_group(fig5, "excluded from the fits")), 0);
+  EXPECT_GT(svg_paths(svg_group(fig4, "mean per system")), 0);
+  // Inclined-wall static angles store no standard error: plain markers.
+  EXPECT_EQ(svg_paths(svg_group(fig4, "R / h = 1.5")), 0);
+
+  // Physical ranges: s_fs, θ, Bo sin α and Ca are nonnegative, so is every tick of their axes.
+  for (const auto* svg : {&fig4, &fig5}) {
+    const auto ticks = svg_tick_values(*svg);
+    ASSERT_GT(ticks.size(), 8u);
+    EXPECT_GE(*std::min_element(ticks.begin(), ticks.end()), 0.0);
+  }
+
+  // Greek letters and units as Unicode, in labels, legends and table headers.
+  EXPECT_NE(fig4.find("contact angle θ (°)"), std::string::npos);
+  EXPECT_NE(fig5.find("Bo sin α"), std::string::npos);
+  EXPECT_NE(fig5.find(", Δθ = "), std::string::npos);
+  EXPECT_NE(html.find("<th>γ</th>"), std::string::npos);
+  EXPECT_NE(html.find("<th>Δθ</th>"), std::string::npos);
+  EXPECT_NE(html.find("<th>θ (°)</th>"), std::string::npos);
+  EXPECT_NE(html.find("<th>Bo</th>"), std::string::npos);
+  EXPECT_NE(html.find("<th>α (°)</th>"), std::string::npos);
+  EXPECT_EQ(html.find("gamma"), std::string::npos);
+
+  // The paper's values, dashed, with a legend entry.
+  for (const auto* svg : {&fig4, &fig5}) {
+    const auto paper = svg_group(*svg, "paper: ");
+    ASSERT_FALSE(paper.empty());
+    EXPECT_NE(paper.find("stroke-dasharray"), std::string::npos) << paper;
+    EXPECT_NE(paper.find("<text>paper: "), std::string::npos) << paper;
+  }
+
+  // Identical static set-ups once, with a count: the jobs of one wall, drop and state that gave
+  // the same static angle (they differ only in Bo and α, which act after it is measured).
+  const auto angles = html_table_after(html, "Static contact angles");
+  ASSERT_FALSE(angles.empty());
+  EXPECT_NE(angles.find("<th>job</th><th>jobs</th>"), std::string::npos) << angles.substr(0, 400);
+  const int rows = count_of(angles, "<tr>") - 1;
+  EXPECT_GE(rows, 4);
+  EXPECT_LE(rows, 6);  // 2 systems x settled or not, and the unstable job on its own
+  EXPECT_NE(angles.find("<td>0.3, 0.6, 0.9, 1.2</td>"), std::string::npos) << angles;
+
+  // Stability: one row per job with its parameters, state and reason.
+  const auto stab = html_table_after(html, "Stability of every job");
+  ASSERT_FALSE(stab.empty());
+  EXPECT_NE(stab.find("<tr><th>job</th><th>Bo</th><th>α (°)</th><th>s_fs</th><th>state</th>"), std::string::npos)
+      << stab.substr(0, 400);
+  EXPECT_NE(stab.find("<th>reason</th>"), std::string::npos);
+  EXPECT_EQ(stab.find("<th>verdict</th>"), std::string::npos);  // no case states one
+  EXPECT_EQ(count_of(stab, "<tr>") - 1, 24);
+  EXPECT_NE(stab.find("<td>unstable</td>"), std::string::npos);
+  EXPECT_NE(stab.find("density diverged at step 10"), std::string::npos);
   fs::remove_all(dir);
 }
 
@@ -329,6 +500,12 @@ TEST(Report, BuildsFromARealCampaignWithOneMarkerPerDoneJob) {
   // Three done jobs with error bars plus the series' key sample; the paper's line has none.
   EXPECT_EQ(svg_markers(svg), 3 + 1);
   EXPECT_EQ(svg_series(svg), 2);
+  // σ with error bars from its stored standard error, the paper's 0.25 dashed, σ and R/h >= 0.
+  EXPECT_GT(svg_paths(svg_group(svg, "s_ff = 0.05")), 0);
+  EXPECT_NE(svg_group(svg, "paper: σ = 0.25").find("stroke-dasharray"), std::string::npos);
+  const auto ticks = svg_tick_values(svg);
+  ASSERT_FALSE(ticks.empty());
+  EXPECT_GE(*std::min_element(ticks.begin(), ticks.end()), 0.0);
   const auto md = slurp(dir / "c" / "report" / "report.md");
   EXPECT_NE(md.find("3 done"), std::string::npos) << md.substr(0, 600);
   fs::remove_all(dir);
