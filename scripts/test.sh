@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, builds, and runs the whole test suite —
-# every test (unit and physics) in the Release build, then the Slurm tests against a one-node
+# every unit and physics test in the Release build (not the long physics tests, label physics_long:
+# ctest --test-dir build -L physics_long), then the Slurm tests against a one-node
 # cluster started on this machine, then the fast unit tests again under AddressSanitizer +
 # UndefinedBehaviorSanitizer.
 set -euo pipefail
@@ -11,7 +12,7 @@ jobs=$(nproc)
 echo "== Release build"
 scripts/build.sh build
 echo "== Tests (Release: unit + physics)"
-ctest --test-dir build --output-on-failure -j"$jobs" --timeout 1500 -LE slurm
+ctest --test-dir build --output-on-failure -j"$jobs" --timeout 1500 -LE "slurm|physics_long"
 echo "== Slurm tests (a one-node cluster: scripts/slurm-one-node.sh; with CI=true they fail if it cannot start)"
 ctest --test-dir build --output-on-failure -L slurm --timeout 300
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "solver/integrator.hpp"
+
 namespace fracsph::solver {
 
 namespace {
@@ -33,6 +35,17 @@ std::optional<Instability> check_stability(const SimulationState& s) {
     for (int d = 0; d < 3; ++d)
       if (pos[d] < s.domain.lo[d] || pos[d] > s.domain.hi[d])
         return make(s, "domain", id, pos[d], "fluid particle left the domain");
+  }
+  // A fixed time step is not chosen by the stability limits, so check it against the acoustic one
+  // on the particle spacing, Δ/(c_max + |v|_max) (a Courant number above 1; the adaptive step
+  // takes cfl = 0.25 of it). Measured: the version-3 liquid runs ten times the stable step on an
+  // inclined wall to the end without diverging, so without this its result would pass as ok.
+  if (s.time_step.fixed_dt > 0.0) {
+    const TimeStepChoice c = choose_time_step(s);
+    const double acoustic = s.time_step.spacing / (c.c_max + c.v_max);
+    if (s.time_step.fixed_dt > acoustic)
+      return make(s, "time_step", -1, s.time_step.fixed_dt,
+                  "the fixed time step is above the acoustic limit spacing/(c + |v|) = " + std::to_string(acoustic));
   }
   if (!(s.dt >= s.time_step.dt_floor))
     return make(s, "time_step", -1, s.dt, "time step collapsed below its floor " + std::to_string(s.time_step.dt_floor));

@@ -5,7 +5,7 @@
 # per s_fs. The viscosity is 10x the paper's so the terminal velocity is reached in a few hundred
 # time units instead of ~3000 (tau ~ 1/friction). That changes the answer: this model's friction
 # is not purely viscous, and Ca/(Bo sin alpha) came out 0.087 at s_fs = 0.02 here, against 0.036
-# at mu = 0.03 (R = 2 h, s_fs = 0.03; tests/physics/test_wetting.cpp). A demo of the pipeline,
+# at mu = 0.03 (R = 2 h, s_fs = 0.03; tests/physics_long/test_wetting.cpp; physics version 2). A demo of the pipeline,
 # not a result. The terminal velocity is wanted within 5% (the full studies ask 2%); at
 # s_fs = 0.04 a 2% estimate needs more than 1000 time units.
 study: quick-demo

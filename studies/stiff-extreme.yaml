@@ -26,6 +26,8 @@ cases:
   - {name: superhydrophobic, wall.s_fs: 0.001, expect: {status: ok}}
   - {name: fully-wetting, wall.s_fs: 0.1, expect: {status: ok}}
   # Must be caught: the EOS exactly as printed (rho b / m > 1 at the liquid density), and a
-  # fixed time step ten times the stable one (~0.054 here, sound-speed limit).
+  # fixed time step ten times the stable one (~0.054 here, sound-speed limit). The version-3
+  # liquid runs that step to the end without diverging, so the guard compares a fixed step with
+  # the acoustic limit spacing/(c + |v|) (solver/stability.cpp).
   - {name: printed-eos, fluid.eos: van_der_waals_printed, expect: {status: unstable, guard: density}}
   - {name: dt-x10, time_step.fixed: 0.54, expect: {status: unstable}}

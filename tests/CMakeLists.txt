@@ -3,14 +3,18 @@ include(GoogleTest)
 
 # unit: fast (seconds), also built and run under ASan+UBSan in CI.
 # physics: validation against analytic or published values (minutes), Release build only.
+# physics_long: the same kind of checks whose runs take longer than CI allows (the long_range
+#        liquid of physics version 3 costs ~3x the pairwise force per step): ~1 h on 2 cores,
+#        run with `ctest --test-dir build -L physics_long`; not part of scripts/test.sh.
 # slurm: against a real one-node Slurm cluster (scripts/slurm-one-node.sh, a CTest fixture),
 #        Release build only; run by scripts/test.sh after the other Release tests.
 file(GLOB FRACSPH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 file(GLOB FRACSPH_PHYSICS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/physics/*.cpp)
+file(GLOB FRACSPH_PHYSICS_LONG_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/physics_long/*.cpp)
 file(GLOB FRACSPH_SLURM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/slurm/*.cpp)
 
 set(FRACSPH_SLURM_CLUSTER_DIR ${CMAKE_BINARY_DIR}/slurm-cluster)
-set(suites unit physics)
+set(suites unit physics physics_long)
 if(NOT FRACSPH_SANITIZE)
   list(APPEND suites slurm)
 endif()

@@ -5,7 +5,9 @@
 // of the energy exchanged while the drop oscillates (~1e-2 of the cohesive energy), and leaving
 // out the viscous work would leave its 0.073 / |pair energy| = 4e-3. Measured: -4.2e-6 with a
 // sample every step (the dissipated work is a trapezoid over samples; every 20 steps, the
-// default, gives -1.4e-5), so the test samples every step.
+// default, gives -1.4e-5), so the test samples every step. Physics version 3 (the long_range
+// liquid, whose attraction of range 2 h moves more energy per step): -1.06e-5 at the default
+// cfl 0.25, so the test halves the step (velocity Verlet: a quarter of the error).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,6 +23,7 @@ TEST(EnergyBudget, FreeDropConservesEnergyUpToViscousWork) {
                                   {"relax.time", 20.0},
                                   {"stop.end_time", 120.0},
                                   {"output.sample_every", 1.0},
+                                  {"cfl", 0.125},
                                   {"threads", 1.0}}});
   ASSERT_EQ(r.status, "ok") << r.reason;
   const double drift = r.scalars.at("energy_drift");

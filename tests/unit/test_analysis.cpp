@@ -533,7 +533,10 @@ TEST(Report, ReadsAsAPaperInHtmlAndSvg) {
 TEST(Report, BuildsFromARealCampaignWithOneMarkerPerDoneJob) {
   const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "real");
   {
+    // The pairwise force of eq. (3): drops this small and short relax to a positive σ with it
+    // (the long_range liquid's range 2 h exceeds them).
     std::ofstream(dir / "tiny.yaml") << "study: tiny-fig2\nscene: zero_gravity_droplet\nrelax: {time: 4}\n"
+                                        "fluid: {cohesion: pairwise_spline}\n"
                                         "stop: {end_time: 8}\ngrid:\n  droplet_radius_h: [1.2, 1.4, 1.6]\n";
   }
   const auto run = fracsph::testing::run_fracsph("run " + (dir / "tiny.yaml").string() + " -j 2 --quiet --dir " +

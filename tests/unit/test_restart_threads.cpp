@@ -144,7 +144,7 @@ TEST(Restart, DropRestartedWhileSettlingEqualsContinuousRun) {
         std::filesystem::temp_directory_path() / ("fracsph_settle_restart_" + std::to_string(::getpid()) + ".h5");
     RunOptions stop;
     stop.checkpoint_path = ckpt.string();
-    stop.interrupt_after_steps = 35;
+    stop.interrupt_after_steps = 25;
     const RunResult first = run_scene(spec(), stop);
     ASSERT_EQ(first.status, "interrupted") << first.reason;
     // The checkpoint lies after the set-up and before the settle decision.
