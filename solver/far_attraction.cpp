@@ -57,7 +57,8 @@ void far_sum(const PackedParticle* __restrict q, const std::uint32_t* __restrict
       box.nearest_image_on<kAxes>(dx, dy, dz);
       const double t = 1.0 - (dx * dx + dy * dy + dz * dz) * inv_h2;
       const double w = idx[k] < nf ? c : c * w_wall;
-      const double fr = (k < e) & (t > 0.0) ? -w * t * t : 0.0;  // F/r = −w c t², attractive
+      const bool in = (k < e) & (t > 0.0);
+      const double fr = in ? -w * t * t : 0.0;  // F/r = −w c t², attractive
       lx[l] += fr * dx;
       ly[l] += fr * dy;
       lz[l] += fr * dz;
