@@ -64,31 +64,14 @@ void far_sum(const PackedParticle* __restrict q, const std::uint32_t* __restrict
       lz[l] += fr * dz;
     }
   }
-  double fx = 0.0, fy = 0.0, fz = 0.0;
-  for (int l = 0; l < kPairLanes; ++l) {
-    fx += lx[l];
-    fy += ly[l];
-    fz += lz[l];
-  }
-  f[0] = fx;
-  f[1] = fy;
-  f[2] = fz;
+  add_lanes(lx, ly, lz, f);
 }
 }  // namespace
 
 void add_far_attraction(Particles& p, NeighborList& far, const FarAttraction& a, int threads) {
   if (!far_list_ready(p, far)) throw std::logic_error("add_far_attraction: the far list was not built");
-  const std::size_t n = p.size(), nf = p.n_fluid();
-  if (far.packed.size() != n) far.packed.resize(n);  // only when the particle count changes
-  {
-    PackedParticle* __restrict w = far.packed.data();
-#pragma omp parallel for num_threads(threads) schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      w[i].x = p.x[i];
-      w[i].y = p.y[i];
-      w[i].z = p.z[i];
-    }
-  }
+  const std::size_t nf = p.n_fluid();
+  pack_positions(p, far, threads);
   const double inv_h2 = 1.0 / (a.range * a.range);
   // −dφ/dr = w K ψ_H′(r), ψ_H′ = N (−6 r/H²)(1 − r²/H²)².
   const double c = a.strength * poly6_norm(a.range) * 6.0 * inv_h2;

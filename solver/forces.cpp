@@ -24,18 +24,6 @@ namespace fracsph::solver {
 //    by load_neighbours() (pair_lanes.hpp).
 namespace {
 
-void pack_positions(const Particles& p, NeighborList& nl, int threads) {
-  const std::size_t n = p.size();
-  if (nl.packed.size() != n) nl.packed.resize(n);  // only when the particle count changes
-  PackedParticle* __restrict q = nl.packed.data();
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    q[i].x = p.x[i];
-    q[i].y = p.y[i];
-    q[i].z = p.z[i];
-  }
-}
-
 // The sums of one particle i over its list [b, e). kAxes: the axes on which its pairs may need
 // the periodic nearest image (NeighborList::image_axes; on the others nearest_image() would add
 // exactly 0, so skipping it changes no bit). Free functions with __restrict parameters: as
@@ -142,15 +130,7 @@ void pair_acceleration(const PackedParticle* __restrict q, const std::uint32_t* 
       lz[l] += fr * dz + fv * (vzi - nb.f[5][l]);
     }
   }
-  double fx = 0.0, fy = 0.0, fz = 0.0;
-  for (int l = 0; l < kPairLanes; ++l) {
-    fx += lx[l];
-    fy += ly[l];
-    fz += lz[l];
-  }
-  f[0] = fx;
-  f[1] = fy;
-  f[2] = fz;
+  add_lanes(lx, ly, lz, f);
 }
 
 }  // namespace

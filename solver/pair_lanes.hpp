@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "solver/neighbors.hpp"
+#include "solver/particles.hpp"
 
 #if defined(__AVX2__)
 #include <immintrin.h>
@@ -52,6 +53,33 @@ inline void load_neighbours(const PackedParticle* __restrict q, const std::uint3
     for (int f = 0; f < fields; ++f) out.f[f][l] = v[f];
   }
 #endif
+}
+
+// The lanes of one particle's sums, added in lane order into f (the fixed order that makes the
+// sums independent of the thread count).
+inline void add_lanes(const double* lx, const double* ly, const double* lz, double f[3]) {
+  double fx = 0.0, fy = 0.0, fz = 0.0;
+  for (int l = 0; l < kPairLanes; ++l) {
+    fx += lx[l];
+    fy += ly[l];
+    fz += lz[l];
+  }
+  f[0] = fx;
+  f[1] = fy;
+  f[2] = fz;
+}
+
+// Positions into nl.packed (the fields a positions-only pass reads).
+inline void pack_positions(const Particles& p, NeighborList& nl, int threads) {
+  const std::size_t n = p.size();
+  if (nl.packed.size() != n) nl.packed.resize(n);  // only when the particle count changes
+  PackedParticle* __restrict q = nl.packed.data();
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    q[i].x = p.x[i];
+    q[i].y = p.y[i];
+    q[i].z = p.z[i];
+  }
 }
 
 }  // namespace fracsph::solver
