@@ -17,14 +17,15 @@ echo "== Slurm tests (a one-node cluster: scripts/slurm-one-node.sh; with CI=tru
 ctest --test-dir build --output-on-failure -L slurm --timeout 300
 
 echo "== Sanitizer build (ASan + UBSan), unit tests"
-scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFRACSPH_SANITIZE=ON -DFRACSPH_BUILD_BENCH=OFF
+# Only what the unit tests need (their executable and the CLI they call), not the physics suites.
+FRACSPH_BUILD_TARGETS="fracsph_unit_tests fracsph" scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFRACSPH_SANITIZE=ON -DFRACSPH_BUILD_BENCH=OFF
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -L unit --timeout 900
 if command -v clang++ >/dev/null; then
   # Bounded libFuzzer run of the study parser and validator (clang only); the corpus starts from
   # the shipped studies and the bad-input regression files, and a crash fails the run.
   echo "== Fuzz: study parser (libFuzzer, 30 s)"
-  scripts/build.sh build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang -DFRACSPH_BUILD_FUZZ=ON \
+  FRACSPH_BUILD_TARGETS=fuzz_study scripts/build.sh build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang -DFRACSPH_BUILD_FUZZ=ON \
     -DFRACSPH_BUILD_TESTS=OFF -DFRACSPH_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
   corpus=$(mktemp -d)
   build-fuzz/fuzz/fuzz_study -max_total_time=30 -seed=1 -rss_limit_mb=2048 -artifact_prefix=build-fuzz/ \

@@ -218,8 +218,8 @@ SceneSpec couette(int threads) {
                     {"ramp.min_speed", 0.2},
                     {"ramp.level_time", 0.6},
                     {"stop.end_time", 1e6},
-                    {"stop.max_steps", 90.0},
-                    {"output.sample_every", 1.0},
+                    {"stop.max_steps", 60.0},
+                    {"output.sample_every", 3.0},
                     {"neighbors.skin", 0.05},
                     {"threads", static_cast<double>(threads)}}};
 }
