@@ -77,6 +77,7 @@ add_subdirectory(solver)
 add_subdirectory(db)
 add_subdirectory(campaign)
 add_subdirectory(reports)
+add_subdirectory(cli)
 
 if(FRACSPH_BUILD_TESTS)
   enable_testing()

@@ -8,7 +8,7 @@
 #include <variant>
 
 #include "campaign/campaign_dir.hpp"
-#include "campaign/cli.hpp"
+#include "campaign/exit_codes.hpp"
 #include "campaign/result_files.hpp"
 #include "campaign/slurm.hpp"
 #include "campaign/store.hpp"
@@ -179,12 +179,16 @@ int campaign_status(const std::string& dir, bool as_json) {
 nlohmann::json study_schema() {
   using nlohmann::json;
   json axis_value = {{"type", json::array({"number", "boolean", "string"})}};
-  json range = {{"type", "object"},
-                {"additionalProperties", false},
-                {"required", json::array({"from", "to"})},
-                {"properties", {{"from", {{"type", "number"}}}, {"to", {{"type", "number"}}},
-                                {"count", {{"type", "integer"}, {"minimum", 1}}}, {"step", {{"type", "number"}}}}},
-                {"oneOf", json::array({{{"required", json::array({"count"})}}, {{"required", json::array({"step"})}}})}};
+  json range = {
+      {"type", "object"},
+      {"additionalProperties", false},
+      {"required", json::array({"from", "to"})},
+      {"properties",
+       {{"from", {{"type", "number"}}},
+        {"to", {{"type", "number"}}},
+        {"count", {{"type", "integer"}, {"minimum", 1}}},
+        {"step", {{"type", "number"}}}}},
+      {"oneOf", json::array({{{"required", json::array({"count"})}}, {{"required", json::array({"step"})}}})}};
   json axis = {{"oneOf", json::array({{{"type", "array"}, {"minItems", 1}, {"items", axis_value}}, range})},
                {"description", "a list of values, a range {from, to, count} or {from, to, step} (ends included)"}};
   json scenes = json::array();
@@ -192,29 +196,49 @@ nlohmann::json study_schema() {
   for (const auto& name : solver::scene_names()) {
     if (name.rfind("test_", 0) == 0) continue;  // test-only scenes are not published
     names.push_back(name);
-    json props = {{"scene", {{"const", name}}},
-                  {"study", {{"type", "string"}, {"pattern", "^[A-Za-z0-9_][A-Za-z0-9_.-]{0,99}$"}}},
-                  {"series_points", {{"type", "integer"}, {"minimum", 2}, {"maximum", 100000}, {"default", 200}}},
-                  {"fit", {{"type", "object"}, {"additionalProperties", false},
-                           {"properties", {{"law", {{"enum", {"ca_vs_bo_sin_alpha"}}}},
-                                           {"group_by", {{"type", "string"}, {"default", "wall.s_fs"}}}}}}},
-                  {"exclude", {{"type", "object"}, {"additionalProperties", false},
-                               {"properties", {{"min_capillary_number", {{"type", "number"}, {"minimum", 0}, {"maximum", 1}, {"default", 1e-6}}},
-                                               {"max_film_fraction", {{"type", "number"}, {"minimum", 0}, {"maximum", 1}, {"default", 0.1}}},
-                                               {"require_steady", {{"type", "boolean"}, {"default", true}}},
-                                               {"max_terminal_mach", {{"type", "number"}, {"minimum", 0}, {"maximum", 1}, {"default", 0.1}}},
-                                               {"require_settled", {{"type", "boolean"}, {"default", true}}}}}}},
-                  {"convergence", {{"type", "object"}, {"additionalProperties", false}, {"required", {"quantity", "axis"}},
-                                   {"properties", {{"quantity", {{"type", "string"}}}, {"axis", {{"type", "string"}}},
-                                                   {"finest", {{"enum", {"max", "min"}}, {"default", "max"}}}}}}},
-                  {"cases", {{"type", "array"}, {"minItems", 1},
-                             {"description", "explicit points: scene keys (dotted or nested), an optional name and the verdict to expect"},
-                             {"items", {{"type", "object"},
-                                        {"properties", {{"name", {{"type", "string"}}},
-                                                        {"expect", {{"type", "object"}, {"additionalProperties", false},
-                                                                    {"properties", {{"status", {{"enum", {"ok", "unstable", "failed"}}}},
-                                                                                    {"dt_limit", {{"enum", {"sound_speed", "viscous", "acceleration", "fixed"}}}},
-                                                                                    {"guard", {{"enum", {"density", "position", "velocity", "acceleration", "domain", "time_step"}}}}}}}}}}}}}}};
+    json props = {
+        {"scene", {{"const", name}}},
+        {"study", {{"type", "string"}, {"pattern", "^[A-Za-z0-9_][A-Za-z0-9_.-]{0,99}$"}}},
+        {"series_points", {{"type", "integer"}, {"minimum", 2}, {"maximum", 100000}, {"default", 200}}},
+        {"fit",
+         {{"type", "object"},
+          {"additionalProperties", false},
+          {"properties",
+           {{"law", {{"enum", {"ca_vs_bo_sin_alpha"}}}},
+            {"group_by", {{"type", "string"}, {"default", "wall.s_fs"}}}}}}},
+        {"exclude",
+         {{"type", "object"},
+          {"additionalProperties", false},
+          {"properties",
+           {{"min_capillary_number", {{"type", "number"}, {"minimum", 0}, {"maximum", 1}, {"default", 1e-6}}},
+            {"max_film_fraction", {{"type", "number"}, {"minimum", 0}, {"maximum", 1}, {"default", 0.1}}},
+            {"require_steady", {{"type", "boolean"}, {"default", true}}},
+            {"max_terminal_mach", {{"type", "number"}, {"minimum", 0}, {"maximum", 1}, {"default", 0.1}}},
+            {"require_settled", {{"type", "boolean"}, {"default", true}}}}}}},
+        {"convergence",
+         {{"type", "object"},
+          {"additionalProperties", false},
+          {"required", {"quantity", "axis"}},
+          {"properties",
+           {{"quantity", {{"type", "string"}}},
+            {"axis", {{"type", "string"}}},
+            {"finest", {{"enum", {"max", "min"}}, {"default", "max"}}}}}}},
+        {"cases",
+         {{"type", "array"},
+          {"minItems", 1},
+          {"description", "explicit points: scene keys (dotted or nested), an optional name and the verdict to expect"},
+          {"items",
+           {{"type", "object"},
+            {"properties",
+             {{"name", {{"type", "string"}}},
+              {"expect",
+               {{"type", "object"},
+                {"additionalProperties", false},
+                {"properties",
+                 {{"status", {{"enum", {"ok", "unstable", "failed"}}}},
+                  {"dt_limit", {{"enum", {"sound_speed", "viscous", "acceleration", "fixed"}}}},
+                  {"guard",
+                   {{"enum", {"density", "position", "velocity", "acceleration", "domain", "time_step"}}}}}}}}}}}}}}};
     json grid_props = json::object();
     for (const auto& d : solver::scene_parameters(name)) {
       json p;
@@ -237,11 +261,13 @@ nlohmann::json study_schema() {
       props[d.key] = p;
       grid_props[d.key] = axis;
     }
-    grid_props["zip"] = {{"description", "axes that vary together: a mapping (or list of mappings) of axis to values, all of equal length"},
-                         {"oneOf", json::array({{{"type", "object"}}, {{"type", "array"}, {"items", {{"type", "object"}}}}})}};
-    props["grid"] = {{"type", "object"}, {"minProperties", 1}, {"additionalProperties", false}, {"properties", grid_props}};
-    scenes.push_back({{"if", {{"properties", {{"scene", {{"const", name}}}}}}},
-                      {"then", {{"properties", props}}}});
+    grid_props["zip"] = {
+        {"description",
+         "axes that vary together: a mapping (or list of mappings) of axis to values, all of equal length"},
+        {"oneOf", json::array({{{"type", "object"}}, {{"type", "array"}, {"items", {{"type", "object"}}}}})}};
+    props["grid"] = {
+        {"type", "object"}, {"minProperties", 1}, {"additionalProperties", false}, {"properties", grid_props}};
+    scenes.push_back({{"if", {{"properties", {{"scene", {{"const", name}}}}}}}, {"then", {{"properties", props}}}});
   }
   return {{"$schema", "https://json-schema.org/draft/2020-12/schema"},
           {"$id", "https://fracsph.invalid/studies/study.schema.json"},

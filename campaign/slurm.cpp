@@ -8,8 +8,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cctype>
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -23,7 +23,7 @@
 #include <thread>
 
 #include "campaign/campaign_dir.hpp"
-#include "campaign/cli.hpp"
+#include "campaign/exit_codes.hpp"
 #include "campaign/result_files.hpp"
 #include "campaign/stop_signal.hpp"
 #include "campaign/store.hpp"
@@ -159,9 +159,9 @@ std::map<std::int64_t, std::string> squeue_array(const std::string& slurm_job_id
 }
 
 bool is_terminal_state(const std::string& s) {
-  static const std::set<std::string> terminal = {"COMPLETED", "CANCELLED",  "FAILED",       "TIMEOUT",
-                                                 "NODE_FAIL", "PREEMPTED",  "BOOT_FAIL",    "DEADLINE",
-                                                 "OUT_OF_MEMORY", "REVOKED", "SPECIAL_EXIT"};
+  static const std::set<std::string> terminal = {"COMPLETED",     "CANCELLED", "FAILED",      "TIMEOUT",
+                                                 "NODE_FAIL",     "PREEMPTED", "BOOT_FAIL",   "DEADLINE",
+                                                 "OUT_OF_MEMORY", "REVOKED",   "SPECIAL_EXIT"};
   // "CANCELLED by 0" in some versions' long form
   return terminal.count(s.substr(0, s.find(' '))) > 0;
 }
@@ -169,7 +169,9 @@ bool is_terminal_state(const std::string& s) {
 std::string result_path(const std::string& dir, const std::string& id, const std::string& token) {
   return dir + "/results/" + id + "." + token + ".json";
 }
-std::string checkpoint_path(const std::string& dir, const std::string& id) { return dir + "/checkpoints/" + id + ".h5"; }
+std::string checkpoint_path(const std::string& dir, const std::string& id) {
+  return dir + "/checkpoints/" + id + ".h5";
+}
 
 std::optional<nlohmann::json> read_result(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -182,7 +184,8 @@ std::optional<nlohmann::json> read_result(const std::string& path) {
 }
 
 bool is_hex(const std::string& s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
+  return !s.empty() &&
+         std::all_of(s.begin(), s.end(), [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
 }
 
 std::string short_id(const std::string& id) { return id.substr(0, 10); }
@@ -200,9 +203,9 @@ struct TaskRow {
 };
 
 struct Report {
-  std::map<std::string, int> ingested;        // result status -> count
-  std::map<std::string, int> in_slurm;        // Slurm state -> count (tasks still there)
-  std::vector<std::string> vanished;          // descriptions
+  std::map<std::string, int> ingested;  // result status -> count
+  std::map<std::string, int> in_slurm;  // Slurm state -> count (tasks still there)
+  std::vector<std::string> vanished;    // descriptions
   int not_submitted = 0, late = 0, closed = 0;
   [[nodiscard]] int outstanding() const {
     int n = 0;
@@ -236,8 +239,11 @@ std::vector<TaskRow> task_rows(db::Database& db, const std::string& where) {
 
 Store::InTransaction set_outcome(const std::string& job, const std::string& token, const std::string& outcome) {
   return [job, token, outcome](db::Database& db, const std::string&) {
-    db.prepare("UPDATE slurm_tasks SET outcome = ? WHERE job = ? AND token = ?").bind(1, outcome).bind(2, job)
-        .bind(3, token).run();
+    db.prepare("UPDATE slurm_tasks SET outcome = ? WHERE job = ? AND token = ?")
+        .bind(1, outcome)
+        .bind(2, job)
+        .bind(3, token)
+        .run();
   };
 }
 
@@ -251,10 +257,16 @@ Report collect_once(Store& store, const std::string& dir) {
   for (const auto& r : task_rows(db, "t.outcome = 'vanished' AND j.state = 'failed' AND j.token = t.token")) {
     if (!fs::exists(result_path(dir, r.job, r.token))) continue;
     db::Transaction t(db);
-    db.prepare("UPDATE jobs SET state = 'running', finished = NULL, reason = NULL WHERE id = ? AND token = ? AND "
-               "state = 'failed'")
-        .bind(1, r.job).bind(2, r.token).run();
-    db.prepare("UPDATE slurm_tasks SET outcome = NULL WHERE job = ? AND token = ?").bind(1, r.job).bind(2, r.token).run();
+    db.prepare(
+          "UPDATE jobs SET state = 'running', finished = NULL, reason = NULL WHERE id = ? AND token = ? AND "
+          "state = 'failed'")
+        .bind(1, r.job)
+        .bind(2, r.token)
+        .run();
+    db.prepare("UPDATE slurm_tasks SET outcome = NULL WHERE job = ? AND token = ?")
+        .bind(1, r.job)
+        .bind(2, r.token)
+        .run();
     t.commit();
     ++rep.late;
   }
@@ -316,7 +328,8 @@ Report collect_once(Store& store, const std::string& dir) {
     const std::string how = it == tasks->end() ? "left Slurm's queue" : "ended " + it->second;
     const std::string reason = "vanished: Slurm task " + slurm_name + " " + how +
                                " without a result (time limit, node failure or cancelled); "
-                               "`fracsph slurm submit " + dir + " --resubmit-failed` runs it again from its checkpoint";
+                               "`fracsph slurm submit " +
+                               dir + " --resubmit-failed` runs it again from its checkpoint";
     if (store.record_failure(r.job, r.token, reason, 0, nullptr, set_outcome(r.job, r.token, "vanished")))
       rep.vanished.push_back("job " + short_id(r.job) + " (Slurm task " + slurm_name + ", " + how + ")");
   }
@@ -337,7 +350,8 @@ void print_report(const Report& rep, Store& store, const std::string& dir) {
   }
   std::cerr << "\n";
   if (rep.late) std::cerr << rep.late << " late result(s) of tasks marked vanished were found and ingested\n";
-  if (rep.not_submitted) std::cerr << rep.not_submitted << " job(s) whose array sbatch never accepted are pending again\n";
+  if (rep.not_submitted)
+    std::cerr << rep.not_submitted << " job(s) whose array sbatch never accepted are pending again\n";
   if (!rep.vanished.empty()) {
     std::cerr << rep.vanished.size() << " task(s) vanished without a result (recorded as failed; `fracsph slurm submit "
               << dir << " --resubmit-failed` reruns them, from their checkpoints):\n";
@@ -399,8 +413,10 @@ std::optional<std::int64_t> parse_max_array_size(const std::string& text) {
 std::string shell_quote(const std::string& text) {
   std::string s = "'";
   for (char c : text) {
-    if (c == '\'') s += "'\\''";
-    else s += c;
+    if (c == '\'')
+      s += "'\\''";
+    else
+      s += c;
   }
   return s + "'";
 }
@@ -501,7 +517,7 @@ int submit(const SubmitArgs& a) {
   const std::string& study_path = t.study_path;
   std::string dir = t.dir;
   try {
-    const std::int64_t max_array = query_max_array_size();  // reach Slurm before writing anything
+    const std::int64_t max_array = query_max_array_size();   // reach Slurm before writing anything
     dir = fs::weakly_canonical(fs::absolute(dir)).string();  // the tasks run elsewhere: an absolute path
     const std::string db_path = dir + "/" + kCampaignDbName;
     fs::create_directories(dir);
@@ -525,8 +541,7 @@ int submit(const SubmitArgs& a) {
     const Report before = collect_once(store, dir);
     int collected = 0;
     for (const auto& [s, c] : before.ingested) collected += c;
-    if (!a.quiet && (collected > 0 || !before.vanished.empty()))
-      print_report(before, store, dir);
+    if (!a.quiet && (collected > 0 || !before.vanished.empty())) print_report(before, store, dir);
 
     std::vector<JobRow> todo = store.jobs_in_state("pending");
     if (a.resubmit_failed) {
@@ -559,13 +574,18 @@ int submit(const SubmitArgs& a) {
       // so a committed submission always has them (a crash before leaves orphan files only).
       db::Transaction t(db);
       db.prepare("INSERT INTO slurm_submissions(created, manifest, script, options, jobs) VALUES (?, '', '', ?, ?)")
-          .bind(1, iso_time(unix_now())).bind(2, options.dump()).bind(3, static_cast<std::int64_t>(todo.size()))
+          .bind(1, iso_time(unix_now()))
+          .bind(2, options.dump())
+          .bind(3, static_cast<std::int64_t>(todo.size()))
           .run();
       submission = db.last_insert_rowid();
       manifest_rel = "slurm/manifest-" + std::to_string(submission) + ".json";
       script_rel = "slurm/submit-" + std::to_string(submission) + ".sh";
-      db.prepare("UPDATE slurm_submissions SET manifest = ?, script = ? WHERE id = ?").bind(1, manifest_rel)
-          .bind(2, script_rel).bind(3, submission).run();
+      db.prepare("UPDATE slurm_submissions SET manifest = ?, script = ? WHERE id = ?")
+          .bind(1, manifest_rel)
+          .bind(2, script_rel)
+          .bind(3, submission)
+          .run();
       nlohmann::json jobs = nlohmann::json::array();
       auto claim = db.prepare(
           "UPDATE jobs SET state = 'running', attempts = attempts + 1, token = ?, host = 'slurm', worker_pid = NULL, "
@@ -580,7 +600,11 @@ int submit(const SubmitArgs& a) {
         const std::string token = new_token();
         claim.bind(1, token).bind(2, kNoLeaseExpiry).bind(3, now).bind(4, todo[i].id).bind(5, todo[i].state).run();
         if (db.changes() != 1) throw SlurmError("job " + todo[i].id + " changed while submitting");
-        task.bind(1, todo[i].id).bind(2, token).bind(3, submission).bind(4, idx).bind(5, arrays[next_array].offset)
+        task.bind(1, todo[i].id)
+            .bind(2, token)
+            .bind(3, submission)
+            .bind(4, idx)
+            .bind(5, arrays[next_array].offset)
             .run();
         jobs.push_back({{"job", todo[i].id}, {"token", token}, {"scene", todo[i].scene}, {"params", todo[i].params}});
       }
@@ -624,8 +648,8 @@ int submit(const SubmitArgs& a) {
                                        a.max_parallel > 0 ? previous : std::string());
       const ProcessResult r = run_process(argv);
       std::string id = trim(r.out.substr(0, r.out.find(';')));
-      const bool ok = r.code == 0 && !id.empty() &&
-                      std::all_of(id.begin(), id.end(), [](char c) { return c >= '0' && c <= '9'; });
+      const bool ok =
+          r.code == 0 && !id.empty() && std::all_of(id.begin(), id.end(), [](char c) { return c >= '0' && c <= '9'; });
       if (!ok) {
         // The arrays sbatch did not accept never ran: their jobs go back to pending.
         std::cerr << "fracsph: error: " << command_text(argv) << " failed (exit " << r.code << "): " << trim(r.err)
@@ -636,15 +660,19 @@ int submit(const SubmitArgs& a) {
         return kExitFailed;
       }
       db::Transaction t(db);
-      db.prepare("UPDATE slurm_arrays SET slurm_job_id = ? WHERE submission = ? AND array_offset = ?").bind(1, id)
-          .bind(2, submission).bind(3, arrays[k].offset).run();
+      db.prepare("UPDATE slurm_arrays SET slurm_job_id = ? WHERE submission = ? AND array_offset = ?")
+          .bind(1, id)
+          .bind(2, submission)
+          .bind(3, arrays[k].offset)
+          .run();
       t.commit();
       ids.push_back(id + " (--array=" + arrays[k].array + ", offset " + std::to_string(arrays[k].offset) + ")");
       previous = id;
     }
     if (!a.quiet) {
-      std::cerr << "submitted " << todo.size() << " jobs of " << study.name << " (" << added << " new in the campaign) as "
-                << arrays.size() << " job array" << (arrays.size() == 1 ? "" : "s") << ":";
+      std::cerr << "submitted " << todo.size() << " jobs of " << study.name << " (" << added
+                << " new in the campaign) as " << arrays.size() << " job array" << (arrays.size() == 1 ? "" : "s")
+                << ":";
       for (const auto& s : ids) std::cerr << " " << s;
       std::cerr << "\n  manifest " << dir << "/" << manifest_rel << ", script " << dir << "/" << script_rel
                 << "\n  `fracsph status " << dir << "` shows them, `fracsph slurm collect " << dir
@@ -781,11 +809,12 @@ std::optional<nlohmann::json> status_json(Store& store) {
   j["submissions"] = submissions;
   j["arrays"] = nlohmann::json::array();
   {
-    auto q = db.prepare("SELECT submission, array_offset, count, COALESCE(slurm_job_id, '') FROM slurm_arrays "
-                        "ORDER BY submission, array_offset");
+    auto q = db.prepare(
+        "SELECT submission, array_offset, count, COALESCE(slurm_job_id, '') FROM slurm_arrays "
+        "ORDER BY submission, array_offset");
     while (q.step())
-      j["arrays"].push_back({{"submission", q.int64(0)}, {"offset", q.int64(1)}, {"count", q.int64(2)},
-                             {"slurm_job_id", q.text(3)}});
+      j["arrays"].push_back(
+          {{"submission", q.int64(0)}, {"offset", q.int64(1)}, {"count", q.int64(2)}, {"slurm_job_id", q.text(3)}});
   }
   const auto rows = task_rows(db, "t.outcome IS NULL AND j.state = 'running' AND j.token = t.token");
   j["not_collected"] = rows.size();
@@ -807,8 +836,9 @@ std::optional<nlohmann::json> status_json(Store& store) {
   }
   j["slurm_states"] = states;
   {
-    auto q = db.prepare("SELECT COUNT(*) FROM slurm_tasks t JOIN jobs j ON j.id = t.job AND j.token = t.token "
-                        "WHERE t.outcome = 'vanished' AND j.state = 'failed'");
+    auto q = db.prepare(
+        "SELECT COUNT(*) FROM slurm_tasks t JOIN jobs j ON j.id = t.job AND j.token = t.token "
+        "WHERE t.outcome = 'vanished' AND j.state = 'failed'");
     j["vanished"] = q.step() ? q.int64(0) : 0;
   }
   return j;
@@ -816,7 +846,8 @@ std::optional<nlohmann::json> status_json(Store& store) {
 
 void print_status(const nlohmann::json& j, const std::string& dir, std::ostream& out) {
   out << "slurm: " << j.value("submissions", 0) << " submission(s), arrays";
-  for (const auto& a : j["arrays"]) out << " " << (a["slurm_job_id"].get<std::string>().empty() ? "?" : a["slurm_job_id"].get<std::string>());
+  for (const auto& a : j["arrays"])
+    out << " " << (a["slurm_job_id"].get<std::string>().empty() ? "?" : a["slurm_job_id"].get<std::string>());
   out << "\n  " << j.value("not_collected", 0) << " task(s) not collected yet";
   if (j.contains("squeue_error")) {
     out << " (Slurm states unknown: " << j["squeue_error"].get<std::string>() << ")\n";
@@ -830,8 +861,8 @@ void print_status(const nlohmann::json& j, const std::string& dir, std::ostream&
   }
   if (j.value("not_collected", 0) > 0) out << "  `fracsph slurm collect " << dir << "` ingests the finished ones\n";
   if (j.value("vanished", 0) > 0)
-    out << "  " << j["vanished"].get<int>()
-        << " vanished without a result; `fracsph slurm submit " << dir << " --resubmit-failed` reruns them\n";
+    out << "  " << j["vanished"].get<int>() << " vanished without a result; `fracsph slurm submit " << dir
+        << " --resubmit-failed` reruns them\n";
 }
 
 }  // namespace fracsph::campaign::slurm

@@ -19,11 +19,13 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
-#include "campaign/cli.hpp"
+#include "campaign/exit_codes.hpp"
 #include "campaign/result_files.hpp"
 #include "campaign/stop_signal.hpp"
+#include "db/sqlite.hpp"
 #include "solver/io_hdf5.hpp"
 #include "solver/version.hpp"
 
@@ -33,11 +35,12 @@ namespace fracsph::campaign {
 
 namespace {
 
-
 std::string result_path(const std::string& dir, const std::string& id, const std::string& token) {
   return dir + "/results/" + id + "." + token + ".json";
 }
-std::string checkpoint_path(const std::string& dir, const std::string& id) { return dir + "/checkpoints/" + id + ".h5"; }
+std::string checkpoint_path(const std::string& dir, const std::string& id) {
+  return dir + "/checkpoints/" + id + ".h5";
+}
 
 std::optional<nlohmann::json> read_json(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -70,9 +73,12 @@ std::string format_duration(double s) {
   if (!(s >= 0) || s > 1e8) return "?";
   const long t = static_cast<long>(s + 0.5);
   char buf[64];
-  if (t >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
-  else if (t >= 60) std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
-  else std::snprintf(buf, sizeof buf, "%lds", t);
+  if (t >= 3600)
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  else if (t >= 60)
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%lds", t);
   return buf;
 }
 
@@ -244,15 +250,22 @@ void settle_checkpoint(const std::string& dir, const std::string& id, const std:
   fs::remove(checkpoint_path(dir, id), ec);
 }
 
-// Handles a finished worker; returns the job's new state ("" if the result was stale).
-std::string finish(Store& store, const PoolOptions& o, const Running& r, int status, bool stopping,
-                   std::string& reason) {
+// Handles a finished worker; returns the job's new state ("" if the result was stale). A worker
+// that could not write its result for lack of space returns its job to pending (the attempt not
+// counted, its checkpoint kept) and sets DISK_FULL, which stops the campaign.
+std::string finish(Store& store, const PoolOptions& o, const Running& r, int status, bool stopping, std::string& reason,
+                   std::string& disk_full) {
   const int max_attempts = 1 + o.retries;
   std::string state;
   if (auto file = read_json(result_path(o.dir, r.id, r.token))) {
     if (!store.ingest(r.id, *file, max_attempts, &state)) return "";
     reason = (*file)["result"].value("reason", "");
     settle_checkpoint(o.dir, r.id, (*file)["result"].value("status", "failed"));
+  } else if (!r.timed_out && WIFEXITED(status) && WEXITSTATUS(status) == kExitDiskFull) {
+    reason = "no space left on the disk for its result";
+    store.return_to_pending(r.id, r.token, reason);
+    state = "pending";
+    disk_full = "job " + r.id.substr(0, 12) + ": " + reason;
   } else if (stopping && !r.timed_out) {
     reason = "interrupted before a result was written";
     store.return_to_pending(r.id, r.token, reason);
@@ -274,7 +287,8 @@ solver::TimeSeries downsample(const solver::TimeSeries& s, int n) {
   const std::size_t m = s.rows.size();
   std::size_t last = m;
   for (int i = 0; i < n; ++i) {
-    const auto k = static_cast<std::size_t>(std::llround(static_cast<double>(i) * static_cast<double>(m - 1) / (n - 1)));
+    const auto k =
+        static_cast<std::size_t>(std::llround(static_cast<double>(i) * static_cast<double>(m - 1) / (n - 1)));
     if (k == last) continue;
     out.rows.push_back(s.rows[k]);
     last = k;
@@ -307,12 +321,14 @@ void recover(Store& store, const PoolOptions& o) {
   }
 }
 
-int run_pool(Store& store, const PoolOptions& o) {
-  install_stop_handlers();
+namespace {
+
+// The pool's loop: claims, spawns, reaps until nothing is pending or a stop was asked for (Ctrl-C,
+// or DISK_FULL set by a worker that had no space for its result).
+int pool_loop(Store& store, const PoolOptions& o, std::map<pid_t, Running>& running, std::string& disk_full) {
   fs::create_directories(o.dir + "/results");
   fs::create_directories(o.dir + "/checkpoints");
   Progress progress(store, o);
-  std::map<pid_t, Running> running;
   bool exhausted = false;
   auto last_lease = std::chrono::steady_clock::now();
   auto last_tick = last_lease;
@@ -340,14 +356,14 @@ int run_pool(Store& store, const PoolOptions& o) {
       const Running r = it->second;
       running.erase(it);
       std::string reason;
-      const std::string state = finish(store, o, r, status, stopping, reason);
+      const std::string state = finish(store, o, r, status, stopping, reason, disk_full);
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.started).count();
       if (!state.empty()) progress.job_finished(r.id, state, secs, state == "done" ? "" : reason);
       if (block) return;
     }
   };
 
-  while (!stop_requested().load()) {
+  while (!stop_requested().load() && disk_full.empty()) {
     reap(false, false);
     const auto now = std::chrono::steady_clock::now();
     if (o.job_timeout > 0) {
@@ -358,7 +374,8 @@ int run_pool(Store& store, const PoolOptions& o) {
         }
       }
     }
-    while (!exhausted && static_cast<int>(running.size()) < o.workers && !stop_requested().load()) {
+    while (!exhausted && static_cast<int>(running.size()) < o.workers && !stop_requested().load() &&
+           disk_full.empty()) {
       auto claim = store.claim_next(o.lease_seconds);
       if (!claim) {
         exhausted = true;
@@ -386,7 +403,7 @@ int run_pool(Store& store, const PoolOptions& o) {
     if (exhausted && store.counts().by_state.at("pending") > 0) exhausted = false;
   }
 
-  const bool stopped = stop_requested().load();
+  const bool stopped = stop_requested().load() || !disk_full.empty();
   if (stopped) {
     for (auto& [pid, r] : running) ::kill(pid, SIGTERM);  // workers checkpoint and return
     const auto t0 = std::chrono::steady_clock::now();
@@ -415,6 +432,41 @@ int run_pool(Store& store, const PoolOptions& o) {
   }
   if (stopped) return kExitInterrupted;
   return c.by_state.at("failed") > 0 ? kExitFailed : kExitOk;
+}
+
+}  // namespace
+
+int run_pool(Store& store, const PoolOptions& o) {
+  install_stop_handlers();
+  std::map<pid_t, Running> running;
+  std::string disk_full;  // why the campaign stopped for lack of space, if it did
+  try {
+    const int code = pool_loop(store, o, running, disk_full);
+    if (disk_full.empty()) return code;
+  } catch (const db::Error& e) {
+    if (!e.disk_full()) throw;
+    disk_full = e.what();
+  } catch (const std::system_error& e) {
+    if (!is_no_space(e.code())) throw;
+    disk_full = e.what();
+  }
+  // The store may take no write now: the workers still running are stopped without it (each
+  // writes its checkpoint and an interrupted result if it can), and the next run's recovery
+  // ingests what they left and returns their jobs to pending.
+  for (const auto& [pid, r] : running) ::kill(pid, SIGTERM);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const auto& [pid, r] : running) {
+    int status = 0;
+    while (::waitpid(pid, &status, WNOHANG) == 0) {
+      if (std::chrono::steady_clock::now() - t0 > std::chrono::seconds(60)) ::kill(pid, SIGKILL);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  std::cerr << "fracsph: error: the disk holding " << o.dir << " is full (" << disk_full
+            << "): the campaign stopped. Every result stored so far is kept; the jobs that were running "
+               "continue from their checkpoints. Free space, then run again: fracsph run "
+            << o.dir << "\n";
+  return kExitFailed;
 }
 
 int run_job_main(const std::string& dir, const std::string& id, const std::string& token, long checkpoint_every) {
@@ -507,6 +559,12 @@ int run_job_task(const JobTask& task, const std::string& who) {
       r.reason = "memory limit exceeded (" + std::to_string(limit.rlim_cur >> 20) + " MB): " + r.reason;
   }
   const double t1 = unix_now();
+  // A run that failed while the disk is full (its checkpoint could not be written, say) failed
+  // for the disk, not for itself: no result, so the job goes back to pending.
+  if (r.status == "failed" && no_space_left(dir)) {
+    std::cerr << who << ": job " << id << ": failed while the disk is full (" << r.reason << "); no result written\n";
+    return kExitDiskFull;
+  }
   const solver::TimeSeries s = downsample(r.series, task.series_points);
   nlohmann::json file;
   file["job"] = id;
@@ -527,6 +585,9 @@ int run_job_task(const JobTask& task, const std::string& who) {
   file["series"] = {{"columns", s.columns}, {"rows", rows}};
   try {
     write_file_atomically(result_path(dir, id, token), file.dump() + "\n");
+  } catch (const std::system_error& e) {
+    std::cerr << who << ": " << e.what() << "\n";
+    return is_no_space(e.code()) ? kExitDiskFull : kExitFailed;
   } catch (const std::exception& e) {
     std::cerr << who << ": " << e.what() << "\n";
     return kExitFailed;

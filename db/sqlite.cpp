@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "db/fault_seam.hpp"
+
 namespace fracsph::db {
 
 namespace {
@@ -12,9 +14,11 @@ namespace {
 }
 }  // namespace
 
+bool Error::disk_full() const { return (code_ & 0xff) == SQLITE_FULL; }
+
 Database::Database(const std::string& path, Mode mode) : path_(path) {
   const int flags = mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
-  const int rc = sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_FULLMUTEX, nullptr);
+  const int rc = sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_FULLMUTEX, fault_seam_vfs());
   if (rc != SQLITE_OK) {
     std::string msg = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
     sqlite3_close(db_);
@@ -116,10 +120,14 @@ std::string Statement::text(int col) const {
 }
 Value Statement::value(int col) const {
   switch (sqlite3_column_type(stmt_, col)) {
-    case SQLITE_INTEGER: return int64(col);
-    case SQLITE_FLOAT: return real(col);
-    case SQLITE_NULL: return std::monostate{};
-    default: return text(col);
+    case SQLITE_INTEGER:
+      return int64(col);
+    case SQLITE_FLOAT:
+      return real(col);
+    case SQLITE_NULL:
+      return std::monostate{};
+    default:
+      return text(col);
   }
 }
 

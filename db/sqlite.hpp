@@ -17,6 +17,8 @@ class Error : public std::runtime_error {
  public:
   Error(const std::string& what, int code) : std::runtime_error(what), code_(code) {}
   [[nodiscard]] int code() const { return code_; }
+  // SQLITE_FULL: the disk (or the database's size limit) is full.
+  [[nodiscard]] bool disk_full() const;
 
  private:
   int code_;

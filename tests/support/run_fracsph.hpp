@@ -10,12 +10,13 @@
 namespace fracsph::testing {
 
 struct CliRun {
-  int code = -1;        // exit code (-1 if killed by a signal)
-  std::string output;   // stdout and stderr together
+  int code = -1;       // exit code (-1 if killed by a signal)
+  std::string output;  // stdout and stderr together
 };
 
-inline CliRun run_fracsph(const std::string& args) {
-  const std::string cmd = std::string(FRACSPH_BINARY) + " " + args + " 2>&1";
+// ENV: shell variable assignments put before the command ("" for none), e.g. "A=1 B=2".
+inline CliRun run_fracsph(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + (env.empty() ? "" : " ") + std::string(FRACSPH_BINARY) + " " + args + " 2>&1";
   CliRun r;
   FILE* pipe = ::popen(cmd.c_str(), "r");
   if (!pipe) return r;

@@ -142,8 +142,8 @@ TEST(Campaign, CrashingJobsAreFailedWithReasonOthersFinish) {
   ::setenv("ASAN_OPTIONS", (opts + "handle_segv=0").c_str(), 1);
 #endif
   const fs::path d = temp_dir("fault");
-  const std::string s = write(d / "s.yaml",
-                              "study: f\nscene: test_fault\ngrid:\n  mode: [ok, segfault, abort, hang]\n");
+  const std::string s =
+      write(d / "s.yaml", "study: f\nscene: test_fault\ngrid:\n  mode: [ok, segfault, abort, hang]\n");
   const std::string dir = (d / "c").string();
   const CliRun r = run_fracsph("run " + s + " -j 2 --retries 1 --job-timeout 2 --dir " + dir);
   EXPECT_EQ(r.code, 1) << r.output;
@@ -169,8 +169,8 @@ TEST(Campaign, JobAboveTheMemoryLimitIsFailedWithReason) {
   GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: RLIMIT_AS cannot apply under it";
 #else
   const fs::path d = temp_dir("memory");
-  const std::string s = write(d / "s.yaml",
-                              "study: m\nscene: test_fault\nmegabytes: 400\ngrid:\n  mode: [ok, allocate]\n");
+  const std::string s =
+      write(d / "s.yaml", "study: m\nscene: test_fault\nmegabytes: 400\ngrid:\n  mode: [ok, allocate]\n");
   const std::string dir = (d / "c").string();
   const CliRun r = run_fracsph("run " + s + " -j 2 --job-memory-mb 300 --dir " + dir);
   EXPECT_EQ(r.code, 1) << r.output;
@@ -185,22 +185,78 @@ TEST(Campaign, JobAboveTheMemoryLimitIsFailedWithReason) {
 #endif
 }
 
-TEST(Campaign, KillNineOfTheCoordinatorThenResumeEqualsUninterrupted) {
+// What the job logs say about each job's attempts: how many ended "ok", and every time an
+// attempt was interrupted at step S whether the next attempt continued from its checkpoint at S.
+struct AttemptLog {
+  int finished_ok = 0;
+  int interrupted = 0;
+  std::vector<std::string> restarts_lost;  // "interrupted after S steps, next attempt started at T"
+};
+
+AttemptLog attempts_of(const fs::path& log) {
+  AttemptLog a;
+  std::ifstream in(log);
+  std::string line;
+  long interrupted_at = -1;  // the step of the last interrupted attempt's checkpoint, if any
+  bool in_attempt = false;   // an attempt's first line was seen, its continuation line not yet
+  auto started_at = [&](long step) {
+    if (interrupted_at > 0 && step != interrupted_at)
+      a.restarts_lost.push_back("interrupted after " + std::to_string(interrupted_at) +
+                                " steps, next attempt started at " + std::to_string(step));
+    interrupted_at = -1;
+  };
+  while (std::getline(in, line)) {
+    if (line.rfind("fracsph run-job: job ", 0) == 0 && line.find(": scene ") != std::string::npos) {
+      if (in_attempt) started_at(0);  // the previous attempt began without a checkpoint
+      in_attempt = true;
+    } else if (const auto c = line.find(": continuing from checkpoint "); c != std::string::npos) {
+      started_at(std::stol(line.substr(line.rfind(' ') + 1)));
+      in_attempt = false;
+    } else if (line.rfind("job ", 0) == 0) {
+      if (in_attempt) started_at(0);
+      in_attempt = false;
+      // "job ID: STATUS[ (reason)][, guard G] after N steps, T s"
+      const auto colon = line.find(": ");
+      const auto after = line.rfind(" after ");
+      if (colon == std::string::npos || after == std::string::npos) continue;
+      const std::string status = line.substr(colon + 2, line.find_first_of(" ,", colon + 2) - colon - 2);
+      if (status == "ok") ++a.finished_ok;
+      if (status == "interrupted") {
+        ++a.interrupted;
+        interrupted_at = std::stol(line.substr(after + 7));
+      }
+    }
+  }
+  if (in_attempt) started_at(0);
+  return a;
+}
+
+// Kill -9 of the coordinator at 20 random points of a campaign with checkpoints (its workers get
+// SIGTERM from the kernel, write their checkpoints and exit): at the end every job is done
+// exactly once (one "ok" attempt in its log), no interrupted job started again from step 0 or
+// from another step than its checkpoint's, and the results are those of an uninterrupted run.
+TEST(Campaign, KillNineOfTheCoordinatorAtTwentyPointsThenResumeEqualsUninterrupted) {
   const fs::path d = temp_dir("kill");
-  const std::string s = write(d / "s.yaml", kFastStudy);
+  // 8 jobs of ~50 steps, 20 ms a step: ~5 s of campaign on two workers, longer than 20 kills
+  // take to progress through it.
+  const std::string study =
+      "study: fast\nscene: test_fast\nstop: {end_time: 3.0}\nstep_delay: 0.02\n"
+      "grid:\n  value: [1, 2, 3, 4]\n  radius: [0.6, 0.7]\n";
+  const std::string s = write(d / "s.yaml", study);
   const std::string ref = (d / "ref").string(), ref2 = (d / "ref2").string(), dir = (d / "c").string();
   CliRun r = run_fracsph("run " + s + " -j 1 --quiet --dir " + ref);
   ASSERT_EQ(r.code, 0) << r.output;
   r = run_fracsph("run " + s + " -j 2 --quiet --dir " + ref2);
   ASSERT_EQ(r.code, 0) << r.output;
   const Results expected = results_of(ref);
-  ASSERT_EQ(expected.size(), 6u);
+  ASSERT_EQ(expected.size(), 8u);
   EXPECT_EQ(results_of(ref2), expected) << "-j 1 and -j 2 differ";
 
   std::mt19937 rng(12345u ^ static_cast<unsigned>(::getpid()));
-  std::uniform_int_distribution<int> ms(50, 900);
+  std::uniform_int_distribution<int> ms(60, 400);
   int kills = 0;
-  for (int round = 0; round < 4; ++round) {
+  std::string done_at_kills;  // how far the campaign was at each kill, for the failure message
+  for (int round = 0; round < 60 && kills < 20; ++round) {
     const pid_t pid = spawn({"fracsph", "run", s, "-j", "2", "--quiet", "--checkpoint-every", "5", "--dir", dir});
     std::this_thread::sleep_for(std::chrono::milliseconds(ms(rng)));
     int status = 0;
@@ -209,13 +265,24 @@ TEST(Campaign, KillNineOfTheCoordinatorThenResumeEqualsUninterrupted) {
       ++kills;
     }
     ::waitpid(pid, &status, 0);
+    if (fs::exists(fs::path(dir) / "campaign.db")) done_at_kills += " " + std::to_string(states_of(dir)["done"]);
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) break;  // finished before it was killed
   }
+  EXPECT_EQ(kills, 20) << "the campaign finished after " << kills << " kills; done jobs at each:" << done_at_kills;
   r = run_fracsph("run " + s + " -j 2 --quiet --checkpoint-every 5 --dir " + dir);
   ASSERT_EQ(r.code, 0) << r.output;
   auto states = states_of(dir);
-  EXPECT_EQ(states["done"], 6);
+  EXPECT_EQ(states["done"], 8);
   EXPECT_EQ(states["pending"] + states["running"] + states["failed"], 0);
   EXPECT_EQ(results_of(dir), expected) << "after " << kills << " kills";
+  int interrupted = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(dir) / "logs")) {
+    const AttemptLog a = attempts_of(e.path());
+    EXPECT_EQ(a.finished_ok, 1) << e.path().filename() << ": done " << a.finished_ok << " times";
+    for (const auto& lost : a.restarts_lost) ADD_FAILURE() << e.path().filename() << ": " << lost;
+    interrupted += a.interrupted;
+  }
+  EXPECT_GE(interrupted, 10) << "too few attempts were interrupted mid-run to test the checkpoints";
   fs::remove_all(d);
 }
 

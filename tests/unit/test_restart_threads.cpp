@@ -1,10 +1,10 @@
 // A run stopped and restarted from its checkpoint ends bit-identical to one that ran straight
 // through; 1 thread and 2 threads give bit-identical results.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstring>
 #include <filesystem>
-#include <unistd.h>
 
 #include "solver/simulation.hpp"
 
@@ -80,9 +80,7 @@ TEST(Restart, RefusesCheckpointOfOtherParameters) {
   EXPECT_NE(r.reason.find("other parameters"), std::string::npos) << r.reason;
 }
 
-TEST(Threads, OneAndTwoThreadsBitwiseEqual) {
-  expect_identical(run_scene(small_drop(1)), run_scene(small_drop(2)));
-}
+TEST(Threads, OneAndTwoThreadsBitwiseEqual) { expect_identical(run_scene(small_drop(1)), run_scene(small_drop(2))); }
 
 TEST(Restart, WallSceneOnAPeriodicWallEqualsContinuousRun) {
   // Walls, a periodic axis, ramps of s_fs and gravity and the extrapolated wall velocity: all of
@@ -103,7 +101,8 @@ TEST(Restart, WallSceneOnAPeriodicWallEqualsContinuousRun) {
                       {"neighbors.skin", 0.05}}};
   };
   const RunResult straight = run_scene(spec());
-  const auto ckpt = std::filesystem::temp_directory_path() / ("fracsph_wall_restart_" + std::to_string(::getpid()) + ".h5");
+  const auto ckpt =
+      std::filesystem::temp_directory_path() / ("fracsph_wall_restart_" + std::to_string(::getpid()) + ".h5");
   RunOptions stop;
   stop.checkpoint_path = ckpt.string();
   stop.interrupt_after_steps = 53;

@@ -4,7 +4,7 @@
 //   fracsph export DIR --format csv|json|md [--what fits|results|contact-angles|surface-tension] [--out FILE]
 //   fracsph report DIR                  DIR/report/report.md, report.html, plots
 //   fracsph jobs DIR [--state S] [--where KEY=VALUE]   fracsph show DIR JOB   fracsph log DIR JOB
-//                                       inspecting a campaign (reports/inspect.hpp)
+//                                       inspecting a campaign (reports/inspect.hpp); the work is reports/'s
 #include <memory>
 #include <optional>
 
@@ -12,11 +12,11 @@ namespace CLI {
 class App;
 }
 
-namespace fracsph::reports {
+namespace fracsph::cli {
 
 struct AnalysisCommands;
 std::shared_ptr<AnalysisCommands> add_analysis_commands(CLI::App& app);
 // The exit code if one of the analysis subcommands was given, nothing otherwise.
 std::optional<int> run_analysis_command(const AnalysisCommands& cmds);
 
-}  // namespace fracsph::reports
+}  // namespace fracsph::cli

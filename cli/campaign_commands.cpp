@@ -1,4 +1,4 @@
-#include "campaign/campaign_cli.hpp"
+#include "cli/campaign_commands.hpp"
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
@@ -6,11 +6,14 @@
 #include <stdexcept>
 
 #include "campaign/campaign.hpp"
-#include "campaign/cli.hpp"
+#include "campaign/exit_codes.hpp"
 #include "campaign/store.hpp"
 #include "campaign/worker_pool.hpp"
+#include "cli/cli.hpp"
 
-namespace fracsph::campaign {
+namespace fracsph::cli {
+
+using namespace fracsph::campaign;
 
 struct CampaignCommands {
   RunArgs run;
@@ -117,4 +120,4 @@ std::optional<int> run_campaign_command(const CampaignCommands& c) {
   return std::nullopt;
 }
 
-}  // namespace fracsph::campaign
+}  // namespace fracsph::cli

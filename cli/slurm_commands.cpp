@@ -1,10 +1,12 @@
-#include "campaign/slurm_cli.hpp"
+#include "cli/slurm_commands.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include "campaign/slurm.hpp"
 
-namespace fracsph::campaign {
+namespace fracsph::cli {
+
+using namespace fracsph::campaign;
 
 struct SlurmCommands {
   slurm::SubmitArgs submit;
@@ -26,8 +28,9 @@ std::shared_ptr<SlurmCommands> add_slurm_commands(CLI::App& app) {
   auto* s = c->cmd->add_subcommand(
       "submit", "expand the study into the campaign and submit its pending jobs as Slurm job arrays");
   s->add_option("study", c->submit.target, "study file (YAML or JSON), or a campaign directory")->required();
-  s->add_option("--dir", c->submit.dir, "campaign directory on a file system the compute nodes share "
-                                        "(default campaigns/<study>)");
+  s->add_option("--dir", c->submit.dir,
+                "campaign directory on a file system the compute nodes share "
+                "(default campaigns/<study>)");
   s->add_option("--partition", c->submit.partition, "Slurm partition(s), comma-separated (default: the cluster's)");
   s->add_option("--max-parallel", c->submit.max_parallel, "at most M tasks running at once (--array=0-K%M)")
       ->check(CLI::Range(1, 1000000));
@@ -42,7 +45,8 @@ std::shared_ptr<SlurmCommands> add_slurm_commands(CLI::App& app) {
   s->add_flag("--quiet", c->submit.quiet, "no report");
   c->cmd_submit = s;
 
-  auto* co = c->cmd->add_subcommand("collect", "ingest finished tasks' results into the campaign; report vanished tasks");
+  auto* co =
+      c->cmd->add_subcommand("collect", "ingest finished tasks' results into the campaign; report vanished tasks");
   co->add_option("dir", c->collect.dir, "campaign directory")->required();
   co->add_flag("--wait", c->collect.wait, "keep collecting until no task of the campaign is left in Slurm");
   co->add_option("--timeout", c->collect.timeout, "with --wait: give up after SECONDS")->check(CLI::Range(0.0, 1e9));
@@ -71,4 +75,4 @@ std::optional<int> run_slurm_command(const SlurmCommands& c) {
   return std::nullopt;
 }
 
-}  // namespace fracsph::campaign
+}  // namespace fracsph::cli

@@ -1,6 +1,6 @@
 #pragma once
 // The `fracsph slurm` subcommand (submit, collect, and the hidden run-task of the array tasks),
-// added to the CLI11 app of cli.cpp next to the campaign commands. See campaign/slurm.hpp.
+// added to the CLI11 app of cli/cli.cpp next to the campaign commands. The work is campaign/slurm.hpp's.
 #include <memory>
 #include <optional>
 
@@ -8,11 +8,11 @@ namespace CLI {
 class App;
 }
 
-namespace fracsph::campaign {
+namespace fracsph::cli {
 
 struct SlurmCommands;
 std::shared_ptr<SlurmCommands> add_slurm_commands(CLI::App& app);
 // The exit code if `fracsph slurm ...` was given, nothing otherwise.
 std::optional<int> run_slurm_command(const SlurmCommands& cmds);
 
-}  // namespace fracsph::campaign
+}  // namespace fracsph::cli

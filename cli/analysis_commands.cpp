@@ -1,4 +1,4 @@
-#include "reports/analysis_cli.hpp"
+#include "cli/analysis_commands.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fstream>
@@ -7,16 +7,21 @@
 #include <vector>
 
 #include "campaign/document.hpp"
+#include "campaign/exit_codes.hpp"
 #include "campaign/result_files.hpp"
 #include "db/sqlite.hpp"
 #include "reports/inspect.hpp"
 #include "reports/report.hpp"
 #include "reports/tables.hpp"
 
-namespace fracsph::reports {
+namespace fracsph::cli {
+
+using namespace fracsph::reports;
+using campaign::kExitBadInput;
+using campaign::kExitFailed;
+using campaign::kExitOk;
 
 namespace {
-constexpr int kExitOk = 0, kExitFailed = 1, kExitBadInput = 2;
 
 // Loads the campaign (without the fits); every error names the directory or file.
 template <class F>
@@ -58,7 +63,8 @@ struct AnalysisCommands {
 
 std::shared_ptr<AnalysisCommands> add_analysis_commands(CLI::App& app) {
   auto c = std::make_shared<AnalysisCommands>();
-  c->fit = app.add_subcommand("fit", "fit Ca = gamma Bo sin(alpha) - delta_theta per fluid-solid system; store and print");
+  c->fit =
+      app.add_subcommand("fit", "fit Ca = gamma Bo sin(alpha) - delta_theta per fluid-solid system; store and print");
   c->fit->add_option("dir", c->dir, "campaign directory")->required();
   c->exp = app.add_subcommand("export", "write a table of the campaign: the fits, every job's results, ...");
   c->exp->add_option("dir", c->dir, "campaign directory")->required();
@@ -91,7 +97,8 @@ std::optional<int> run_analysis_command(const AnalysisCommands& a) {
         excluded += f.excluded.size();
         points += f.points.size();
       }
-      std::cout << "\n" << n << " fit(s) stored in " << a.dir << "/campaign.db (table fits); " << excluded
+      std::cout << "\n"
+                << n << " fit(s) stored in " << a.dir << "/campaign.db (table fits); " << excluded
                 << " job(s) excluded: fracsph export " << a.dir << " --what exclusions --format md\n";
       // A study of sessile or zero-gravity drops has no Ca to fit: say so rather than leave the
       // user to read a table of "no fit" rows (its static contact angles are still stored).
@@ -150,4 +157,4 @@ std::optional<int> run_analysis_command(const AnalysisCommands& a) {
   return std::nullopt;
 }
 
-}  // namespace fracsph::reports
+}  // namespace fracsph::cli

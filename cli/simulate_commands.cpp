@@ -1,30 +1,26 @@
-#include "campaign/cli.hpp"
+#include "cli/simulate_commands.hpp"
 
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <atomic>
-#include <charconv>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <system_error>
 
-#include "campaign/campaign_cli.hpp"
 #include "campaign/document.hpp"
+#include "campaign/exit_codes.hpp"
 #include "campaign/result_files.hpp"
 #include "campaign/scene_file.hpp"
-#include "campaign/slurm_cli.hpp"
 #include "campaign/stop_signal.hpp"
+#include "cli/cli.hpp"
 #include "solver/simulation.hpp"
-#include "solver/version.hpp"
 
-namespace fracsph::campaign {
+namespace fracsph::cli {
+
+using namespace fracsph::campaign;
 
 namespace {
-
 
 // "key=value" from --set: numbers, true/false, or text.
 solver::ParamValue parse_override_value(const std::string& text) {
@@ -132,28 +128,15 @@ int list_scenes() {
 
 }  // namespace
 
-CLI::Validator whole_number(long long lo, long long hi) {
-  return CLI::Validator(
-      [lo, hi](std::string& text) -> std::string {
-        long long v = 0;
-        const char* end = text.data() + text.size();
-        const auto [ptr, ec] = std::from_chars(text.data(), end, v);
-        if (text.empty() || ec == std::errc::invalid_argument || ptr != end)
-          return "'" + text + "' is not a whole number";
-        if (ec == std::errc::result_out_of_range || v < lo || v > hi)
-          return text + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-        return {};
-      },
-      "INT in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]");
-}
-
-int run_cli(int argc, char** argv, const std::vector<CommandGroup>& more) {
-  CLI::App app{"fracsph: pairwise-force SPH for droplets and rivulets in rock fractures, and campaigns of it"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("fracsph ") + code_version + " (physics version " +
-                                        std::to_string(physics_version) + ", " + build_type + ")");
-
+struct SimulateCommands {
   SimulateArgs sim;
+  CLI::App* cmd_sim = nullptr;
+  CLI::App* cmd_scenes = nullptr;
+};
+
+std::shared_ptr<SimulateCommands> add_simulate_commands(CLI::App& app) {
+  auto c = std::make_shared<SimulateCommands>();
+  SimulateArgs& sim = c->sim;
   auto* cmd_sim = app.add_subcommand("simulate", "run one scene file; writes result.json, series.csv, snapshots");
   cmd_sim->add_option("scene", sim.scene_file, "scene file (YAML or JSON)")->required();
   cmd_sim->add_option("--out", sim.out_dir, "output directory (default out/<scene file name>)");
@@ -164,43 +147,15 @@ int run_cli(int argc, char** argv, const std::vector<CommandGroup>& more) {
   cmd_sim->add_option("--stop-after-steps", sim.stop_after,
                       "stop after N steps as if interrupted (writes OUT/checkpoint.h5)");
   cmd_sim->add_flag("--quiet", sim.quiet, "no progress line");
-
-  auto* cmd_scenes = app.add_subcommand("scenes", "list the scenes and every key each accepts");
-  const auto campaign_cmds = add_campaign_commands(app);
-  const auto slurm_cmds = add_slurm_commands(app);
-  for (const auto& g : more) g.add(app);
-
-  // An unknown subcommand: say so and list them (CLI11 would only say that one is required).
-  if (argc > 1 && argv[1][0] != '-') {
-    const std::string name = argv[1];
-    std::vector<std::string> names;
-    bool known = false;
-    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
-      known |= sub->check_name(name);
-      if (!sub->get_group().empty()) names.push_back(sub->get_name());
-    }
-    if (!known) {
-      std::string list;
-      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-      std::cerr << "fracsph: error: unknown subcommand '" << name << "'" << did_you_mean(names, name)
-                << "; subcommands: " << list << " (fracsph --help describes them)\n";
-      return kExitBadInput;
-    }
-  }
-
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? kExitOk : kExitBadInput;
-  }
-  if (*cmd_sim) return simulate(sim);
-  if (*cmd_scenes) return list_scenes();
-  if (auto code = run_campaign_command(*campaign_cmds)) return *code;
-  if (auto code = run_slurm_command(*slurm_cmds)) return *code;
-  for (const auto& g : more)
-    if (auto code = g.run()) return *code;
-  return kExitBadInput;
+  c->cmd_sim = cmd_sim;
+  c->cmd_scenes = app.add_subcommand("scenes", "list the scenes and every key each accepts");
+  return c;
 }
 
-}  // namespace fracsph::campaign
+std::optional<int> run_simulate_command(const SimulateCommands& c) {
+  if (*c.cmd_sim) return simulate(c.sim);
+  if (*c.cmd_scenes) return list_scenes();
+  return std::nullopt;
+}
+
+}  // namespace fracsph::cli
