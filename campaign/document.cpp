@@ -37,8 +37,7 @@ std::string sentence(std::string s) {
 }
 
 std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
@@ -129,16 +128,14 @@ void check_is_text(const std::string& path, std::string_view text) {
     if (len == 0) {
       const Position p = position_of(text, i);
       throw InputError(path + ":" + std::to_string(p.line) + ": is not a text file (" +
-                       (text[i] == '\0' ? "a NUL byte" : "bytes that are not UTF-8") +
-                       " at byte " + std::to_string(i) + ").");
+                       (text[i] == '\0' ? "a NUL byte" : "bytes that are not UTF-8") + " at byte " + std::to_string(i) +
+                       ").");
     }
     i += len;
   }
 }
 
-bool is_blank(std::string_view text) {
-  return text.find_first_not_of(" \t\r\n") == std::string_view::npos;
-}
+bool is_blank(std::string_view text) { return text.find_first_not_of(" \t\r\n") == std::string_view::npos; }
 
 std::string describe_type(const nlohmann::json& v) {
   if (v.is_array()) return "a list";
@@ -216,8 +213,7 @@ class JsonWatcher {
 
   std::string pointer() const {
     std::string p;
-    for (const auto& f : frames_)
-      p = json_pointer_append(p, f.is_array ? std::to_string(f.index) : f.key);
+    for (const auto& f : frames_) p = json_pointer_append(p, f.is_array ? std::to_string(f.index) : f.key);
     return p;
   }
 
@@ -231,8 +227,7 @@ class JsonWatcher {
     Frame& f = frames_.back();
     f.key = key;
     if (!f.keys.insert(key).second)
-      errors_.push_back(doc_.where(pointer()) + ": duplicate key '" + key +
-                        "' (each key may be given only once).");
+      errors_.push_back(doc_.where(pointer()) + ": duplicate key '" + key + "' (each key may be given only once).");
   }
 
   void value_done() {
@@ -268,19 +263,18 @@ Document parse_json(const std::string& path, const std::string& text) {
   std::vector<std::string> errors;
   JsonWatcher watcher(doc, errors);
   try {
-    doc.root = nlohmann::json::parse(
-        text, [&](int, nlohmann::json::parse_event_t e, nlohmann::json& parsed) {
-          return watcher.on_event(e, parsed);
-        });
+    doc.root = nlohmann::json::parse(text, [&](int, nlohmann::json::parse_event_t e, nlohmann::json& parsed) {
+      return watcher.on_event(e, parsed);
+    });
   } catch (const JsonStop& stop) {
     throw InputError(stop.message);
   } catch (const nlohmann::json::parse_error& e) {
     // e.byte counts from 1 and may point one past the end for "unexpected end of input".
     const std::size_t byte = e.byte == 0 ? 0 : e.byte - 1;
     const Position p = position_of(text, byte);
-    throw InputError(path + ":" + std::to_string(p.line) + ": invalid JSON at byte " +
-                     std::to_string(e.byte) + " (line " + std::to_string(p.line) + ", column " +
-                     std::to_string(p.column) + "): " + sentence(json_error_text(e.what())));
+    throw InputError(path + ":" + std::to_string(p.line) + ": invalid JSON at byte " + std::to_string(e.byte) +
+                     " (line " + std::to_string(p.line) + ", column " + std::to_string(p.column) +
+                     "): " + sentence(json_error_text(e.what())));
   } catch (const nlohmann::json::exception& e) {
     // e.g. out_of_range.406 "number overflow parsing '1e999'"
     throw InputError(path + ": invalid JSON: " + sentence(json_error_text(e.what())));
@@ -341,8 +335,7 @@ double out_of_range_value(std::string_view s) {
   const auto first = mantissa.find_first_of("123456789");
   if (first == std::string_view::npos) return negative ? -0.0 : 0.0;
   if (point == std::string_view::npos || first < point)
-    magnitude = static_cast<long long>((point == std::string_view::npos ? mantissa.size() : point) -
-                                       first);
+    magnitude = static_cast<long long>((point == std::string_view::npos ? mantissa.size() : point) - first);
   else
     magnitude = -static_cast<long long>(first - point - 1);
   const bool huge = magnitude + exponent > 0;
@@ -351,8 +344,7 @@ double out_of_range_value(std::string_view s) {
 }
 
 std::optional<double> parse_number(std::string_view s) {
-  if (is_one_of(s, {".inf", ".Inf", ".INF", "+.inf", "+.Inf", "+.INF"}))
-    return std::numeric_limits<double>::infinity();
+  if (is_one_of(s, {".inf", ".Inf", ".INF", "+.inf", "+.Inf", "+.INF"})) return std::numeric_limits<double>::infinity();
   if (is_one_of(s, {"-.inf", "-.Inf", "-.INF"})) return -std::numeric_limits<double>::infinity();
   if (is_one_of(s, {".nan", ".NaN", ".NAN"})) return std::numeric_limits<double>::quiet_NaN();
   if (!is_decimal_number(s)) return std::nullopt;
@@ -383,8 +375,7 @@ nlohmann::json plain_scalar(const std::string& s) {
 constexpr std::string_view kCoreTag = "tag:yaml.org,2002:";
 
 // The value of a scalar with its tag; nullopt with `problem` set when the tag does not fit.
-std::optional<nlohmann::json> typed_scalar(const std::string& tag, const std::string& s,
-                                           std::string& problem) {
+std::optional<nlohmann::json> typed_scalar(const std::string& tag, const std::string& s, std::string& problem) {
   if (tag == "?") return plain_scalar(s);
   if (tag == "!" || tag == std::string(kCoreTag) + "str") return nlohmann::json(s);
   if (tag == std::string(kCoreTag) + "bool") {
@@ -507,11 +498,9 @@ class IgnoreEvents : public YAML::EventHandler {
   void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
   void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
   void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
   void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
   void OnMapEnd() override {}
 };
 
@@ -551,8 +540,9 @@ Document parse_yaml(const std::string& path, const std::string& text) {
   YamlConverter(doc).convert_root(first);
   require_mapping(doc);
   if (documents > 1)
-    throw InputError(path + ": holds more than one YAML document (separated by '---'), or text "
-                            "after the end of the first; an input file holds exactly one.");
+    throw InputError(path +
+                     ": holds more than one YAML document (separated by '---'), or text "
+                     "after the end of the first; an input file holds exactly one.");
   return doc;
 }
 
@@ -573,9 +563,12 @@ InputError::InputError(std::vector<std::string> messages)
 std::string json_pointer_append(const std::string& pointer, const std::string& segment) {
   std::string out = pointer + "/";
   for (char c : segment) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
   }
   return out;
 }

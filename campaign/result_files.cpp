@@ -77,14 +77,16 @@ void write_file_atomically(const std::string& path, const std::string& text) {
 }
 
 bool is_no_space(const std::error_code& ec) {
-  return ec.category() == std::generic_category() && (ec.value() == ENOSPC || ec.value() == EDQUOT);
+  return ec == std::errc::no_space_on_device || (ec.category() == std::generic_category() && ec.value() == EDQUOT);
 }
 
 bool no_space_left(const std::string& path) {
   if (db::disk_full_fault(db::FaultTarget::Results)) return true;
   struct statvfs st {};
   if (::statvfs(path.c_str(), &st) != 0) return false;
-  return static_cast<double>(st.f_bavail) * static_cast<double>(st.f_frsize) < 1024.0 * 1024.0;
+  // root may write into the blocks reserved for it, so for root those count as free.
+  const auto blocks = ::geteuid() == 0 ? st.f_bfree : st.f_bavail;
+  return static_cast<double>(blocks) * static_cast<double>(st.f_frsize) < 1024.0 * 1024.0;
 }
 
 void write_result_files(const std::string& dir, const solver::SceneSpec& spec, const solver::RunResult& r) {

@@ -43,8 +43,7 @@ class Problems {
 
   [[nodiscard]] std::vector<std::string> in_file_order() const {
     auto sorted = items_;
-    std::stable_sort(sorted.begin(), sorted.end(),
-                     [](const Item& a, const Item& b) { return a.line < b.line; });
+    std::stable_sort(sorted.begin(), sorted.end(), [](const Item& a, const Item& b) { return a.line < b.line; });
     std::vector<std::string> out;
     for (auto& item : sorted) out.push_back(std::move(item.text));
     return out;
@@ -69,13 +68,11 @@ struct Flattened {
 
 class Flattener {
  public:
-  Flattener(const Document& doc, Flattened& out, Problems& problems)
-      : doc_(doc), out_(out), problems_(problems) {}
+  Flattener(const Document& doc, Flattened& out, Problems& problems) : doc_(doc), out_(out), problems_(problems) {}
 
   void add(const nlohmann::json& v, const std::string& key, const std::string& pointer) {
     if (v.is_object()) {
-      for (const auto& [name, child] : v.items())
-        add(child, key + "." + name, json_pointer_append(pointer, name));
+      for (const auto& [name, child] : v.items()) add(child, key + "." + name, json_pointer_append(pointer, name));
       return;
     }
     if (v.is_array() || v.is_null() || v.is_binary() || v.is_discarded()) {
@@ -124,8 +121,7 @@ std::string scene_name(const Document& doc, Problems& problems) {
 }
 
 // The scene's declarations, or nullopt after recording that the scene is unknown.
-std::optional<std::vector<solver::ParamDecl>> declarations(const std::string& scene,
-                                                           Problems& problems) {
+std::optional<std::vector<solver::ParamDecl>> declarations(const std::string& scene, Problems& problems) {
   try {
     return solver::scene_parameters(scene);
   } catch (const solver::InvalidParameters&) {
@@ -158,8 +154,7 @@ std::string closest_key(const std::vector<solver::ParamDecl>& decls, const std::
   return closest_name(keys, key);
 }
 
-void validate(const std::vector<solver::ParamDecl>& decls,
-              const Flattened& flat, Problems& problems) {
+void validate(const std::vector<solver::ParamDecl>& decls, const Flattened& flat, Problems& problems) {
   solver::Params resolved;
   for (const auto& e : solver::resolve_params(decls, flat.values, resolved)) {
     if (flat.bad_keys.count(e.key)) continue;  // e.g. "missing" for a key given as a list
@@ -230,10 +225,8 @@ std::string json_pointer_of_key(const std::string& dotted_key) {
   }
 }
 
-solver::SceneSpec scene_spec_from_document(const Document& doc,
-                                           const std::vector<std::string>& ignore_top_level) {
-  if (!doc.root.is_object())
-    throw InputError(doc.where("") + ": the top level must be a mapping of keys to values.");
+solver::SceneSpec scene_spec_from_document(const Document& doc, const std::vector<std::string>& ignore_top_level) {
+  if (!doc.root.is_object()) throw InputError(doc.where("") + ": the top level must be a mapping of keys to values.");
   Problems problems(doc);
   const std::string scene = scene_name(doc, problems);
 
@@ -241,8 +234,7 @@ solver::SceneSpec scene_spec_from_document(const Document& doc,
   Flattener flattener(doc, flat, problems);
   for (const auto& [name, value] : doc.root.items()) {
     if (name == "scene") continue;
-    if (std::find(ignore_top_level.begin(), ignore_top_level.end(), name) != ignore_top_level.end())
-      continue;
+    if (std::find(ignore_top_level.begin(), ignore_top_level.end(), name) != ignore_top_level.end()) continue;
     flattener.add(value, name, json_pointer_append("", name));
   }
   if (!scene.empty()) {
@@ -252,8 +244,6 @@ solver::SceneSpec scene_spec_from_document(const Document& doc,
   return solver::SceneSpec{scene, flat.values};
 }
 
-solver::SceneSpec load_scene_file(const std::string& path) {
-  return scene_spec_from_document(load_document(path));
-}
+solver::SceneSpec load_scene_file(const std::string& path) { return scene_spec_from_document(load_document(path)); }
 
 }  // namespace fracsph::campaign

@@ -326,10 +326,11 @@ Report collect_once(Store& store, const std::string& dir) {
       continue;
     }
     const std::string how = it == tasks->end() ? "left Slurm's queue" : "ended " + it->second;
-    const std::string reason = "vanished: Slurm task " + slurm_name + " " + how +
-                               " without a result (time limit, node failure or cancelled); "
-                               "`fracsph slurm submit " +
-                               dir + " --resubmit-failed` runs it again from its checkpoint";
+    const std::string reason =
+        "vanished: Slurm task " + slurm_name + " " + how +
+        " without a result (time limit, node failure, cancelled, or no space left for its result); "
+        "`fracsph slurm submit " +
+        dir + " --resubmit-failed` runs it again from its checkpoint";
     if (store.record_failure(r.job, r.token, reason, 0, nullptr, set_outcome(r.job, r.token, "vanished")))
       rep.vanished.push_back("job " + short_id(r.job) + " (Slurm task " + slurm_name + ", " + how + ")");
   }

@@ -12,9 +12,7 @@
 
 namespace fracsph::campaign {
 
-double unix_now() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
+double unix_now() { return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(); }
 
 std::string iso_time(double t) {
   if (t <= 0) return {};
@@ -67,9 +65,13 @@ void Store::add_study_version(const Study& st) {
   auto last = db_.prepare("SELECT hash FROM studies ORDER BY id DESC LIMIT 1");
   if (last.step() && last.text(0) == st.text_hash) return;
   db_.prepare("INSERT INTO studies(name, text, hash, created) VALUES (?, ?, ?, ?)")
-      .bind(1, st.name).bind(2, st.text).bind(3, st.text_hash).bind(4, iso_time(unix_now()))
+      .bind(1, st.name)
+      .bind(2, st.text)
+      .bind(3, st.text_hash)
+      .bind(4, iso_time(unix_now()))
       .run();
-  auto m = db_.prepare("INSERT INTO meta(key, value) VALUES (?, ?) ON CONFLICT(key) DO UPDATE SET value = excluded.value");
+  auto m =
+      db_.prepare("INSERT INTO meta(key, value) VALUES (?, ?) ON CONFLICT(key) DO UPDATE SET value = excluded.value");
   m.bind(1, "study").bind(2, st.name).run();
   m.bind(1, "series_points").bind(2, std::to_string(st.series_points)).run();
   m.bind(1, "fit").bind(2, st.fit.dump()).run();
@@ -97,8 +99,12 @@ std::size_t Store::insert_jobs(const Study& st) {
   std::size_t added = 0;
   const double now = unix_now();
   for (const auto& j : st.jobs) {
-    ins.bind(1, j.id).bind(2, st.name).bind(3, base + static_cast<std::int64_t>(j.seq)).bind(4, j.spec.scene)
-        .bind(5, values_to_json(j.spec.values).dump()).bind(6, now);
+    ins.bind(1, j.id)
+        .bind(2, st.name)
+        .bind(3, base + static_cast<std::int64_t>(j.seq))
+        .bind(4, j.spec.scene)
+        .bind(5, values_to_json(j.spec.values).dump())
+        .bind(6, now);
     ins.run();
     added += static_cast<std::size_t>(db_.changes());
   }
@@ -120,7 +126,9 @@ std::optional<std::string> Store::meta(const std::string& key) {
 void Store::set_meta(const std::string& key, const std::string& value) {
   db::Transaction t(db_);
   db_.prepare("INSERT INTO meta(key, value) VALUES (?, ?) ON CONFLICT(key) DO UPDATE SET value = excluded.value")
-      .bind(1, key).bind(2, value).run();
+      .bind(1, key)
+      .bind(2, value)
+      .run();
   t.commit();
 }
 
@@ -173,22 +181,33 @@ std::optional<Claim> Store::claim_next(double lease_seconds) {
   db_.prepare(
          "UPDATE jobs SET state = 'running', attempts = ?, token = ?, worker_pid = NULL, host = ?, "
          "lease_expiry = ?, started = ?, finished = NULL WHERE id = ? AND state = 'pending'")
-      .bind(1, c.attempt).bind(2, c.token).bind(3, host_name()).bind(4, now + lease_seconds).bind(5, now)
-      .bind(6, c.id).run();
+      .bind(1, c.attempt)
+      .bind(2, c.token)
+      .bind(3, host_name())
+      .bind(4, now + lease_seconds)
+      .bind(5, now)
+      .bind(6, c.id)
+      .run();
   t.commit();
   return c;
 }
 
 void Store::set_worker_pid(const std::string& id, const std::string& token, std::int64_t pid) {
   db::Transaction t(db_);
-  db_.prepare("UPDATE jobs SET worker_pid = ? WHERE id = ? AND token = ?").bind(1, pid).bind(2, id).bind(3, token).run();
+  db_.prepare("UPDATE jobs SET worker_pid = ? WHERE id = ? AND token = ?")
+      .bind(1, pid)
+      .bind(2, id)
+      .bind(3, token)
+      .run();
   t.commit();
 }
 
 void Store::renew_leases(double lease_seconds) {
   db::Transaction t(db_);
   db_.prepare("UPDATE jobs SET lease_expiry = ? WHERE state = 'running' AND host = ?")
-      .bind(1, unix_now() + lease_seconds).bind(2, host_name()).run();
+      .bind(1, unix_now() + lease_seconds)
+      .bind(2, host_name())
+      .run();
   t.commit();
 }
 
@@ -220,10 +239,14 @@ bool Store::ingest(const std::string& id, const nlohmann::json& file, int max_at
   db::Transaction t(db_);
   std::string state;
   bool uncount = false;
-  if (status == "ok") state = "done";
-  else if (status == "unstable") state = "unstable";
-  else if (status == "interrupted") state = "pending", uncount = true;
-  else state = attempts_of(db_, id) < max_attempts ? "pending" : "failed";
+  if (status == "ok")
+    state = "done";
+  else if (status == "unstable")
+    state = "unstable";
+  else if (status == "interrupted")
+    state = "pending", uncount = true;
+  else
+    state = attempts_of(db_, id) < max_attempts ? "pending" : "failed";
   const std::string why = status == "ok" ? "" : (status == "failed" ? "failed: " : "") + reason;
   if (!transition(db_, id, token, state, why, uncount)) return false;  // rolls back
   if (state == "done" || state == "unstable") {
@@ -237,10 +260,14 @@ bool Store::ingest(const std::string& id, const nlohmann::json& file, int max_at
     for (const auto& [name, v] : result.items()) {
       if (name == "parameters" || name == "scene") continue;
       ins.bind(1, id).bind(2, name);
-      if (v.is_number()) ins.bind(3, v.get<double>()).bind_null(4);
-      else if (v.is_string()) ins.bind_null(3).bind(4, v.get<std::string>());
-      else if (v.is_boolean()) ins.bind(3, v.get<bool>() ? 1.0 : 0.0).bind_null(4);
-      else ins.bind_null(3).bind_null(4);
+      if (v.is_number())
+        ins.bind(3, v.get<double>()).bind_null(4);
+      else if (v.is_string())
+        ins.bind_null(3).bind(4, v.get<std::string>());
+      else if (v.is_boolean())
+        ins.bind(3, v.get<bool>() ? 1.0 : 0.0).bind_null(4);
+      else
+        ins.bind_null(3).bind_null(4);
       ins.run();
     }
     if (file.contains("series")) {
@@ -250,8 +277,10 @@ bool Store::ingest(const std::string& id, const nlohmann::json& file, int max_at
       for (std::size_t r = 0; r < rows.size(); ++r)
         for (std::size_t c = 0; c < cols.size() && c < rows[r].size(); ++c) {
           srs.bind(1, id).bind(2, static_cast<std::int64_t>(r)).bind(3, cols[c].get<std::string>());
-          if (rows[r][c].is_number()) srs.bind(4, rows[r][c].get<double>());
-          else srs.bind_null(4);
+          if (rows[r][c].is_number())
+            srs.bind(4, rows[r][c].get<double>());
+          else
+            srs.bind_null(4);
           srs.run();
         }
     }
@@ -296,8 +325,8 @@ void Store::refresh_view_for(const std::set<std::string>& param_keys, const std:
   if (fresh) db::refresh_job_results_view(db_);
 }
 
-bool Store::record_failure(const std::string& id, const std::string& token, const std::string& reason,
-                           int max_attempts, std::string* new_state, const InTransaction& also) {
+bool Store::record_failure(const std::string& id, const std::string& token, const std::string& reason, int max_attempts,
+                           std::string* new_state, const InTransaction& also) {
   db::Transaction t(db_);
   const std::string state = attempts_of(db_, id) < max_attempts ? "pending" : "failed";
   if (!transition(db_, id, token, state, reason, false)) return false;

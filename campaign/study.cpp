@@ -17,7 +17,8 @@ namespace fracsph::campaign {
 
 namespace {
 
-const std::vector<std::string> kStudyKeys = {"study", "grid", "cases", "fit", "exclude", "convergence", "series_points"};
+const std::vector<std::string> kStudyKeys = {"study",   "grid",        "cases",        "fit",
+                                             "exclude", "convergence", "series_points"};
 constexpr std::size_t kMaxReportedJobErrors = 5;
 
 std::string sentence(std::string s) {
@@ -207,8 +208,8 @@ bool axis_values(Checker& c, const std::vector<solver::ParamDecl>* decls, const 
       axis.value_pointers.push_back(pointer);
     }
   } else {
-    c.add(pointer, what + ": expected a list of values or a range {from, to, count} / {from, to, step}, got " +
-                       describe(v));
+    c.add(pointer,
+          what + ": expected a list of values or a range {from, to, count} / {from, to, step}, got " + describe(v));
     return false;
   }
   // Duplicates within an axis (after canonicalisation: 30.000000000000004 is 30).
@@ -270,8 +271,10 @@ void parse_grid(Checker& c, const nlohmann::json& grid, const std::vector<solver
     } else if (v.is_array() && !v.empty()) {
       for (std::size_t i = 0; i < v.size(); ++i) {
         const std::string p = json_pointer_append(pointer, std::to_string(i));
-        if (!v[i].is_object()) c.add(p, "grid 'zip': expected a mapping of axis to values, got " + describe(v[i]));
-        else groups.emplace_back(&v[i], p);
+        if (!v[i].is_object())
+          c.add(p, "grid 'zip': expected a mapping of axis to values, got " + describe(v[i]));
+        else
+          groups.emplace_back(&v[i], p);
       }
     } else {
       c.add(pointer, "grid 'zip': expected a list of {axis: values} mappings, got " + describe(v));
@@ -287,9 +290,9 @@ void parse_grid(Checker& c, const nlohmann::json& grid, const std::vector<solver
     }
     for (const auto& a : f.axes) {
       if (a.values.size() != f.axes.front().values.size()) {
-        c.add(a.pointer, "grid 'zip': axis '" + a.key + "' has " + std::to_string(a.values.size()) +
-                             " values but '" + f.axes.front().key + "' has " +
-                             std::to_string(f.axes.front().values.size()) + "; zipped axes need equal lengths");
+        c.add(a.pointer, "grid 'zip': axis '" + a.key + "' has " + std::to_string(a.values.size()) + " values but '" +
+                             f.axes.front().key + "' has " + std::to_string(f.axes.front().values.size()) +
+                             "; zipped axes need equal lengths");
         ok = false;
       }
     }
@@ -381,7 +384,6 @@ void expand(Checker& c, const std::vector<solver::ParamDecl>& decls, Study& stud
   }
 }
 
-
 // One value of a case (a number, true/false or a text), canonical; false after reporting.
 bool single_value(Checker& c, const nlohmann::json& v, const std::string& pointer, const std::string& what,
                   solver::ParamValue& out) {
@@ -427,10 +429,14 @@ void parse_expectation(Checker& c, const nlohmann::json& e, const std::string& p
   }
   for (const auto& [k, v] : e.items()) {
     const std::string p = json_pointer_append(pointer, k);
-    if (k == "status") choice_of(c, v, p, "key 'expect.status'", kStatuses, out.status);
-    else if (k == "dt_limit") choice_of(c, v, p, "key 'expect.dt_limit'", kDtLimits, out.dt_limit);
-    else if (k == "guard") choice_of(c, v, p, "key 'expect.guard'", kGuards, out.guard);
-    else c.add(p, "key 'expect': unknown key '" + k + "' (allowed: status, dt_limit, guard)");
+    if (k == "status")
+      choice_of(c, v, p, "key 'expect.status'", kStatuses, out.status);
+    else if (k == "dt_limit")
+      choice_of(c, v, p, "key 'expect.dt_limit'", kDtLimits, out.dt_limit);
+    else if (k == "guard")
+      choice_of(c, v, p, "key 'expect.guard'", kGuards, out.guard);
+    else
+      c.add(p, "key 'expect': unknown key '" + k + "' (allowed: status, dt_limit, guard)");
   }
   if (!out.guard.empty() && out.status != "unstable")
     c.add(pointer, "key 'expect.guard': a guard can only fire in a run expected to be 'unstable'");
@@ -443,15 +449,17 @@ void flatten_case(Checker& c, const nlohmann::json& m, const std::string& prefix
     const std::string key = prefix.empty() ? k : prefix + "." + k;
     const std::string p = json_pointer_append(pointer, k);
     if (prefix.empty() && (k == "name" || k == "expect")) continue;
-    if (v.is_object()) flatten_case(c, v, key, p, out);
-    else out.emplace_back(key, &v, p);
+    if (v.is_object())
+      flatten_case(c, v, key, p, out);
+    else
+      out.emplace_back(key, &v, p);
   }
 }
 
 void parse_cases(Checker& c, const nlohmann::json& cases, const std::vector<solver::ParamDecl>* decls, Study& study) {
   if (!cases.is_array() || cases.empty()) {
-    c.add("/cases", "key 'cases': expected a non-empty list of mappings {name, expect, scene keys...}, got " +
-                        describe(cases));
+    c.add("/cases",
+          "key 'cases': expected a non-empty list of mappings {name, expect, scene keys...}, got " + describe(cases));
     return;
   }
   if (cases.size() > kMaxAxisValues) {
@@ -478,7 +486,8 @@ void parse_cases(Checker& c, const nlohmann::json& cases, const std::vector<solv
     }
     if (auto it = m.find("name"); it != m.end()) {
       if (!it->is_string() || it->get<std::string>().empty() || it->get<std::string>().size() > 100) {
-        c.add(json_pointer_append(cp, "name"), "key 'name': expected a text of 1 to 100 characters, got " + describe(*it));
+        c.add(json_pointer_append(cp, "name"),
+              "key 'name': expected a text of 1 to 100 characters, got " + describe(*it));
         ok = false;
       } else {
         study.case_names.back() = it->get<std::string>();
@@ -629,17 +638,20 @@ void parse_convergence(Checker& c, const nlohmann::json& cv, Study& study) {
 bool is_safe_study_name(const std::string& name) {
   if (name.empty() || name.size() > 100 || name[0] == '.' || name[0] == '-') return false;
   return std::all_of(name.begin(), name.end(), [](char ch) {
-    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_' ||
-           ch == '.' || ch == '-';
+    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '.' ||
+           ch == '-';
   });
 }
 
 nlohmann::json values_to_json(const std::map<std::string, solver::ParamValue>& values) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [k, v] : values) {
-    if (std::holds_alternative<double>(v)) j[k] = std::get<double>(v);
-    else if (std::holds_alternative<bool>(v)) j[k] = std::get<bool>(v);
-    else j[k] = std::get<std::string>(v);
+    if (std::holds_alternative<double>(v))
+      j[k] = std::get<double>(v);
+    else if (std::holds_alternative<bool>(v))
+      j[k] = std::get<bool>(v);
+    else
+      j[k] = std::get<std::string>(v);
   }
   return j;
 }
@@ -647,9 +659,12 @@ nlohmann::json values_to_json(const std::map<std::string, solver::ParamValue>& v
 std::map<std::string, solver::ParamValue> values_from_json(const nlohmann::json& j) {
   std::map<std::string, solver::ParamValue> out;
   for (const auto& [k, v] : j.items()) {
-    if (v.is_boolean()) out[k] = v.get<bool>();
-    else if (v.is_string()) out[k] = v.get<std::string>();
-    else if (v.is_number()) out[k] = v.get<double>();
+    if (v.is_boolean())
+      out[k] = v.get<bool>();
+    else if (v.is_string())
+      out[k] = v.get<std::string>();
+    else if (v.is_number())
+      out[k] = v.get<double>();
   }
   return out;
 }
@@ -667,8 +682,10 @@ Study study_from_document(const Document& doc, std::string text, const StudyOpti
   if (auto it = root.find("study"); it == root.end()) {
     c.add("", "missing required key 'study' (the study's name: letters, digits, '_', '.', '-')");
   } else if (!it->is_string() || !is_safe_study_name(it->get<std::string>())) {
-    c.add("/study", "key 'study': expected a name of 1 to 100 characters from A-Z a-z 0-9 _ . - not starting with "
-                    "'.' or '-' (no path separators), got " + describe(*it));
+    c.add("/study",
+          "key 'study': expected a name of 1 to 100 characters from A-Z a-z 0-9 _ . - not starting with "
+          "'.' or '-' (no path separators), got " +
+              describe(*it));
   } else {
     study.name = it->get<std::string>();
   }
@@ -683,8 +700,10 @@ Study study_from_document(const Document& doc, std::string text, const StudyOpti
     if (auto it = root.find(k); it != root.end()) {
       if (!it->is_object())
         c.add(std::string("/") + k, std::string("key '") + k + "': expected a mapping, got " + describe(*it));
-      else if (std::string(k) == "fit") study.fit = *it;
-      else study.exclude = *it;
+      else if (std::string(k) == "fit")
+        study.fit = *it;
+      else
+        study.exclude = *it;
     }
   }
 
@@ -728,8 +747,10 @@ Study study_from_document(const Document& doc, std::string text, const StudyOpti
   if (study.fit.is_object()) parse_fit(c, study.fit, d, study);
   if (study.exclude.is_object()) parse_exclude(c, study.exclude, study);
   if (auto it = root.find("convergence"); it != root.end()) {
-    if (!it->is_object()) c.add("/convergence", "key 'convergence': expected a mapping, got " + describe(*it));
-    else parse_convergence(c, *it, study);
+    if (!it->is_object())
+      c.add("/convergence", "key 'convergence': expected a mapping, got " + describe(*it));
+    else
+      parse_convergence(c, *it, study);
   }
   if (!c.empty()) c.raise();
   expand(c, *decls, study);

@@ -97,6 +97,10 @@ pid_t spawn_worker(const PoolOptions& o, const Claim& c) {
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
   if (pid == 0) {
+    // Default dispositions first: a death signal arriving before exec must end the child, not
+    // set the coordinator's stop flag in this copy of it (the worker installs its own handlers).
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
     ::prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (::getppid() != parent) ::_exit(3);  // the coordinator died already
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
@@ -120,9 +124,6 @@ pid_t spawn_worker(const PoolOptions& o, const Claim& c) {
     // needs. Measured (BM_WholeStep/10648/2): idle 18.3 ms passive against 19.2 ms default; with
     // the other core busy 32.9 ms against 43.0 ms. Results do not depend on it.
     ::setenv("OMP_WAIT_POLICY", "passive", 0);
-    // Default dispositions for the worker; it installs its own.
-    signal(SIGINT, SIG_DFL);
-    signal(SIGTERM, SIG_DFL);
     std::vector<std::string> args = {"fracsph", "run-job", o.dir, c.id, c.token, "--checkpoint-every", every};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
@@ -263,7 +264,7 @@ std::string finish(Store& store, const PoolOptions& o, const Running& r, int sta
     settle_checkpoint(o.dir, r.id, (*file)["result"].value("status", "failed"));
   } else if (!r.timed_out && WIFEXITED(status) && WEXITSTATUS(status) == kExitDiskFull) {
     reason = "no space left on the disk for its result";
-    store.return_to_pending(r.id, r.token, reason);
+    if (!store.return_to_pending(r.id, r.token, reason)) return "";
     state = "pending";
     disk_full = "job " + r.id.substr(0, 12) + ": " + reason;
   } else if (stopping && !r.timed_out) {
@@ -462,6 +463,7 @@ int run_pool(Store& store, const PoolOptions& o) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
   }
+  if (::isatty(2)) std::cerr << "\n";  // past the progress line
   std::cerr << "fracsph: error: the disk holding " << o.dir << " is full (" << disk_full
             << "): the campaign stopped. Every result stored so far is kept; the jobs that were running "
                "continue from their checkpoints. Free space, then run again: fracsph run "

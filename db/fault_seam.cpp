@@ -1,6 +1,7 @@
 #include "db/fault_seam.hpp"
 
 #include <sqlite3.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <mutex>
@@ -14,8 +15,8 @@ const char* flag_file() {
   return path && *path ? path : nullptr;
 }
 
-// The shim: every file is the default VFS's file, with xWrite (and xTruncate growing nothing)
-// refusing while the fault is on. The wrapped file sits right after our header in the
+// The shim: every file is the default VFS's file, with xWrite refusing (SQLITE_FULL) while the
+// fault is on for the store. The wrapped file sits right after our header in the
 // sqlite3_file block SQLite allocates (szOsFile = ours + the real VFS's).
 struct ShimFile {
   sqlite3_file base;
@@ -62,18 +63,20 @@ int shim_unfetch(sqlite3_file* f, sqlite3_int64 off, void* p) {
   return real_of(f)->pMethods->xUnfetch(real_of(f), off, p);
 }
 
-int shim_open(sqlite3_vfs*, sqlite3_filename name, sqlite3_file* f, int flags, int* out_flags) {
+int shim_open(sqlite3_vfs*, const char* name, sqlite3_file* f, int flags, int* out_flags) {
   auto* s = reinterpret_cast<ShimFile*>(f);
   s->base.pMethods = nullptr;
+  s->real()->pMethods = nullptr;
   const int rc = real_vfs->xOpen(real_vfs, name, s->real(), flags, out_flags);
-  // Only a file the real VFS opened gets our methods (SQLite calls xClose only then).
-  if (rc == SQLITE_OK && s->real()->pMethods) s->base.pMethods = &shim_io;
+  // SQLite calls xClose whenever pMethods is set, even after a failed open: ours is set exactly
+  // when the real file's is, so a half-opened real file is closed too.
+  if (s->real()->pMethods) s->base.pMethods = &shim_io;
   return rc;
 }
 
 void register_shim() {
   real_vfs = sqlite3_vfs_find(nullptr);
-  shim_io.iVersion = 3;
+  shim_io.iVersion = 3;  // as the default (unix) VFS's files: xShm* and xFetch are forwarded
   shim_io.xClose = shim_close;
   shim_io.xRead = shim_read;
   shim_io.xWrite = shim_write;

@@ -185,36 +185,50 @@ TEST(Campaign, JobAboveTheMemoryLimitIsFailedWithReason) {
 #endif
 }
 
+namespace {
+
 // What the job logs say about each job's attempts: how many ended "ok", and every time an
 // attempt was interrupted at step S whether the next attempt continued from its checkpoint at S.
 struct AttemptLog {
   int finished_ok = 0;
   int interrupted = 0;
-  std::vector<std::string> restarts_lost;  // "interrupted after S steps, next attempt started at T"
+  std::vector<std::string> problems;  // "interrupted after S steps, next attempt started at T", ...
 };
 
 AttemptLog attempts_of(const fs::path& log) {
   AttemptLog a;
   std::ifstream in(log);
   std::string line;
-  long interrupted_at = -1;  // the step of the last interrupted attempt's checkpoint, if any
-  bool in_attempt = false;   // an attempt's first line was seen, its continuation line not yet
-  auto started_at = [&](long step) {
-    if (interrupted_at > 0 && step != interrupted_at)
-      a.restarts_lost.push_back("interrupted after " + std::to_string(interrupted_at) +
-                                " steps, next attempt started at " + std::to_string(step));
-    interrupted_at = -1;
+  long interrupted_at = -1;  // the step at which the previous attempt was interrupted (its checkpoint)
+  bool open = false;         // inside an attempt (its first line seen, its last not yet)
+  long expected = -1, started = 0;
+  auto close = [&] {
+    if (open && expected > 0 && started != expected)
+      a.problems.push_back("interrupted after " + std::to_string(expected) + " steps, next attempt started at " +
+                           std::to_string(started));
+    open = false;
+  };
+  auto number_after = [&](std::size_t pos) -> long {
+    try {
+      return std::stol(line.substr(pos));
+    } catch (const std::exception&) {
+      a.problems.push_back("unreadable log line: " + line);
+      return -1;
+    }
   };
   while (std::getline(in, line)) {
     if (line.rfind("fracsph run-job: job ", 0) == 0 && line.find(": scene ") != std::string::npos) {
-      if (in_attempt) started_at(0);  // the previous attempt began without a checkpoint
-      in_attempt = true;
-    } else if (const auto c = line.find(": continuing from checkpoint "); c != std::string::npos) {
-      started_at(std::stol(line.substr(line.rfind(' ') + 1)));
-      in_attempt = false;
+      close();  // the previous attempt ended without its last line (killed)
+      open = true;
+      expected = interrupted_at;
+      interrupted_at = -1;
+      started = 0;
+    } else if (line.find(": continuing from checkpoint ") != std::string::npos) {
+      started = number_after(line.rfind(' ') + 1);
+    } else if (line.find(": checkpoint not usable") != std::string::npos) {
+      started = 0;  // it started afresh after all
     } else if (line.rfind("job ", 0) == 0) {
-      if (in_attempt) started_at(0);
-      in_attempt = false;
+      close();
       // "job ID: STATUS[ (reason)][, guard G] after N steps, T s"
       const auto colon = line.find(": ");
       const auto after = line.rfind(" after ");
@@ -223,13 +237,15 @@ AttemptLog attempts_of(const fs::path& log) {
       if (status == "ok") ++a.finished_ok;
       if (status == "interrupted") {
         ++a.interrupted;
-        interrupted_at = std::stol(line.substr(after + 7));
+        interrupted_at = number_after(after + 7);
       }
     }
   }
-  if (in_attempt) started_at(0);
+  close();
   return a;
 }
+
+}  // namespace
 
 // Kill -9 of the coordinator at 20 random points of a campaign with checkpoints (its workers get
 // SIGTERM from the kernel, write their checkpoints and exit): at the end every job is done
@@ -237,22 +253,25 @@ AttemptLog attempts_of(const fs::path& log) {
 // from another step than its checkpoint's, and the results are those of an uninterrupted run.
 TEST(Campaign, KillNineOfTheCoordinatorAtTwentyPointsThenResumeEqualsUninterrupted) {
   const fs::path d = temp_dir("kill");
-  // 8 jobs of ~50 steps, 20 ms a step: ~5 s of campaign on two workers, longer than 20 kills
-  // take to progress through it.
-  const std::string study =
-      "study: fast\nscene: test_fast\nstop: {end_time: 3.0}\nstep_delay: 0.02\n"
-      "grid:\n  value: [1, 2, 3, 4]\n  radius: [0.6, 0.7]\n";
-  const std::string s = write(d / "s.yaml", study);
-  const std::string ref = (d / "ref").string(), ref2 = (d / "ref2").string(), dir = (d / "c").string();
-  CliRun r = run_fracsph("run " + s + " -j 1 --quiet --dir " + ref);
+  // 8 jobs of ~50 steps, 50 ms a step: ~10 s of campaign on two workers, more than the 20
+  // kills' at most 8 s of coordinator life.
+  const std::string grid = "grid:\n  value: [1, 2, 3, 4]\n  radius: [0.6, 0.7]\n";
+  const std::string s =
+      write(d / "s.yaml", "study: fast\nscene: test_fast\nstop: {end_time: 3.0}\nstep_delay: 0.05\n" + grid);
+  const std::string ref = (d / "ref").string(), dir = (d / "c").string();
+  // The same jobs without the delay on one and on two workers: the same bits.
+  const std::string quick = write(d / "q.yaml", "study: fast\nscene: test_fast\nstop: {end_time: 3.0}\n" + grid);
+  CliRun r = run_fracsph("run " + quick + " -j 1 --quiet --dir " + (d / "q1").string());
   ASSERT_EQ(r.code, 0) << r.output;
-  r = run_fracsph("run " + s + " -j 2 --quiet --dir " + ref2);
+  r = run_fracsph("run " + quick + " -j 2 --quiet --dir " + (d / "q2").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(results_of(d / "q2"), results_of(d / "q1")) << "-j 1 and -j 2 differ";
+  r = run_fracsph("run " + s + " -j 2 --quiet --dir " + ref);
   ASSERT_EQ(r.code, 0) << r.output;
   const Results expected = results_of(ref);
   ASSERT_EQ(expected.size(), 8u);
-  EXPECT_EQ(results_of(ref2), expected) << "-j 1 and -j 2 differ";
 
-  std::mt19937 rng(12345u ^ static_cast<unsigned>(::getpid()));
+  std::mt19937 rng(12345u);  // fixed: a failure can be rerun as it was
   std::uniform_int_distribution<int> ms(60, 400);
   int kills = 0;
   std::string done_at_kills;  // how far the campaign was at each kill, for the failure message
@@ -275,13 +294,15 @@ TEST(Campaign, KillNineOfTheCoordinatorAtTwentyPointsThenResumeEqualsUninterrupt
   EXPECT_EQ(states["done"], 8);
   EXPECT_EQ(states["pending"] + states["running"] + states["failed"], 0);
   EXPECT_EQ(results_of(dir), expected) << "after " << kills << " kills";
-  int interrupted = 0;
+  int interrupted = 0, logs = 0;
   for (const auto& e : fs::directory_iterator(fs::path(dir) / "logs")) {
     const AttemptLog a = attempts_of(e.path());
+    ++logs;
     EXPECT_EQ(a.finished_ok, 1) << e.path().filename() << ": done " << a.finished_ok << " times";
-    for (const auto& lost : a.restarts_lost) ADD_FAILURE() << e.path().filename() << ": " << lost;
+    for (const auto& p : a.problems) ADD_FAILURE() << e.path().filename() << ": " << p;
     interrupted += a.interrupted;
   }
+  EXPECT_EQ(logs, 8);
   EXPECT_GE(interrupted, 10) << "too few attempts were interrupted mid-run to test the checkpoints";
   fs::remove_all(d);
 }

@@ -9,11 +9,11 @@
 
 #include <atomic>
 #include <cerrno>
-#include <cstring>
-#include <functional>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <thread>
 
@@ -112,7 +112,10 @@ void seam_case(const std::string& target) {
   ASSERT_EQ(expected.size(), 6u);
   const fs::path flag = d / "disk_is_full", dir = d / "c";
   const std::string env = "FRACSPH_FAULT_DISK_FULL=" + flag.string();
-  const CliRun full = run_until_full(study, dir, env, [&] { std::ofstream(flag) << target << "\n"; });
+  const CliRun full = run_until_full(study, dir, env, [&] {
+    std::ofstream(flag.string() + ".tmp") << target << "\n";  // whole, then in place: never seen empty
+    fs::rename(flag.string() + ".tmp", flag);
+  });
   expect_full_disk_then_resume(full, dir, expected, study, env, [&] { fs::remove(flag); });
   fs::remove_all(d);
 }
