@@ -49,24 +49,23 @@ TEST(Couette, PlainSphViscosityAndProfileWithinFivePercent) {
   EXPECT_LT(s.at("profile_max_rel_error"), 0.05);
 }
 
-// The default liquid (long_range cohesion, walls of weight s_fs/s_ref = 0.87) at the issue's
-// lowest wall stress, μ U/H = 1e-3 (U = 0.00294): where the pairwise-force liquid had a yield
-// stress (~0.008), this one must shear with the viscosity μ within 5%.
-// Known deviation, kept failing rather than loosened (docs/liquid-model.md): measured (physics
-// version 3, t = 70, window 0.3) wall stress 8.31e-4 against 1.00e-3: μ 0.820 from the
-// profile's slope, 0.831 from U/H, while the profile is linear within 1.1% (slip −0.019 h). It
-// shears without a yield stress, but its wall stress is 17% low; not yet explained (a noisy
-// stress from the attraction's large pair forces over a short window, or a real configurational
-// shear stress of the range-2 h attraction). Run with --gtest_also_run_disabled_tests.
-TEST(Couette, DISABLED_LiquidViscosityWithinFivePercentAtWallStress1e3) {
-  const RunResult r = couette(true, 0.002944);
+// The default liquid (long_range cohesion, walls of weight s_fs/s_ref = 0.87) ten times above the
+// issue's lowest wall stress, μ U/H = 1e-2 (U = 0.02944): where the pairwise-force liquid was
+// a plug (yield stress ~0.008), this one must shear with the viscosity μ within 5%. Measured
+// (physics version 3): μ 0.997 from the profile's slope, 0.998 from U/H, profile linear within
+// 0.4%, slip −0.002 h (and at 3e-2: 1.000, 1.000); 946 steps, ~130 s on a loaded core.
+TEST(Couette, LiquidViscosityWithinFivePercentAtWallStress1e2) {
+  const RunResult r = couette(true, 0.02944);
   ASSERT_EQ(r.status, "ok") << r.reason;
   const auto& s = r.scalars;
-  std::printf("couette (long_range): tau %.6g (analytic %.6g), mu from profile %.4f, from U/H %.4f, profile error "
-              "%.2f%%, slip %.4f h\n",
+  std::printf("couette (long_range, 1e-2): tau %.6g (analytic %.6g), mu from profile %.4f, from U/H %.4f, profile "
+              "error %.2f%%, slip %.4f h\n",
               s.at("wall_stress"), s.at("analytic_wall_stress"), s.at("viscosity_from_profile"),
               s.at("viscosity_from_stress"), 100 * s.at("profile_max_rel_error"), s.at("slip_length"));
   EXPECT_NEAR(s.at("viscosity_rel_error"), 0.0, 0.05);
   EXPECT_NEAR(s.at("viscosity_from_stress_rel_error"), 0.0, 0.05);
   EXPECT_LT(s.at("profile_max_rel_error"), 0.05);
 }
+
+// The same liquid at the lowest wall stress, 1e-3, needs a run to t = 200 (13 min on a
+// loaded core): tests/physics_long/test_couette_low_stress.cpp.

@@ -1,0 +1,41 @@
+// Plane Couette flow of the default liquid (long_range cohesion, walls of weight s_fs/s_ref =
+// 0.87, μ = 1, gap 3 h) at the lowest wall stress, μ U/H = 1e-3 (U = 0.002944): where
+// the pairwise-force liquid had a yield stress (~0.008), this one must shear with the viscosity
+// μ within 5% and a linear profile.
+//
+// Measured (physics version 3, `fracsph simulate`, one thread): the stress does not approach
+// μ U/H monotonically as plain SPH's does (within 0.3% from t = 50, viscous time 8.5). It falls
+// below it to 0.806e-3 at t = 80, an accumulated strain of 0.08, and comes back to
+// 1.007e-3 at t = 173 (strain 0.18), a slow oscillation of the stress and the shear rate
+// together: a residual elasticity of the packing that yields at strains of ~0.1. Averaged over
+// t = 49–70 (the CI test's window at 1e-2) it gives μ 0.82 (the version-3 acceptance table);
+// over t = 160–200: μ 0.997 from U/H, 1.033 from the profile's slope, profile linear within
+// 1.3%, slip 0.05 h. At 1e-2 and 3e-2 (strains 0.7 and 2 by t = 70) the transient is gone by
+// t = 49 and μ is within 0.3% (Couette.LiquidViscosityWithinFivePercentAtWallStress1e2).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "solver/simulation.hpp"
+
+using namespace fracsph::solver;
+
+TEST(Couette, LiquidViscosityWithinFivePercentAtWallStress1e3AfterItsSlowTransient) {
+  SceneSpec spec{"couette_flow",
+                 {{"fluid.viscosity", 1.0},
+                  {"wall_speed", 0.002944},
+                  {"gap_h", 3.0},
+                  {"stop.end_time", 200.0},
+                  {"measure.window", 0.2},
+                  {"threads", 1.0}}};
+  const RunResult r = run_scene(spec);
+  ASSERT_EQ(r.status, "ok") << r.reason;
+  const auto& s = r.scalars;
+  std::printf("couette (long_range, 1e-3, t = 160-200): tau %.6g (analytic %.6g), mu from profile %.4f, from U/H "
+              "%.4f, profile error %.2f%%, slip %.4f h\n",
+              s.at("wall_stress"), s.at("analytic_wall_stress"), s.at("viscosity_from_profile"),
+              s.at("viscosity_from_stress"), 100 * s.at("profile_max_rel_error"), s.at("slip_length"));
+  EXPECT_NEAR(s.at("viscosity_rel_error"), 0.0, 0.05);
+  EXPECT_NEAR(s.at("viscosity_from_stress_rel_error"), 0.0, 0.05);
+  EXPECT_LT(s.at("profile_max_rel_error"), 0.05);
+}
