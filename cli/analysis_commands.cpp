@@ -69,8 +69,11 @@ std::shared_ptr<AnalysisCommands> add_analysis_commands(CLI::App& app) {
   c->exp = app.add_subcommand("export", "write a table of the campaign: the fits, every job's results, ...");
   c->exp->add_option("dir", c->dir, "campaign directory")->required();
   c->exp->add_option("--format", c->format, "csv, json or md")->check(CLI::IsMember({"csv", "json", "md"}));
-  c->exp->add_option("--what", c->what, "fits, results, series, contact-angles, surface-tension or exclusions")
-      ->check(CLI::IsMember({"fits", "results", "series", "contact-angles", "surface-tension", "exclusions"}));
+  c->exp
+      ->add_option("--what", c->what,
+                   "fits, results, series, contact-angles, surface-tension, exclusions or velocities")
+      ->check(CLI::IsMember(
+          {"fits", "results", "series", "contact-angles", "surface-tension", "exclusions", "velocities"}));
   c->exp->add_option("--out", c->out, "output file (default: standard output)");
   c->rep = app.add_subcommand("report", "write DIR/report/: report.md, report.html and the plots (SVG, PNG)");
   c->rep->add_option("dir", c->dir, "campaign directory")->required();
@@ -111,6 +114,7 @@ std::optional<int> run_analysis_command(const AnalysisCommands& a) {
     return with_campaign(a.dir, [&](const CampaignData& c, const std::vector<ScalingFit>& fits) {
       Table t = a.what == "fits"             ? fits_table(fits)
                 : a.what == "exclusions"     ? exclusions_table(fits)
+                : a.what == "velocities"     ? velocities_table(c, fits)
                 : a.what == "results"        ? results_table(c)
                 : a.what == "series"         ? series_table(c)
                 : a.what == "contact-angles" ? contact_angles_table(c)

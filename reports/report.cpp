@@ -31,7 +31,7 @@ std::string fmt(double v, int digits = 4) {
 struct Section {
   std::string title, text;  // text: Markdown paragraphs (no tables; `code` spans only)
   std::vector<Table> tables;
-  std::vector<std::string> plots;    // plot names
+  std::vector<std::string> plots;  // plot names
 };
 
 // The reader's name of a table column (Greek letters, units); the exports keep the field names,
@@ -403,13 +403,28 @@ std::optional<Section> sliding_section(const CampaignData& c, const std::vector<
   for (const auto& j : c.jobs) by_id[j.id] = &j;
   Section s;
   s.title = "Sliding drops and the scaling law (paper Fig. 5, eq. 10)";
+  // How far from the paper: the median Ca / (Bo sin α) of all fitted drops against its 0.0025.
+  std::vector<double> slopes;
+  for (const auto& f : fits)
+    for (const auto& pt : f.points)
+      if (pt.bo_sin_alpha > 0) slopes.push_back(pt.capillary_number / pt.bo_sin_alpha);
+  std::string against_paper;
+  if (!slopes.empty()) {
+    std::sort(slopes.begin(), slopes.end());
+    const std::size_t n = slopes.size();
+    const double med = n % 2 ? slopes[n / 2] : 0.5 * (slopes[n / 2 - 1] + slopes[n / 2]);
+    against_paper = " Here the median Ca/(Bo sin α) of the fitted drops is " + fmt(med, 3) + ", " +
+                    fmt(med / 0.0025, 3) + "× the paper's middle value 0.0025.";
+  }
   s.text =
-      "Ca = μ v / σ with v the terminal front velocity (exponential fit dv/dt = a − λ v), against "
-      "Bo sin α; error bars are ± one standard error of Ca (from that of v). One least-squares line "
+      "Ca = μ v / σ with v the measured front velocity at the end of the run (velocity_last: the "
+      "least-squares slope of the front over the last window at full gravity), against Bo sin α; "
+      "the exponential fit's v∞ is reported beside it (Ca∞, and v_last/v∞ in the velocities table), not "
+      "used. Error bars are ± one standard error of Ca (from that of v). One least-squares line "
       "Ca = γ Bo sin α − Δθ per fluid–solid system, in the colour of its points, 95% intervals from "
       "Student's t. Excluded points are listed with the reason. The paper's drops slide at "
-      "Ca/(Bo sin α) of about 0.002–0.003 (physics.md; dashed); this model at this resolution is 10–15× "
-      "faster (README, \"Known deviations\").";
+      "Ca/(Bo sin α) of about 0.002–0.003 (physics.md; dashed)." +
+      against_paper;
   Plot p{"fig5_scaling",
          "Capillary number against Bo sin α",
          "Bo sin α",
@@ -484,6 +499,7 @@ std::optional<Section> sliding_section(const CampaignData& c, const std::vector<
   s.tables.push_back(std::move(ft));
   Table ex = exclusions_table(fits);
   if (!ex.rows.empty()) s.tables.push_back(std::move(ex));
+  s.tables.push_back(velocities_table(c, fits));
   return s;
 }
 
@@ -501,12 +517,14 @@ std::optional<Section> convergence_section(const CampaignData& c, std::vector<Pl
     s.text += " The three finest levels do not converge monotonically: no Richardson estimate.";
   Table t;
   t.title = "Error against run time";
-  t.columns = {cs->axis, cs->quantity, "relative_error_vs_finest", "relative_error_vs_extrapolated", "wall_seconds", "job"};
+  t.columns = {cs->axis,       cs->quantity, "relative_error_vs_finest", "relative_error_vs_extrapolated",
+               "wall_seconds", "job"};
   Series err;
   err.title = "relative error vs finest";
   for (const auto& l : cs->levels) {
     std::optional<double> vs_ext;
-    if (cs->extrapolated && *cs->extrapolated != 0) vs_ext = std::abs(l.quantity - *cs->extrapolated) / std::abs(*cs->extrapolated);
+    if (cs->extrapolated && *cs->extrapolated != 0)
+      vs_ext = std::abs(l.quantity - *cs->extrapolated) / std::abs(*cs->extrapolated);
     t.add_row({l.axis_value, l.quantity, l.relative_error, number_cell(vs_ext), l.wall_seconds, l.job});
     if (l.relative_error > 0) err.x.push_back(l.wall_seconds), err.y.push_back(l.relative_error);
   }
@@ -694,8 +712,10 @@ ReportOutput write_report(const CampaignData& c, const std::vector<ScalingFit>& 
 
   std::set<std::string> rendered;
   for (const auto& p : plots) {
-    if (auto err = render_plot(p, out.dir)) out.warnings.push_back(*err);
-    else rendered.insert(p.name), out.plots.push_back(p.name);
+    if (auto err = render_plot(p, out.dir))
+      out.warnings.push_back(*err);
+    else
+      rendered.insert(p.name), out.plots.push_back(p.name);
   }
 
   const std::string title = "fracsph report: " + c.study.name;

@@ -1,5 +1,6 @@
 #include "reports/tables.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -36,9 +37,12 @@ std::string short_number(double v) {
 std::string escape_md(const std::string& s) {
   std::string out;
   for (char ch : s) {
-    if (ch == '|') out += "\\|";
-    else if (ch == '\n' || ch == '\r') out += ' ';
-    else out += ch;
+    if (ch == '|')
+      out += "\\|";
+    else if (ch == '\n' || ch == '\r')
+      out += ' ';
+    else
+      out += ch;
   }
   return out;
 }
@@ -46,11 +50,16 @@ std::string escape_md(const std::string& s) {
 std::string escape_html(const std::string& s) {
   std::string out;
   for (char ch : s) {
-    if (ch == '<') out += "&lt;";
-    else if (ch == '>') out += "&gt;";
-    else if (ch == '&') out += "&amp;";
-    else if (ch == '"') out += "&quot;";
-    else out += ch;
+    if (ch == '<')
+      out += "&lt;";
+    else if (ch == '>')
+      out += "&gt;";
+    else if (ch == '&')
+      out += "&amp;";
+    else if (ch == '"')
+      out += "&quot;";
+    else
+      out += ch;
   }
   return out;
 }
@@ -91,9 +100,12 @@ nlohmann::json Table::json() const {
   for (const auto& r : rows) {
     nlohmann::json o = nlohmann::json::object();
     for (std::size_t i = 0; i < r.size(); ++i) {
-      if (std::holds_alternative<double>(r[i])) o[columns[i]] = std::get<double>(r[i]);
-      else if (std::holds_alternative<std::string>(r[i])) o[columns[i]] = std::get<std::string>(r[i]);
-      else o[columns[i]] = nullptr;
+      if (std::holds_alternative<double>(r[i]))
+        o[columns[i]] = std::get<double>(r[i]);
+      else if (std::holds_alternative<std::string>(r[i]))
+        o[columns[i]] = std::get<std::string>(r[i]);
+      else
+        o[columns[i]] = nullptr;
     }
     arr.push_back(std::move(o));
   }
@@ -138,18 +150,29 @@ Table fits_table(const std::vector<ScalingFit>& fits) {
   Table t;
   t.title = "Scaling-law fits: Ca = gamma Bo sin(alpha) - delta_theta (paper eq. 10)";
   const std::string g = fits.empty() ? "group" : fits.front().group_key;
-  t.columns = {g, "static_contact_angle_deg", "static_contact_angle_stderr", "static_contact_angle_unsettled",
-               "gamma", "gamma_stderr", "gamma_ci95", "delta_theta", "delta_theta_stderr", "delta_theta_ci95",
-               "r_squared", "n", "n_excluded", "status"};
+  t.columns = {g,
+               "static_contact_angle_deg",
+               "static_contact_angle_stderr",
+               "static_contact_angle_unsettled",
+               "gamma",
+               "gamma_stderr",
+               "gamma_ci95",
+               "delta_theta",
+               "delta_theta_stderr",
+               "delta_theta_ci95",
+               "r_squared",
+               "n",
+               "n_excluded",
+               "status"};
   for (const auto& f : fits) {
     const auto* l = f.line ? &*f.line : nullptr;
     t.add_row({f.group_value, number_cell(f.static_contact_angle_deg), number_cell(f.static_contact_angle_stderr),
                Cell{static_cast<double>(f.static_contact_angle_unsettled)}, number_cell(f.gamma()),
-               number_cell(l ? l->slope_stderr : std::nullopt),
-               number_cell(l ? l->slope_ci95 : std::nullopt), number_cell(f.delta_theta()),
-               number_cell(l ? l->intercept_stderr : std::nullopt), number_cell(l ? l->intercept_ci95 : std::nullopt),
-               number_cell(l ? std::optional(l->r_squared) : std::nullopt),
-               Cell{static_cast<double>(f.points.size())}, Cell{static_cast<double>(f.excluded.size())}, f.status});
+               number_cell(l ? l->slope_stderr : std::nullopt), number_cell(l ? l->slope_ci95 : std::nullopt),
+               number_cell(f.delta_theta()), number_cell(l ? l->intercept_stderr : std::nullopt),
+               number_cell(l ? l->intercept_ci95 : std::nullopt),
+               number_cell(l ? std::optional(l->r_squared) : std::nullopt), Cell{static_cast<double>(f.points.size())},
+               Cell{static_cast<double>(f.excluded.size())}, f.status});
   }
   return t;
 }
@@ -160,6 +183,72 @@ Table exclusions_table(const std::vector<ScalingFit>& fits) {
   t.columns = {fits.empty() ? "group" : fits.front().group_key, "job", "reason"};
   for (const auto& f : fits)
     for (const auto& e : f.excluded) t.add_row({f.group_value, e.job, e.reason});
+  return t;
+}
+
+std::optional<double> paper_reynolds_max(const std::string& group_key, const std::string& group_value) {
+  if (group_key != "wall.s_fs") return std::nullopt;
+  try {
+    const double s = std::stod(group_value);
+    if (std::abs(s - 0.03) < 1e-9) return 302.0;  // θ = 60° (paper, Sec. IV)
+    if (std::abs(s - 0.05) < 1e-9) return 48.0;   // θ = 25°
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+Table velocities_table(const CampaignData& c, const std::vector<ScalingFit>& fits) {
+  Table t;
+  t.title = "Sliding velocities per system, beside the paper";
+  t.columns = {fits.empty() ? "group" : fits.front().group_key,
+               "drops_done",
+               "steady",
+               "ca_min",
+               "ca_max",
+               "ca_terminal_min",
+               "ca_terminal_max",
+               "median_v_last_over_v_terminal",
+               "re_min",
+               "re_max",
+               "paper_re_max",
+               "re_max_over_paper",
+               "median_ca_over_bo_sin_alpha",
+               "median_over_paper_0.0025"};
+  auto range = [](std::vector<double>& v, bool hi) -> Cell {
+    if (v.empty()) return Cell{};
+    return Cell{hi ? *std::max_element(v.begin(), v.end()) : *std::min_element(v.begin(), v.end())};
+  };
+  auto median = [](std::vector<double> v) -> std::optional<double> {
+    if (v.empty()) return std::nullopt;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  };
+  for (const auto& f : fits) {
+    std::vector<double> ca, ca_inf, re, ratio;
+    int done = 0, steady = 0;
+    for (const auto& j : c.jobs) {
+      if (j.state != "done" || j.value_text(f.group_key) != f.group_value) continue;
+      ++done;
+      if (auto v = j.scalar("steady"); v && *v == 1.0) ++steady;
+      if (auto v = j.scalar("capillary_number"); v && std::isfinite(*v)) ca.push_back(*v);
+      if (auto v = j.scalar("capillary_number_terminal"); v && std::isfinite(*v)) ca_inf.push_back(*v);
+      if (auto v = j.scalar("reynolds_number"); v && std::isfinite(*v)) re.push_back(*v);
+      if (auto v = j.scalar("velocity_last_over_terminal"); v && std::isfinite(*v)) ratio.push_back(*v);
+    }
+    std::vector<double> slope;
+    for (const auto& p : f.points)
+      if (p.bo_sin_alpha > 0) slope.push_back(p.capillary_number / p.bo_sin_alpha);
+    const auto paper = paper_reynolds_max(f.group_key, f.group_value);
+    const std::optional<double> re_hi =
+        re.empty() ? std::nullopt : std::optional(*std::max_element(re.begin(), re.end()));
+    const auto med = median(slope);
+    t.add_row({f.group_value, Cell{static_cast<double>(done)}, Cell{static_cast<double>(steady)}, range(ca, false),
+               range(ca, true), range(ca_inf, false), range(ca_inf, true), number_cell(median(ratio)), range(re, false),
+               number_cell(re_hi), number_cell(paper),
+               number_cell(paper && re_hi ? std::optional(*re_hi / *paper) : std::nullopt), number_cell(med),
+               number_cell(med ? std::optional(*med / 0.0025) : std::nullopt)});
+  }
   return t;
 }
 
@@ -186,8 +275,10 @@ Table results_table(const CampaignData& c) {
   for (const auto& j : c.jobs) {
     std::vector<Cell> row = {j.id, static_cast<double>(j.seq), j.case_name, j.state, j.reason};
     for (const auto& k : keys) {
-      if (auto v = j.number(k)) row.emplace_back(*v);
-      else row.emplace_back(j.value_text(k));
+      if (auto v = j.number(k))
+        row.emplace_back(*v);
+      else
+        row.emplace_back(j.value_text(k));
     }
     row.emplace_back(number_cell(j.wall_seconds > 0 ? std::optional(j.wall_seconds) : std::nullopt));
     row.emplace_back(j.code_version);
@@ -234,8 +325,16 @@ Table contact_angles_table(const CampaignData& c) {
 Table surface_tension_table(const CampaignData& c) {
   Table t;
   t.title = "Surface tension from the virial pressure (Young-Laplace, eqs. 6-7)";
-  t.columns = {"job", "state", "droplet_radius_h", "fluid.s_ff", "droplet_radius", "virial_pressure",
-               "virial_pressure_stderr", "surface_tension", "surface_tension_stderr", "wall_seconds"};
+  t.columns = {"job",
+               "state",
+               "droplet_radius_h",
+               "fluid.s_ff",
+               "droplet_radius",
+               "virial_pressure",
+               "virial_pressure_stderr",
+               "surface_tension",
+               "surface_tension_stderr",
+               "wall_seconds"};
   for (const auto& j : c.jobs) {
     if (j.scene != "zero_gravity_droplet") continue;
     t.add_row({j.id, j.state, number_cell(j.number("droplet_radius_h")), number_cell(j.number("fluid.s_ff")),

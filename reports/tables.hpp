@@ -2,12 +2,11 @@
 // Tables of results and their three text forms: CSV (RFC 4180, numbers round-trip exact),
 // JSON (an array of objects, null for a missing value) and Markdown (a pipe table for a paper,
 // numbers to 6 significant digits). The exported tables of a campaign are built here too.
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "reports/campaign_data.hpp"
 #include "reports/scaling_fit.hpp"
@@ -33,9 +32,17 @@ Cell number_cell(const std::optional<double>& v);  // empty for nullopt and non-
 // Exported tables (`fracsph export DIR --what ...`).
 Table fits_table(const std::vector<ScalingFit>& fits);
 Table exclusions_table(const std::vector<ScalingFit>& fits);
-Table results_table(const CampaignData& c);         // one row per job, every scalar and text
-Table contact_angles_table(const CampaignData& c);  // wall scenes
-Table surface_tension_table(const CampaignData& c); // zero-gravity droplets
+// The sliding velocities per system beside the paper's: for every done drop of the system the
+// ranges of the measured Ca (velocity_last), of Ca from v∞ (capillary_number_terminal) and of Re,
+// the median v_last / v∞, how many were steady, the median Ca / (Bo sin α) of the fitted drops
+// against the paper's 0.002–0.003, and the paper's Re_max where it gives one (302 at θ = 60°,
+// s_fs = 0.03; 48 at θ = 25°, s_fs = 0.05), with Re_max over it.
+Table velocities_table(const CampaignData& c, const std::vector<ScalingFit>& fits);
+// The paper's maximum Reynolds number of its drops at this fluid-solid strength, if it gives one.
+std::optional<double> paper_reynolds_max(const std::string& group_key, const std::string& group_value);
+Table results_table(const CampaignData& c);          // one row per job, every scalar and text
+Table contact_angles_table(const CampaignData& c);   // wall scenes
+Table surface_tension_table(const CampaignData& c);  // zero-gravity droplets
 
 // Formats: "csv" | "json" | "md"; throws std::invalid_argument for anything else.
 std::string render(const Table& t, const std::string& format);

@@ -40,9 +40,12 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char ch = text[i];
     if (quoted) {
-      if (ch == '"' && i + 1 < text.size() && text[i + 1] == '"') field += '"', ++i;
-      else if (ch == '"') quoted = false;
-      else field += ch;
+      if (ch == '"' && i + 1 < text.size() && text[i + 1] == '"')
+        field += '"', ++i;
+      else if (ch == '"')
+        quoted = false;
+      else
+        field += ch;
     } else if (ch == '"') {
       quoted = in_field = true;
     } else if (ch == ',') {
@@ -185,6 +188,10 @@ fs::path synthetic_sliding_campaign(const std::string& name, double noise) {
                              {"front_velocity", 10.0 * ca},
                              {"front_velocity_stderr", 0.5 * std::abs(ca)},
                              {"bond_sin_alpha", x},
+                             // v∞ 25% above the measured velocity, Re = 1000 Ca
+                             {"capillary_number_terminal", 1.25 * ca},
+                             {"velocity_last_over_terminal", 0.8},
+                             {"reynolds_number", 1000.0 * ca},
                              {"bond_number", bo},
                              {"steady", 1.0},
                              {"film_fraction", 0.0},
@@ -383,8 +390,8 @@ TEST(Export, CsvJsonAndMarkdownParseBackToTheSameNumbers) {
         const auto& js = json[r][table.columns[k]];
         if (std::holds_alternative<double>(cell)) {
           const double v = std::get<double>(cell);
-          EXPECT_EQ(std::stod(rows[r + 1][k]), v) << table.columns[k];       // CSV: exact
-          EXPECT_EQ(js.get<double>(), v) << table.columns[k];                // JSON: exact
+          EXPECT_EQ(std::stod(rows[r + 1][k]), v) << table.columns[k];                     // CSV: exact
+          EXPECT_EQ(js.get<double>(), v) << table.columns[k];                              // JSON: exact
           EXPECT_NEAR(std::stod(md_cells[k]), v, 1e-5 * std::abs(v)) << table.columns[k];  // 6 digits
           ++numbers;
         } else if (std::holds_alternative<std::string>(cell)) {
@@ -400,7 +407,9 @@ TEST(Export, CsvJsonAndMarkdownParseBackToTheSameNumbers) {
   }
   // The command line writes the same table, to a file.
   const auto out = dir / "fits.json";
-  ASSERT_EQ(fracsph::testing::run_fracsph("export " + dir.string() + " --what fits --format json --out " + out.string()).code, 0);
+  ASSERT_EQ(
+      fracsph::testing::run_fracsph("export " + dir.string() + " --what fits --format json --out " + out.string()).code,
+      0);
   const auto j = nlohmann::json::parse(slurp(out));
   ASSERT_EQ(j.size(), 2u);
   EXPECT_EQ(j[1]["gamma"].get<double>(), *fits[1].gamma());
@@ -429,6 +438,58 @@ TEST(Report, SlidingPlotHasOneMarkerPerDoneJobAndTheFittedLines) {
   const auto md = slurp(dir / "report" / "report.md");
   EXPECT_NE(md.find("![fig5_scaling](fig5_scaling.png)"), std::string::npos);
   EXPECT_NE(md.find("| 0.03 |"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// The velocities table beside the paper: per system the ranges of the measured Ca, of Ca from
+// v∞ and of Re over its done drops, the paper's Re_max where it gives one (s_fs = 0.03: 302),
+// and the median Ca/(Bo sin α) against 0.0025; the report's text says the same ratio.
+TEST(Report, VelocitiesTableSetsMeasuredAndTerminalCaAndReBesideThePaper) {
+  const auto dir = synthetic_sliding_campaign("velocities", 0.0);
+  const auto r = fracsph::testing::run_fracsph("export " + dir.string() + " --what velocities --format csv");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto rows = parse_csv(r.output);
+  ASSERT_EQ(rows.size(), 3u) << r.output;  // header + two systems
+  const auto& h = rows[0];
+  auto col = [&h](const std::string& name) {
+    const auto it = std::find(h.begin(), h.end(), name);
+    EXPECT_NE(it, h.end()) << name;
+    return static_cast<std::size_t>(it - h.begin());
+  };
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto& row = rows[i];
+    const bool s03 = row[0] == "0.03";
+    const double gamma = s03 ? kGamma3 : kGamma1, delta = s03 ? kDelta3 : kDelta1;
+    // Exact lines: Ca over the grid's Bo sin α, the never-moved drop (1e-6) among the done ones.
+    double lo = 1e300, hi = -1e300;
+    for (double bo : {0.3, 0.6, 0.9, 1.2})
+      for (double a : {20.0, 45.0, 70.0}) {
+        const double ca = gamma * bo * std::sin(a * std::numbers::pi / 180.0) - delta;
+        lo = std::min(lo, ca), hi = std::max(hi, ca);
+      }
+    EXPECT_NEAR(std::stod(row[col("ca_max")]), hi, 1e-12 + 1e-9 * hi) << row[0];
+    EXPECT_NEAR(std::stod(row[col("ca_terminal_max")]), 1.25 * hi, 1e-9 * hi) << row[0];
+    EXPECT_NEAR(std::stod(row[col("re_max")]), 1000.0 * hi, 1e-9 * 1000 * hi) << row[0];
+    EXPECT_NEAR(std::stod(row[col("median_v_last_over_v_terminal")]), 0.8, 1e-12);
+    EXPECT_GE(std::stod(row[col("ca_min")]), 0.0);
+    EXPECT_LE(std::stod(row[col("ca_min")]), lo + 1e-12);
+    if (s03) {
+      EXPECT_EQ(std::stod(row[col("paper_re_max")]), 302.0);
+      EXPECT_NEAR(std::stod(row[col("re_max_over_paper")]), 1000.0 * hi / 302.0, 1e-9);
+    } else {
+      EXPECT_TRUE(row[col("paper_re_max")].empty()) << "the paper gives no Re_max at s_fs = " << row[0];
+    }
+    const double med = std::stod(row[col("median_ca_over_bo_sin_alpha")]);
+    EXPECT_GT(med, 0.5 * gamma);
+    EXPECT_LT(med, gamma);  // Δθ > 0 pulls every Ca/(Bo sin α) below γ
+    EXPECT_NEAR(std::stod(row[col("median_over_paper_0.0025")]), med / 0.0025, 1e-9 * med / 0.0025);
+  }
+  const auto rep = fracsph::testing::run_fracsph("report " + dir.string());
+  ASSERT_EQ(rep.code, 0) << rep.output;
+  const auto md = slurp(dir / "report" / "report.md");
+  EXPECT_NE(md.find("Sliding velocities per system, beside the paper"), std::string::npos);
+  EXPECT_NE(md.find("× the paper's middle value 0.0025"), std::string::npos);
+  EXPECT_EQ(md.find("10–15×"), std::string::npos) << "a fixed claim of the old model";
   fs::remove_all(dir);
 }
 
@@ -540,7 +601,7 @@ TEST(Report, BuildsFromARealCampaignWithOneMarkerPerDoneJob) {
                                         "stop: {end_time: 8}\ngrid:\n  droplet_radius_h: [1.2, 1.4, 1.6]\n";
   }
   const auto run = fracsph::testing::run_fracsph("run " + (dir / "tiny.yaml").string() + " -j 2 --quiet --dir " +
-                                        (dir / "c").string());
+                                                 (dir / "c").string());
   ASSERT_EQ(run.code, 0) << run.output;
   const auto rep = fracsph::testing::run_fracsph("report " + (dir / "c").string());
   ASSERT_EQ(rep.code, 0) << rep.output;
@@ -567,9 +628,10 @@ TEST(Convergence, RichardsonRecoversOrderAndLimitOfAKnownSeries) {
   // q(R) = 0.25 - 0.4 (1/R)^2 on R = 2, 3, 4.5 (unequal ratios): order 2 and the limit 0.25.
   const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "conv");
   {
-    std::ofstream(dir / "study.yaml") << "study: conv\nscene: zero_gravity_droplet\n"
-                                         "grid:\n  droplet_radius_h: [2, 3, 4.5]\n"
-                                         "convergence: {quantity: surface_tension, axis: droplet_radius_h, finest: max}\n";
+    std::ofstream(dir / "study.yaml")
+        << "study: conv\nscene: zero_gravity_droplet\n"
+           "grid:\n  droplet_radius_h: [2, 3, 4.5]\n"
+           "convergence: {quantity: surface_tension, axis: droplet_radius_h, finest: max}\n";
   }
   const auto study = campaign::load_study((dir / "study.yaml").string());
   ASSERT_TRUE(study.convergence);

@@ -13,7 +13,8 @@ TEST(ShippedStudies, AllValidWithTheirJobCounts) {
   const std::map<std::string, std::size_t> expected = {{"quick-demo.yaml", 6},
                                                        {"fig2-surface-tension.yaml", 7},
                                                        {"fig4-contact-angles.yaml", 21},
-                                                       {"fig5-sliding-drops.yaml", 405}};
+                                                       {"fig5-sliding-drops.yaml", 405},
+                                                       {"fig5-sliding-drops-by-radius.yaml", 12}};
   std::size_t seen = 0;
   for (const auto& e : fs::directory_iterator(fs::path(FRACSPH_SOURCE_DIR) / "studies")) {
     if (e.path().extension() != ".yaml") continue;
