@@ -113,6 +113,7 @@ std::size_t Store::insert_jobs(const Study& st) {
     for (const auto& [k, v] : j.spec.values) keys.insert(k);
   refresh_view_for(keys, {});
   t.commit();
+  view_committed();
   return added;
 }
 
@@ -304,12 +305,21 @@ bool Store::ingest(const std::string& id, const nlohmann::json& file, int max_at
   }
   if (also) also(db_, state);
   t.commit();
+  view_committed();
   if (new_state) *new_state = state;
   return true;
 }
 
+void Store::view_committed() { view_pending_ = false; }
+
 void Store::refresh_view_for(const std::set<std::string>& param_keys, const std::set<std::string>& result_names) {
+  // A cache updated in a transaction that then rolled back (view_committed() not reached) may
+  // name columns the view lacks: read it again from the database.
+  if (view_pending_) view_known_ = false;
+  view_pending_ = true;
   if (!view_known_) {
+    view_params_.clear();
+    view_results_.clear();
     auto p = db_.prepare("SELECT DISTINCT e.key FROM jobs, json_each(jobs.params) AS e");
     while (p.step()) view_params_.insert(p.text(0));
     auto r = db_.prepare("SELECT DISTINCT name FROM results WHERE value IS NOT NULL");

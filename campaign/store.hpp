@@ -7,12 +7,11 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "campaign/study.hpp"
 #include "db/sqlite.hpp"
@@ -103,6 +102,8 @@ class Store {
 
   db::Database db_;
   bool view_known_ = false;
+  bool view_pending_ = false;  // the cache was updated in a transaction not yet known committed
+  void view_committed();
   std::set<std::string> view_params_, view_results_;
 };
 

@@ -360,11 +360,15 @@ void expand(Checker& c, const std::vector<solver::ParamDecl>& decls, Study& stud
       }
       continue;
     }
-    if (auto why = end_time_before_setup(job.spec.scene, resolved); why && reported < kMaxReportedJobErrors) {
+    if (auto why = end_time_before_setup(job.spec.scene, resolved)) {
       auto it = pointer_of.find("stop.end_time");
       c.add(it != pointer_of.end() ? it->second : json_pointer_of_key("stop.end_time"),
             "job #" + std::to_string(n + 1) + " (" + point + "): " + *why);
-      ++reported;
+      if (++reported >= kMaxReportedJobErrors) {
+        c.add_raw(c.doc().path + ": (further jobs not checked after " + std::to_string(kMaxReportedJobErrors) +
+                  " errors)");
+        return;
+      }
       continue;
     }
     if (study.case_factor < study.factors.size()) {

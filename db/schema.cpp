@@ -229,6 +229,7 @@ void migrate_to(Database& db, int target) {
     // it (the pragma is a no-op inside a transaction), checked before the commit.
     const bool rebuild = db.user_version() == 4 && steps.size() > 4;
     if (rebuild) db.exec("PRAGMA foreign_keys=OFF");
+    bool again = false;
     try {
       Transaction t(db);
       const int v = db.user_version();  // re-read under the write lock: another process may have migrated
@@ -236,22 +237,29 @@ void migrate_to(Database& db, int target) {
         if (rebuild) db.exec("PRAGMA foreign_keys=ON");
         return;
       }
-      db.exec(steps[static_cast<std::size_t>(v)]);
-      // A campaign of an older version gets the view of its own jobs and results at once.
-      if (v + 1 == 4 || v + 1 == 5) refresh_job_results_view(db);
-      if (v + 1 == 5) {
-        auto check = db.prepare("PRAGMA foreign_key_check");
-        if (check.step())
-          throw Error(
-              db.path() + ": migration to schema 5: a row of table " + check.text(0) + " references a missing job", 0);
+      // Another process migrated between the read above and the lock, so the foreign-key pragma
+      // was decided for another step: roll back (t is not committed) and decide again.
+      again = (v == 4) != rebuild;
+      if (!again) {
+        db.exec(steps[static_cast<std::size_t>(v)]);
+        // A campaign of an older version gets the view of its own jobs and results at once.
+        if (v + 1 == 4 || v + 1 == 5) refresh_job_results_view(db);
+        if (v + 1 == 5) {
+          auto check = db.prepare("PRAGMA foreign_key_check");
+          if (check.step())
+            throw Error(
+                db.path() + ": migration to schema 5: a row of table " + check.text(0) + " references a missing job",
+                0);
+        }
+        db.set_user_version(v + 1);
+        t.commit();
       }
-      db.set_user_version(v + 1);
-      t.commit();
     } catch (...) {
       if (rebuild) db.exec("PRAGMA foreign_keys=ON");
       throw;
     }
     if (rebuild) db.exec("PRAGMA foreign_keys=ON");
+    if (again) continue;
   }
 }
 

@@ -1,12 +1,12 @@
 // The command line as a user meets it: exit codes, error messages, result files.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "tests/support/run_fracsph.hpp"
@@ -99,6 +99,19 @@ TEST(Cli, EndTimeWithinTheSetUpIsRefusedNamingKeysAndBound) {
   EXPECT_NE(r.output.find("job #2 (relax.time=60): key 'stop.end_time': 50 ends the run"), std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(d / "c"));
+  // Past the error limit (5 jobs reported) the rest are not checked, and the output says so.
+  write(d / "many.yaml",
+        "study: short\nscene: zero_gravity_droplet\nstop: {end_time: 5}\ngrid:\n  relax.time: [10, 20, 30, 40, 50, 60, "
+        "70]\n");
+  r = run_fracsph("run " + (d / "many.yaml").string() + " --dir " + (d / "c2").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  std::size_t jobs_named = 0;
+  for (std::size_t at = r.output.find("): key 'stop.end_time'"); at != std::string::npos;
+       at = r.output.find("): key 'stop.end_time'", at + 1))
+    ++jobs_named;
+  EXPECT_EQ(jobs_named, 5u) << r.output;
+  EXPECT_NE(r.output.find("(further jobs not checked after 5 errors)"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d / "c2"));
   fs::remove_all(d);
 }
 

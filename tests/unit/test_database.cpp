@@ -2,6 +2,7 @@
 // database of the quick-demo study, and the view job_results on a migrated older database.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -128,5 +129,37 @@ TEST(Database, MigratingAVersion3CampaignAddsTheViewOfItsJobs) {
   EXPECT_TRUE(q.is_null(3));
   EXPECT_TRUE(q.is_null(4));
   EXPECT_FALSE(q.step());
+  fs::remove_all(d);
+}
+
+// A result name first seen in a transaction that rolls back must still become a column when it
+// next arrives: the store's cache of the view's columns forgets what a rolled-back transaction
+// added (it once kept it, and the view lacked the column until another new name came).
+TEST(Database, ViewGetsAColumnFirstSeenInARolledBackTransaction) {
+  const fs::path d = fracsph::testing::scratch_dir("fracsph_database", "rollback");
+  const std::string s = (d / "s.yaml").string();
+  std::ofstream(s) << "study: v\nscene: test_fast\ngrid:\n  value: [1, 2]\n";
+  const Study study = load_study(s);
+  Store store((d / "campaign.db").string());
+  store.add_study_version(study);
+  store.insert_jobs(study);
+  auto file = [](const std::string& token) {
+    return nlohmann::json{{"token", token}, {"result", {{"status", "ok"}, {"brand_new_result", 4.5}}}};
+  };
+  auto a = store.claim_next(60);
+  ASSERT_TRUE(a);
+  EXPECT_THROW(
+      store.ingest(a->id, file(a->token), 1, nullptr,
+                   [](fracsph::db::Database&, const std::string&) { throw std::runtime_error("rolled back"); }),
+      std::runtime_error);
+  auto cols = fracsph::db::job_results_columns(store.db());
+  EXPECT_EQ(std::count(cols.begin(), cols.end(), "brand_new_result"), 0) << "the rollback kept a column";
+  EXPECT_TRUE(store.ingest(a->id, file(a->token), 1));
+  cols = fracsph::db::job_results_columns(store.db());
+  EXPECT_EQ(std::count(cols.begin(), cols.end(), "brand_new_result"), 1);
+  auto q = store.db().prepare("SELECT brand_new_result FROM job_results WHERE job = ?");
+  q.bind(1, a->id);
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.real(0), 4.5);
   fs::remove_all(d);
 }
