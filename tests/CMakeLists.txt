@@ -24,6 +24,10 @@ foreach(suite ${suites})
   string(TOUPPER ${suite} SUITE)
   add_executable(${target} ${FRACSPH_${SUITE}_TESTS})
   target_link_libraries(${target} PRIVATE fracsph_campaign fracsph_reports GTest::gtest GTest::gtest_main fracsph_warnings)
+  # The tests' own code only sets up, calls the libraries (built with the build type's flags)
+  # and compares: -O1 halves its compile time against -O3 (test_analysis.cpp: 12.8 s against
+  # 21.3 s), which is most of CI's build time, without changing what the libraries compute.
+  target_compile_options(${target} PRIVATE -O1)
   target_compile_definitions(${target} PRIVATE
     FRACSPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     FRACSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
