@@ -78,23 +78,6 @@ std::string display_column(const std::string& c) {
   return it == names.end() ? c : it->second;
 }
 
-std::string escape_html(const std::string& s) {
-  std::string out;
-  for (char ch : s) {
-    if (ch == '<')
-      out += "&lt;";
-    else if (ch == '>')
-      out += "&gt;";
-    else if (ch == '&')
-      out += "&amp;";
-    else if (ch == '"')
-      out += "&quot;";
-    else
-      out += ch;
-  }
-  return out;
-}
-
 // The report's Markdown as HTML: escaped text with `code` spans (all the report's prose uses).
 std::string inline_html(const std::string& md) {
   std::string out;

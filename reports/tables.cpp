@@ -47,6 +47,15 @@ std::string escape_md(const std::string& s) {
   return out;
 }
 
+std::string display(const Cell& c) {
+  if (std::holds_alternative<double>(c)) return short_number(std::get<double>(c));
+  return exact(c);
+}
+
+Cell text_cell(const std::optional<std::string>& s) { return s ? Cell{*s} : Cell{}; }
+
+}  // namespace
+
 std::string escape_html(const std::string& s) {
   std::string out;
   for (char ch : s) {
@@ -63,15 +72,6 @@ std::string escape_html(const std::string& s) {
   }
   return out;
 }
-
-std::string display(const Cell& c) {
-  if (std::holds_alternative<double>(c)) return short_number(std::get<double>(c));
-  return exact(c);
-}
-
-Cell text_cell(const std::optional<std::string>& s) { return s ? Cell{*s} : Cell{}; }
-
-}  // namespace
 
 Cell number_cell(const std::optional<double>& v) {
   if (!v || !std::isfinite(*v)) return Cell{};

@@ -28,6 +28,7 @@ struct Table {
 };
 
 Cell number_cell(const std::optional<double>& v);  // empty for nullopt and non-finite
+std::string escape_html(const std::string& s);     // <, >, & and " as entities
 
 // Exported tables (`fracsph export DIR --what ...`).
 Table fits_table(const std::vector<ScalingFit>& fits);

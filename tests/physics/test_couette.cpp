@@ -11,6 +11,7 @@
 #include <cstdio>
 
 #include "solver/simulation.hpp"
+#include "tests/support/couette_checks.hpp"
 
 using namespace fracsph::solver;
 
@@ -55,16 +56,7 @@ TEST(Couette, PlainSphViscosityAndProfileWithinFivePercent) {
 // (physics version 3): μ 0.997 from the profile's slope, 0.998 from U/H, profile linear within
 // 0.4%, slip −0.002 h (and at 3e-2: 1.000, 1.000); 946 steps, ~130 s on a loaded core.
 TEST(Couette, LiquidViscosityWithinFivePercentAtWallStress1e2) {
-  const RunResult r = couette(true, 0.02944);
-  ASSERT_EQ(r.status, "ok") << r.reason;
-  const auto& s = r.scalars;
-  std::printf("couette (long_range, 1e-2): tau %.6g (analytic %.6g), mu from profile %.4f, from U/H %.4f, profile "
-              "error %.2f%%, slip %.4f h\n",
-              s.at("wall_stress"), s.at("analytic_wall_stress"), s.at("viscosity_from_profile"),
-              s.at("viscosity_from_stress"), 100 * s.at("profile_max_rel_error"), s.at("slip_length"));
-  EXPECT_NEAR(s.at("viscosity_rel_error"), 0.0, 0.05);
-  EXPECT_NEAR(s.at("viscosity_from_stress_rel_error"), 0.0, 0.05);
-  EXPECT_LT(s.at("profile_max_rel_error"), 0.05);
+  fracsph::testing::expect_couette_viscosity_within_five_percent(couette(true, 0.02944), "long_range, 1e-2");
 }
 
 // The same liquid at the lowest wall stress, 1e-3, needs a run to t = 200 (13 min on a

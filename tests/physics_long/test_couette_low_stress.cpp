@@ -14,9 +14,8 @@
 // t = 49 and μ is within 0.3% (Couette.LiquidViscosityWithinFivePercentAtWallStress1e2).
 #include <gtest/gtest.h>
 
-#include <cstdio>
-
 #include "solver/simulation.hpp"
+#include "tests/support/couette_checks.hpp"
 
 using namespace fracsph::solver;
 
@@ -28,14 +27,5 @@ TEST(Couette, LiquidViscosityWithinFivePercentAtWallStress1e3AfterItsSlowTransie
                   {"stop.end_time", 200.0},
                   {"measure.window", 0.2},
                   {"threads", 1.0}}};
-  const RunResult r = run_scene(spec);
-  ASSERT_EQ(r.status, "ok") << r.reason;
-  const auto& s = r.scalars;
-  std::printf("couette (long_range, 1e-3, t = 160-200): tau %.6g (analytic %.6g), mu from profile %.4f, from U/H "
-              "%.4f, profile error %.2f%%, slip %.4f h\n",
-              s.at("wall_stress"), s.at("analytic_wall_stress"), s.at("viscosity_from_profile"),
-              s.at("viscosity_from_stress"), 100 * s.at("profile_max_rel_error"), s.at("slip_length"));
-  EXPECT_NEAR(s.at("viscosity_rel_error"), 0.0, 0.05);
-  EXPECT_NEAR(s.at("viscosity_from_stress_rel_error"), 0.0, 0.05);
-  EXPECT_LT(s.at("profile_max_rel_error"), 0.05);
+  fracsph::testing::expect_couette_viscosity_within_five_percent(run_scene(spec), "long_range, 1e-3, t = 160-200");
 }

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "campaign/store.hpp"
+#include "tests/support/campaign_results.hpp"
 #include "tests/support/run_fracsph.hpp"
 
 namespace fs = std::filesystem;
@@ -45,21 +46,8 @@ std::string write(const fs::path& p, const std::string& text) {
   return p.string();
 }
 
-using Results = std::map<std::string, std::map<std::string, std::string>>;  // job -> name -> value
-
-// Every result (but wall time) and every series value of a campaign, as text.
-Results results_of(const fs::path& dir) {
-  Store s((dir / "campaign.db").string(), true);
-  Results out;
-  auto q = s.db().prepare("SELECT job, name, COALESCE(printf('%.17g', value), text, 'null') FROM results");
-  while (q.step())
-    if (q.text(1) != "wall_seconds") {
-      EXPECT_TRUE(out[q.text(0)].emplace(q.text(1), q.text(2)).second) << "a result twice";
-    }
-  auto ser = s.db().prepare("SELECT job, sample, \"column\", printf('%.17g', value) FROM series");
-  while (ser.step()) out[ser.text(0)]["series:" + std::to_string(ser.int64(1)) + ":" + ser.text(2)] = ser.text(3);
-  return out;
-}
+using fracsph::testing::Results;
+using fracsph::testing::results_of;
 
 std::map<std::string, std::int64_t> states_of(const fs::path& dir) {
   Store s((dir / "campaign.db").string(), true);
@@ -253,8 +241,8 @@ AttemptLog attempts_of(const fs::path& log) {
 // from another step than its checkpoint's, and the results are those of an uninterrupted run.
 TEST(Campaign, KillNineOfTheCoordinatorAtTwentyPointsThenResumeEqualsUninterrupted) {
   const fs::path d = temp_dir("kill");
-  // 8 jobs of ~50 steps, 50 ms a step: ~10 s of campaign on two workers, more than the 20
-  // kills' at most 8 s of coordinator life.
+  // 8 jobs of ~50 steps, 50 ms a step: ~10 s of campaign on two workers, more than the 20 kills
+  // (60-400 ms each) take to progress through it.
   const std::string grid = "grid:\n  value: [1, 2, 3, 4]\n  radius: [0.6, 0.7]\n";
   const std::string s =
       write(d / "s.yaml", "study: fast\nscene: test_fast\nstop: {end_time: 3.0}\nstep_delay: 0.05\n" + grid);
@@ -275,7 +263,15 @@ TEST(Campaign, KillNineOfTheCoordinatorAtTwentyPointsThenResumeEqualsUninterrupt
   std::uniform_int_distribution<int> ms(60, 400);
   int kills = 0;
   std::string done_at_kills;  // how far the campaign was at each kill, for the failure message
-  for (int round = 0; round < 60 && kills < 20; ++round) {
+  // At least 20 kills, and enough of them with workers mid-run to test the checkpoints (on a
+  // loaded machine many kills land while a coordinator is still starting).
+  auto interrupted_so_far = [&dir] {
+    int n = 0;
+    if (fs::exists(fs::path(dir) / "logs"))
+      for (const auto& e : fs::directory_iterator(fs::path(dir) / "logs")) n += attempts_of(e.path()).interrupted;
+    return n;
+  };
+  for (int round = 0; round < 100 && (kills < 20 || interrupted_so_far() < 10); ++round) {
     const pid_t pid = spawn({"fracsph", "run", s, "-j", "2", "--quiet", "--checkpoint-every", "5", "--dir", dir});
     std::this_thread::sleep_for(std::chrono::milliseconds(ms(rng)));
     int status = 0;
@@ -287,7 +283,7 @@ TEST(Campaign, KillNineOfTheCoordinatorAtTwentyPointsThenResumeEqualsUninterrupt
     if (fs::exists(fs::path(dir) / "campaign.db")) done_at_kills += " " + std::to_string(states_of(dir)["done"]);
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0) break;  // finished before it was killed
   }
-  EXPECT_EQ(kills, 20) << "the campaign finished after " << kills << " kills; done jobs at each:" << done_at_kills;
+  EXPECT_GE(kills, 20) << "the campaign finished after " << kills << " kills; done jobs at each:" << done_at_kills;
   r = run_fracsph("run " + s + " -j 2 --quiet --checkpoint-every 5 --dir " + dir);
   ASSERT_EQ(r.code, 0) << r.output;
   auto states = states_of(dir);
@@ -303,7 +299,8 @@ TEST(Campaign, KillNineOfTheCoordinatorAtTwentyPointsThenResumeEqualsUninterrupt
     interrupted += a.interrupted;
   }
   EXPECT_EQ(logs, 8);
-  EXPECT_GE(interrupted, 10) << "too few attempts were interrupted mid-run to test the checkpoints";
+  EXPECT_GE(interrupted, 10) << "too few attempts were interrupted mid-run to test the checkpoints (" << kills
+                             << " kills; done jobs at each:" << done_at_kills << ")";
   fs::remove_all(d);
 }
 

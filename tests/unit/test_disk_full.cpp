@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "campaign/store.hpp"
+#include "tests/support/campaign_results.hpp"
 #include "tests/support/run_fracsph.hpp"
 
 namespace fs = std::filesystem;
@@ -32,16 +33,8 @@ const char* kStudy =
     "study: full\nscene: test_fast\nstop: {end_time: 3.0}\nstep_delay: 0.02\n"
     "grid:\n  value: [1, 2, 3]\n  radius: [0.6, 0.7]\n";
 
-using Results = std::map<std::string, std::map<std::string, std::string>>;  // job -> name -> value
-
-Results results_of(const fs::path& dir) {
-  Store s((dir / "campaign.db").string(), true);
-  Results out;
-  auto q = s.db().prepare("SELECT job, name, COALESCE(printf('%.17g', value), text, 'null') FROM results");
-  while (q.step())
-    if (q.text(1) != "wall_seconds") out[q.text(0)][q.text(1)] = q.text(2);
-  return out;
-}
+using fracsph::testing::Results;
+using fracsph::testing::results_of;
 
 long long done_of(const fs::path& dir) {
   if (!fs::exists(dir / "campaign.db")) return 0;
