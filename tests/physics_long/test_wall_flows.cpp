@@ -1,9 +1,13 @@
 // Wall validation against analytic flows (issue: "Walls and wetting"; Morris 1997):
 // body-force Poiseuille flow between two walls and a Nusselt film on an inclined wall.
 //
-// Known deviations, kept as they are rather than loosened (README, "Known deviations"); run them
-// with --gtest_also_run_disabled_tests. Measured (gap 4.12 h, μ = 1, g = 2e-4, t = 400 ≈ 6 viscous
-// times, zero-velocity wall):
+// Measured on physics version 3 (the long_range liquid, extrapolated walls, gap 4 h, μ = 1,
+// t = 300, `fracsph simulate`, one thread; 4078 steps, 4046 fluid particles): g = 1e-4, where the
+// pairwise-force liquid did not flow at all, mean speed −0.07% against the analytic one, profile
+// within 0.8%, slip 0.006 h (the mean still rising by 0.1% over the last 20 time units).
+//
+// Version 2 (the pairwise-force liquid; gap 4.12 h, μ = 1, g = 2e-4, t = 400 ≈ 6 viscous times,
+// zero-velocity wall), for the record:
 //  - with the pairwise force (s_ff = s_fs = 0.05) the profile is a plug: u ≈ 0.010 flat from
 //    z = 0.8 h to 3.3 h against the parabola's 0.0166 maximum; mean speed −34%, profile error 40%.
 //    The lattice liquid held together by the pairwise force resists shear like a solid and slides
