@@ -4,7 +4,9 @@
 // Measured on physics version 3 (the long_range liquid, extrapolated walls, gap 4 h, μ = 1,
 // t = 300, `fracsph simulate`, one thread; 4078 steps, 4046 fluid particles): g = 1e-4, where the
 // pairwise-force liquid did not flow at all, mean speed −0.07% against the analytic one, profile
-// within 0.8%, slip 0.006 h (the mean still rising by 0.1% over the last 20 time units).
+// within 0.8%, slip 0.006 h (the mean still rising by 0.1% over the last 20 time units);
+// g = 1.6e-3: mean −0.21%, profile within 0.7%, slip 0.004 h, Mach 0.13. The Nusselt film: not
+// run on version 3.
 //
 // Version 2 (the pairwise-force liquid; gap 4.12 h, μ = 1, g = 2e-4, t = 400 ≈ 6 viscous times,
 // zero-velocity wall), for the record:
