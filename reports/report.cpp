@@ -392,13 +392,9 @@ std::optional<Section> sliding_section(const CampaignData& c, const std::vector<
     for (const auto& pt : f.points)
       if (pt.bo_sin_alpha > 0) slopes.push_back(pt.capillary_number / pt.bo_sin_alpha);
   std::string against_paper;
-  if (!slopes.empty()) {
-    std::sort(slopes.begin(), slopes.end());
-    const std::size_t n = slopes.size();
-    const double med = n % 2 ? slopes[n / 2] : 0.5 * (slopes[n / 2 - 1] + slopes[n / 2]);
-    against_paper = " Here the median Ca/(Bo sin α) of the fitted drops is " + fmt(med, 3) + ", " +
-                    fmt(med / 0.0025, 3) + "× the paper's middle value 0.0025.";
-  }
+  if (const auto med = median(slopes))
+    against_paper = " Here the median Ca/(Bo sin α) of the fitted drops is " + fmt(*med, 3) + ", " +
+                    fmt(*med / 0.0025, 3) + "× the paper's middle value 0.0025.";
   s.text =
       "Ca = μ v / σ with v the measured front velocity at the end of the run (velocity_last: the "
       "least-squares slope of the front over the last window at full gravity), against Bo sin α; "

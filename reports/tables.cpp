@@ -73,6 +73,13 @@ std::string escape_html(const std::string& s) {
   return out;
 }
 
+std::optional<double> median(std::vector<double> v) {
+  if (v.empty()) return std::nullopt;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 Cell number_cell(const std::optional<double>& v) {
   if (!v || !std::isfinite(*v)) return Cell{};
   return Cell{*v};
@@ -217,12 +224,6 @@ Table velocities_table(const CampaignData& c, const std::vector<ScalingFit>& fit
   auto range = [](std::vector<double>& v, bool hi) -> Cell {
     if (v.empty()) return Cell{};
     return Cell{hi ? *std::max_element(v.begin(), v.end()) : *std::min_element(v.begin(), v.end())};
-  };
-  auto median = [](std::vector<double> v) -> std::optional<double> {
-    if (v.empty()) return std::nullopt;
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
   };
   for (const auto& f : fits) {
     std::vector<double> ca, ca_inf, re, ratio;

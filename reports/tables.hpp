@@ -27,8 +27,9 @@ struct Table {
   [[nodiscard]] std::string html() const;
 };
 
-Cell number_cell(const std::optional<double>& v);  // empty for nullopt and non-finite
-std::string escape_html(const std::string& s);     // <, >, & and " as entities
+Cell number_cell(const std::optional<double>& v);     // empty for nullopt and non-finite
+std::optional<double> median(std::vector<double> v);  // nullopt for none
+std::string escape_html(const std::string& s);        // <, >, & and " as entities
 
 // Exported tables (`fracsph export DIR --what ...`).
 Table fits_table(const std::vector<ScalingFit>& fits);

@@ -56,7 +56,10 @@ TEST(Couette, PlainSphViscosityAndProfileWithinFivePercent) {
 // (physics version 3): μ 0.997 from the profile's slope, 0.998 from U/H, profile linear within
 // 0.4%, slip −0.002 h (and at 3e-2: 1.000, 1.000); 946 steps, ~130 s on a loaded core.
 TEST(Couette, LiquidViscosityWithinFivePercentAtWallStress1e2) {
-  fracsph::testing::expect_couette_viscosity_within_five_percent(couette(true, 0.02944), "long_range, 1e-2");
+  const RunResult r = couette(true, 0.02944);
+  ASSERT_EQ(r.status, "ok") << r.reason;
+  // μ from the profile's slope and from U/H within 5%, the profile linear within 5%.
+  fracsph::testing::expect_couette_viscosity_within_five_percent(r, "long_range, 1e-2");
 }
 
 // The same liquid at the lowest wall stress, 1e-3, needs a run to t = 200 (13 min on a

@@ -27,5 +27,8 @@ TEST(Couette, LiquidViscosityWithinFivePercentAtWallStress1e3AfterItsSlowTransie
                   {"stop.end_time", 200.0},
                   {"measure.window", 0.2},
                   {"threads", 1.0}}};
-  fracsph::testing::expect_couette_viscosity_within_five_percent(run_scene(spec), "long_range, 1e-3, t = 160-200");
+  const RunResult r = run_scene(spec);
+  ASSERT_EQ(r.status, "ok") << r.reason;
+  // μ from the profile's slope and from U/H within 5%, the profile linear within 5%.
+  fracsph::testing::expect_couette_viscosity_within_five_percent(r, "long_range, 1e-3, t = 160-200");
 }
