@@ -155,6 +155,13 @@ int campaign_status(const std::string& dir, bool as_json) {
       j["failures"] = nlohmann::json::array();
       for (const auto& f : failed)
         j["failures"].push_back({{"job", f.id}, {"params", f.params}, {"attempts", f.attempts}, {"reason", f.reason}});
+      if (const StageSummary st = store.stage_summary(); st.setups > 0)
+        j["stages"] = {{"setups", st.setups},
+                       {"setups_by_state", st.setups_by_state},
+                       {"dependants", st.dependants},
+                       {"started_from_setup", st.started_from_setup},
+                       {"simulated_time_saved", st.saved()},
+                       {"simulated_time_unstaged", st.run_time}};
       if (auto sl = slurm::status_json(store)) j["slurm"] = *sl;
       std::cout << j.dump(2) << "\n";
       return kExitOk;
@@ -164,6 +171,7 @@ int campaign_status(const std::string& dir, bool as_json) {
     if (mean > 0) std::cout << "  mean job time: " << mean << " s";
     if (eta >= 0) std::cout << ", ETA " << static_cast<long>(eta) << " s with " << workers << " workers";
     if (mean > 0) std::cout << "\n";
+    if (const StageSummary st = store.stage_summary(); st.setups > 0) std::cout << "  " << describe(st) << "\n";
     if (!failed.empty()) std::cout << "failures:\n";
     for (const auto& f : failed)
       std::cout << "  " << f.id.substr(0, 12) << " " << f.params.dump() << " (" << f.attempts

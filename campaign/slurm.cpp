@@ -396,6 +396,40 @@ std::vector<ArraySpec> split_arrays(std::int64_t n_jobs, std::int64_t max_array_
   return out;
 }
 
+SubmissionPlan plan_submission(const std::vector<PlanJob>& todo, const std::set<std::string>& done_setups,
+                               const std::set<std::string>& awaited_setups, std::int64_t max_array_size,
+                               int max_parallel) {
+  SubmissionPlan plan;
+  std::set<std::string> submitted_setups;
+  for (const auto& j : todo)
+    if (j.stage == "setup") submitted_setups.insert(j.id);
+  std::vector<std::string> first;
+  std::vector<std::string> order;  // set-ups waited on, in order of first need
+  std::map<std::string, std::vector<std::string>> waiting;
+  for (const auto& j : todo) {
+    if (j.stage == "setup" || j.needs.empty() || done_setups.count(j.needs)) {
+      first.push_back(j.id);
+    } else if (submitted_setups.count(j.needs) || awaited_setups.count(j.needs)) {
+      auto& w = waiting[j.needs];
+      if (w.empty()) order.push_back(j.needs);
+      w.push_back(j.id);
+    } else {
+      plan.held.push_back(j.id);
+    }
+  }
+  auto add = [&](const std::vector<std::string>& ids, const std::string& after) {
+    const auto base = static_cast<std::int64_t>(plan.jobs.size());
+    for (auto a : split_arrays(static_cast<std::int64_t>(ids.size()), max_array_size, max_parallel)) {
+      a.offset += base;
+      plan.arrays.push_back({a, after});
+    }
+    plan.jobs.insert(plan.jobs.end(), ids.begin(), ids.end());
+  };
+  add(first, "");
+  for (const auto& setup : order) add(waiting.at(setup), setup);
+  return plan;
+}
+
 std::optional<std::int64_t> parse_max_array_size(const std::string& text) {
   std::istringstream in(text);
   std::string line;
@@ -493,13 +527,28 @@ std::string sbatch_script(const ScriptOptions& o) {
 std::vector<std::string> sbatch_command(const std::string& script_path, const std::string& log_pattern,
                                         const ArraySpec& a, const std::string& dependency) {
   std::vector<std::string> argv = {"sbatch", "--parsable", "--array=" + a.array, "--output=" + log_pattern};
-  if (!dependency.empty()) argv.push_back("--dependency=afterany:" + dependency);
+  if (!dependency.empty()) argv.push_back("--dependency=" + dependency);
+  if (dependency.find("afterok:") != std::string::npos) argv.push_back("--kill-on-invalid-dep=yes");
   argv.push_back(script_path);
   argv.push_back(std::to_string(a.offset));
   return argv;
 }
 
 // ---- submit ---------------------------------------------------------------------------------
+
+namespace {
+// The set-up jobs running in Slurm (an earlier submission) and their tasks, "ARRAY_TASK".
+std::map<std::string, std::string> running_setup_tasks(db::Database& db) {
+  std::map<std::string, std::string> out;
+  auto q = db.prepare(
+      "SELECT t.job, a.slurm_job_id, t.manifest_index - t.array_offset FROM slurm_tasks t "
+      "JOIN jobs j ON j.id = t.job AND j.token = t.token AND j.state = 'running' AND j.stage = 'setup' "
+      "JOIN slurm_arrays a ON a.submission = t.submission AND a.array_offset = t.array_offset "
+      "WHERE a.slurm_job_id IS NOT NULL AND a.slurm_job_id != ''");
+  while (q.step()) out[q.text(0)] = q.text(1) + "_" + std::to_string(q.int64(2));
+  return out;
+}
+}  // namespace
 
 int submit(const SubmitArgs& a) {
   for (const std::string& msg : {check_time_limit(a.time), check_partition(a.partition)})
@@ -544,12 +593,32 @@ int submit(const SubmitArgs& a) {
     for (const auto& [s, c] : before.ingested) collected += c;
     if (!a.quiet && (collected > 0 || !before.vanished.empty())) print_report(before, store, dir);
 
+    store.settle_dependants();  // runs of a set-up that failed fail with its reason
     std::vector<JobRow> todo = store.jobs_in_state("pending");
     if (a.resubmit_failed) {
       auto failed = store.jobs_in_state("failed");
       todo.insert(todo.end(), failed.begin(), failed.end());
       std::sort(todo.begin(), todo.end(), [](const JobRow& x, const JobRow& y) { return x.seq < y.seq; });
     }
+    // Stages: set-ups and ready runs first, each set-up's runs in arrays waiting on its task.
+    std::set<std::string> done_setups;
+    for (const auto& j : store.jobs_in_state("done"))
+      if (j.stage == "setup") done_setups.insert(j.id);
+    const std::map<std::string, std::string> awaited = running_setup_tasks(db);
+    std::set<std::string> awaited_ids;
+    for (const auto& [id, task] : awaited) awaited_ids.insert(id);
+    std::vector<PlanJob> plan_in;
+    for (const auto& j : todo) plan_in.push_back({j.id, j.stage, j.needs});
+    const SubmissionPlan plan = plan_submission(plan_in, done_setups, awaited_ids, max_array, a.max_parallel);
+    {
+      std::map<std::string, JobRow> by_id;
+      for (auto& j : todo) by_id.emplace(j.id, std::move(j));
+      todo.clear();
+      for (const auto& id : plan.jobs) todo.push_back(std::move(by_id.at(id)));
+    }
+    if (!plan.held.empty() && !a.quiet)
+      std::cerr << plan.held.size() << " jobs wait for set-ups that are neither done nor in Slurm; `fracsph slurm "
+                << "submit` again once those are\n";
     if (todo.empty()) {
       const Counts c = store.counts();
       std::cerr << "nothing to submit: " << c.by_state.at("done") << " done, " << c.by_state.at("unstable")
@@ -562,7 +631,8 @@ int submit(const SubmitArgs& a) {
     fs::create_directories(dir + "/results");
     fs::create_directories(dir + "/checkpoints");
     fs::create_directories(dir + "/logs");
-    const auto arrays = split_arrays(static_cast<std::int64_t>(todo.size()), max_array, a.max_parallel);
+    std::vector<ArraySpec> arrays;
+    for (const auto& sa : plan.arrays) arrays.push_back(sa.spec);
     const std::string fracsph_bin = a.fracsph.empty() ? self_path() : fs::absolute(a.fracsph).string();
     nlohmann::json options = {{"partition", a.partition},         {"time", a.time},
                               {"cpus_per_task", a.cpus_per_task}, {"max_parallel", a.max_parallel},
@@ -607,7 +677,11 @@ int submit(const SubmitArgs& a) {
             .bind(4, idx)
             .bind(5, arrays[next_array].offset)
             .run();
-        jobs.push_back({{"job", todo[i].id}, {"token", token}, {"scene", todo[i].scene}, {"params", todo[i].params}});
+        nlohmann::json entry = {
+            {"job", todo[i].id}, {"token", token}, {"scene", todo[i].scene}, {"params", todo[i].params}};
+        if (todo[i].stage != "run") entry["stage"] = todo[i].stage;
+        if (!todo[i].needs.empty()) entry["needs"] = todo[i].needs;
+        jobs.push_back(std::move(entry));
       }
       auto arr = db.prepare("INSERT INTO slurm_arrays(submission, array_offset, count) VALUES (?, ?, ?)");
       for (const auto& ar : arrays) arr.bind(1, submission).bind(2, ar.offset).bind(3, ar.count).run();
@@ -642,11 +716,18 @@ int submit(const SubmitArgs& a) {
     }
     // One sbatch per array. With --max-parallel, each array waits for the previous one
     // (afterany), so that at most M tasks of the submission run at once.
+    // A run that needs a set-up waits on that set-up's own task: ARRAY_TASK of this submission's
+    // set-up arrays (submitted before any that wait on them) or of an earlier submission.
     std::string previous;
     std::vector<std::string> ids;
+    std::map<std::string, std::string> setup_task = awaited;
     for (std::size_t k = 0; k < arrays.size(); ++k) {
-      const auto argv = sbatch_command(dir + "/" + script_rel, dir + "/logs/slurm-%A_%a.out", arrays[k],
-                                       a.max_parallel > 0 ? previous : std::string());
+      std::string dependency;
+      if (const std::string& need = plan.arrays[k].after_setup; !need.empty())
+        dependency = "afterok:" + setup_task.at(need);
+      if (a.max_parallel > 0 && !previous.empty())
+        dependency += (dependency.empty() ? "" : ",") + std::string("afterany:") + previous;
+      const auto argv = sbatch_command(dir + "/" + script_rel, dir + "/logs/slurm-%A_%a.out", arrays[k], dependency);
       const ProcessResult r = run_process(argv);
       std::string id = trim(r.out.substr(0, r.out.find(';')));
       const bool ok =
@@ -667,7 +748,13 @@ int submit(const SubmitArgs& a) {
           .bind(3, arrays[k].offset)
           .run();
       t.commit();
-      ids.push_back(id + " (--array=" + arrays[k].array + ", offset " + std::to_string(arrays[k].offset) + ")");
+      ids.push_back(id + " (--array=" + arrays[k].array + ", offset " + std::to_string(arrays[k].offset) +
+                    (plan.arrays[k].after_setup.empty() ? "" : ", after set-up " + plan.arrays[k].after_setup.substr(0, 10)) +
+                    ")");
+      for (std::int64_t i = 0; i < arrays[k].count; ++i) {
+        const JobRow& j = todo[static_cast<std::size_t>(arrays[k].offset + i)];
+        if (j.stage == "setup") setup_task[j.id] = id + "_" + std::to_string(i);
+      }
       previous = id;
     }
     if (!a.quiet) {
@@ -777,6 +864,8 @@ int run_task(const std::string& dir, const std::string& manifest, std::int64_t o
   task.token = e["token"].get<std::string>();
   task.spec.scene = e["scene"].get<std::string>();
   task.spec.values = values_from_json(e["params"]);
+  task.stage = e.value("stage", "run");
+  task.needs = e.value("needs", "");
   task.series_points = m.value("series_points", 200);
   task.checkpoint_every = checkpoint_every;
   const char* aj = std::getenv("SLURM_ARRAY_JOB_ID");

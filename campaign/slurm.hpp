@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <optional>
 #include <ostream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,28 @@ struct ArraySpec {
 // N < 0 or MAX_ARRAY_SIZE < 1.
 std::vector<ArraySpec> split_arrays(std::int64_t n_jobs, std::int64_t max_array_size, int max_parallel);
 
+// Stages on Slurm (campaign/stages.hpp): the jobs of one submission in manifest order and its
+// arrays. First the set-up jobs and the runs that can start at once (no set-up, or a set-up
+// done), split as split_arrays does; then, per set-up still to run, the runs that need it, in
+// arrays of their own whose tasks wait on that set-up's task (afterok:ARRAY_TASK, the array
+// of after_setup), not on a whole array. Runs whose set-up is neither done nor in TODO nor in
+// AWAITED (set-ups running in Slurm from an earlier submission) are left out (held).
+struct StagedArray {
+  ArraySpec spec;
+  std::string after_setup;  // the set-up job whose task this array's tasks wait on; empty: none
+};
+struct SubmissionPlan {
+  std::vector<std::string> jobs;  // job ids in manifest order
+  std::vector<StagedArray> arrays;
+  std::vector<std::string> held;  // runs left out: their set-up is not done and not submitted
+};
+struct PlanJob {
+  std::string id, stage, needs;
+};
+SubmissionPlan plan_submission(const std::vector<PlanJob>& todo, const std::set<std::string>& done_setups,
+                               const std::set<std::string>& awaited_setups, std::int64_t max_array_size,
+                               int max_parallel);
+
 // MaxArraySize from the text of `scontrol show config`, if present.
 std::optional<std::int64_t> parse_max_array_size(const std::string& scontrol_show_config);
 
@@ -62,7 +85,9 @@ struct ScriptOptions {
 };
 // The sbatch script; its first argument is the array's offset into the manifest.
 std::string sbatch_script(const ScriptOptions& options);
-// argv of the sbatch call for one array (dependency: a Slurm job id, or empty).
+// argv of the sbatch call for one array (DEPENDENCY: Slurm's --dependency value, e.g.
+// "afterany:4242" or "afterok:4242_3,afterany:4243", or empty for none; with an afterok, the
+// array is removed from the queue when its dependency can no longer be met).
 std::vector<std::string> sbatch_command(const std::string& script_path, const std::string& log_pattern,
                                         const ArraySpec& array, const std::string& dependency);
 

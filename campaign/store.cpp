@@ -52,6 +52,9 @@ std::string host_name() {
 Store::Store(const std::string& path, bool read_only)
     : db_(path, read_only ? db::Database::Mode::ReadOnly : db::Database::Mode::ReadWrite) {
   if (!read_only) db::migrate(db_);
+  // A read-only store of a campaign from before stages (schema < 6) reads as one without any.
+  auto s = db_.prepare("SELECT COUNT(*) FROM pragma_table_info('jobs') WHERE name = 'stage'");
+  staged_ = s.step() && s.int64(0) > 0;
 }
 
 std::optional<StudyRecord> Store::latest_study() {
@@ -94,19 +97,29 @@ std::size_t Store::insert_jobs(const Study& st) {
     if (m.step()) base = m.int64(0);
   }
   auto ins = db_.prepare(
-      "INSERT OR IGNORE INTO jobs(id, study, seq, scene, params, state, attempts, created) "
-      "VALUES (?, ?, ?, ?, ?, 'pending', 0, ?)");
+      "INSERT OR IGNORE INTO jobs(id, study, seq, scene, params, state, attempts, created, stage, needs) "
+      "VALUES (?, ?, ?, ?, ?, 'pending', 0, ?, ?, ?)");
   std::size_t added = 0;
   const double now = unix_now();
-  for (const auto& j : st.jobs) {
-    ins.bind(1, j.id)
-        .bind(2, st.name)
-        .bind(3, base + static_cast<std::int64_t>(j.seq))
-        .bind(4, j.spec.scene)
-        .bind(5, values_to_json(j.spec.values).dump())
-        .bind(6, now);
-    ins.run();
-    added += static_cast<std::size_t>(db_.changes());
+  // Set-ups first (they run first), then the runs; a run already stored keeps what it had.
+  const auto n_setups = static_cast<std::int64_t>(st.setups.size());
+  for (const auto* list : {&st.setups, &st.jobs}) {
+    const bool setups = list == &st.setups;
+    for (const auto& j : *list) {
+      ins.bind(1, j.id)
+          .bind(2, st.name)
+          .bind(3, base + static_cast<std::int64_t>(j.seq) + (setups ? 0 : n_setups))
+          .bind(4, j.spec.scene)
+          .bind(5, values_to_json(j.spec.values).dump())
+          .bind(6, now)
+          .bind(7, setups ? "setup" : "run");
+      if (j.needs.empty())
+        ins.bind_null(8);
+      else
+        ins.bind(8, j.needs);
+      ins.run();
+      if (!setups) added += static_cast<std::size_t>(db_.changes());
+    }
   }
   std::set<std::string> keys;
   for (const auto& j : st.jobs)
@@ -134,9 +147,13 @@ void Store::set_meta(const std::string& key, const std::string& value) {
 }
 
 namespace {
-const char* kJobColumns =
-    "id, study, scene, state, COALESCE(token, ''), COALESCE(host, ''), COALESCE(reason, ''), params, attempts, "
-    "COALESCE(worker_pid, 0), COALESCE(lease_expiry, 0), COALESCE(started, 0), COALESCE(finished, 0), seq";
+std::string job_columns(bool staged) {
+  return std::string(
+             "id, study, scene, state, COALESCE(token, ''), COALESCE(host, ''), COALESCE(reason, ''), params, "
+             "attempts, COALESCE(worker_pid, 0), COALESCE(lease_expiry, 0), COALESCE(started, 0), "
+             "COALESCE(finished, 0), seq, ") +
+         (staged ? "stage, COALESCE(needs, '')" : "'run', ''");
+}
 
 JobRow read_job(const db::Statement& s) {
   JobRow r;
@@ -154,29 +171,58 @@ JobRow read_job(const db::Statement& s) {
   r.started = s.real(11);
   r.finished = s.real(12);
   r.seq = s.int64(13);
+  r.stage = s.text(14);
+  r.needs = s.text(15);
   return r;
 }
 }  // namespace
 
 std::optional<JobRow> Store::job(const std::string& id) {
-  auto s = db_.prepare(std::string("SELECT ") + kJobColumns + " FROM jobs WHERE id = ?");
+  auto s = db_.prepare("SELECT " + job_columns(staged_) + " FROM jobs WHERE id = ?");
   s.bind(1, id);
   if (!s.step()) return std::nullopt;
   return read_job(s);
 }
 
 std::vector<JobRow> Store::jobs_in_state(const std::string& state) {
-  auto s = db_.prepare(std::string("SELECT ") + kJobColumns + " FROM jobs WHERE state = ? ORDER BY seq");
+  auto s = db_.prepare("SELECT " + job_columns(staged_) + " FROM jobs WHERE state = ? ORDER BY seq");
   s.bind(1, state);
   std::vector<JobRow> out;
   while (s.step()) out.push_back(read_job(s));
   return out;
 }
 
+namespace {
+void settle_dependants_in(db::Database& db) {
+  db.prepare(
+        "UPDATE jobs SET state = CASE s.state WHEN 'cancelled' THEN 'cancelled' ELSE 'failed' END, "
+        "reason = 'its set-up job ' || substr(s.id, 1, 12) || ' is ' || s.state || "
+        "CASE WHEN COALESCE(s.reason, '') = '' THEN '' ELSE ': ' || s.reason END, finished = ? "
+        "FROM jobs AS s WHERE jobs.needs = s.id AND jobs.state = 'pending' "
+        "AND s.state IN ('failed', 'unstable', 'cancelled')")
+      .bind(1, unix_now())
+      .run();
+}
+}  // namespace
+
+void Store::settle_dependants() {
+  if (!staged_) return;
+  db::Transaction t(db_);
+  settle_dependants_in(db_);
+  t.commit();
+}
+
 std::optional<Claim> Store::claim_next(double lease_seconds) {
   db::Transaction t(db_);
-  auto s = db_.prepare("SELECT id, attempts FROM jobs WHERE state = 'pending' ORDER BY seq LIMIT 1");
-  if (!s.step()) return std::nullopt;
+  if (staged_) settle_dependants_in(db_);
+  // A pending job whose set-up is done (or that needs none); set-ups come first by seq.
+  auto s = db_.prepare(
+      "SELECT j.id, j.attempts FROM jobs j LEFT JOIN jobs s ON s.id = j.needs WHERE j.state = 'pending' "
+      "AND (j.needs IS NULL OR s.state = 'done') ORDER BY j.seq LIMIT 1");
+  if (!s.step()) {
+    t.commit();  // what settle_dependants changed
+    return std::nullopt;
+  }
   Claim c{s.text(0), new_token(), static_cast<int>(s.int64(1)) + 1};
   const double now = unix_now();
   db_.prepare(
@@ -399,6 +445,60 @@ Counts Store::counts() {
     c.total += s.int64(1);
   }
   return c;
+}
+
+std::int64_t Store::pending_dependants(const std::string& setup_id) {
+  if (!staged_) return 0;
+  auto s = db_.prepare("SELECT COUNT(*) FROM jobs WHERE needs = ? AND state IN ('pending', 'running')");
+  s.bind(1, setup_id);
+  return s.step() ? s.int64(0) : 0;
+}
+
+std::string describe(const StageSummary& st) {
+  char b[400];
+  const double unstaged = st.run_time;
+  std::snprintf(b, sizeof b,
+                "stages: %lld set-up jobs (%lld done) shared by %lld jobs; %lld started from a set-up's output, which "
+                "saved %.6g of %.6g simulated time (%.1f%%)",
+                static_cast<long long>(st.setups),
+                static_cast<long long>(st.setups_by_state.count("done") ? st.setups_by_state.at("done") : 0),
+                static_cast<long long>(st.dependants), static_cast<long long>(st.started_from_setup), st.saved(),
+                unstaged, unstaged > 0 ? 100.0 * st.saved() / unstaged : 0.0);
+  return b;
+}
+
+StageSummary Store::stage_summary() {
+  StageSummary out;
+  if (!staged_) return out;
+  {
+    auto s = db_.prepare("SELECT state, COUNT(*) FROM jobs WHERE stage = 'setup' GROUP BY state");
+    while (s.step()) {
+      out.setups_by_state[s.text(0)] = s.int64(1);
+      out.setups += s.int64(1);
+    }
+  }
+  {
+    auto s = db_.prepare("SELECT COUNT(*) FROM jobs WHERE needs IS NOT NULL");
+    if (s.step()) out.dependants = s.int64(0);
+  }
+  // Simulated time of the set-ups that dependants started from, once per dependant that did
+  // (what running each from the start would have cost) less once per set-up (what it cost).
+  auto s = db_.prepare(
+      "SELECT COALESCE(SUM(t.value), 0), COUNT(*) FROM results f JOIN results t ON t.job = f.text AND "
+      "t.name = 'simulated_time' WHERE f.name = 'started_from_setup'");
+  if (s.step()) {
+    out.setup_time_reused = s.real(0);
+    out.started_from_setup = s.int64(1);
+  }
+  auto once = db_.prepare(
+      "SELECT COALESCE(SUM(t.value), 0) FROM results t WHERE t.name = 'simulated_time' AND t.job IN "
+      "(SELECT DISTINCT f.text FROM results f WHERE f.name = 'started_from_setup')");
+  if (once.step()) out.setup_time_run = once.real(0);
+  auto all = db_.prepare(
+      "SELECT COALESCE(SUM(r.value), 0) FROM results r JOIN jobs j ON j.id = r.job WHERE r.name = 'simulated_time' "
+      "AND j.stage = 'run'");
+  if (all.step()) out.run_time = all.real(0);
+  return out;
 }
 
 double Store::mean_wall_seconds() {

@@ -34,7 +34,22 @@ struct JobRow {
   std::int64_t pid = 0;
   double lease_expiry = 0, started = 0, finished = 0;
   std::int64_t seq = 0;
+  std::string stage = "run";  // run | setup (campaign/stages.hpp)
+  std::string needs;          // the set-up job it starts from; empty: none
 };
+
+// The set-up stages of a campaign (campaign/stages.hpp) and the simulated time they saved.
+struct StageSummary {
+  std::int64_t setups = 0, dependants = 0, started_from_setup = 0;
+  std::map<std::string, std::int64_t> setups_by_state;
+  double setup_time_reused = 0;  // Σ over the runs started from a set-up of its simulated time
+  double setup_time_run = 0;     // Σ over those set-ups of their simulated time (run once each)
+  double run_time = 0;           // Σ of the runs' simulated time (each from t = 0, set-up included)
+  [[nodiscard]] double saved() const { return setup_time_reused - setup_time_run; }
+};
+// "stages: 5 set-up jobs (5 done) shared by 405 jobs; 405 started from a set-up's output, which
+// saved X of Y simulated time (Z%)": Y is what the runs would have simulated each from t = 0.
+std::string describe(const StageSummary& st);
 
 struct Counts {
   std::map<std::string, std::int64_t> by_state;  // every state, 0 included
@@ -51,6 +66,8 @@ class Store {
   explicit Store(const std::string& db_path, bool read_only = false);
 
   db::Database& db() { return db_; }
+  // Whether the store knows stages (schema 6 on; a read-only store of an older campaign does not).
+  [[nodiscard]] bool staged() const { return staged_; }
 
   std::optional<StudyRecord> latest_study();
   void add_study_version(const Study& s);
@@ -64,8 +81,14 @@ class Store {
   std::optional<JobRow> job(const std::string& id);
   std::vector<JobRow> jobs_in_state(const std::string& state);
 
-  // The next pending job (by seq): running, attempts + 1, a fresh token, lease.
+  // The next pending job (by seq) that needs no set-up or whose set-up is done: running,
+  // attempts + 1, a fresh token, lease. First, the pending jobs of a set-up that failed, was
+  // unstable or cancelled get its state and reason (failed; cancelled).
   std::optional<Claim> claim_next(double lease_seconds);
+  // A set-up that ended without an output (failed, unstable) fails the pending jobs that need
+  // it, with its reason; a cancelled one cancels them (uncancelling returns both). One
+  // transaction; claim_next does it first.
+  void settle_dependants();
   void set_worker_pid(const std::string& id, const std::string& token, std::int64_t pid);
   void renew_leases(double lease_seconds);
 
@@ -92,6 +115,9 @@ class Store {
   std::vector<std::string> set_cancelled(const std::vector<std::string>& prefixes, bool cancel);
 
   Counts counts();
+  // Jobs that need set-up SETUP_ID and are still to run (pending or running).
+  std::int64_t pending_dependants(const std::string& setup_id);
+  StageSummary stage_summary();
   // Mean wall seconds of finished jobs (0 if none).
   double mean_wall_seconds();
 
@@ -101,6 +127,7 @@ class Store {
   void refresh_view_for(const std::set<std::string>& param_keys, const std::set<std::string>& result_names);
 
   db::Database db_;
+  bool staged_ = true;  // the jobs table has stage and needs (schema 6 on)
   bool view_known_ = false;
   bool view_pending_ = false;  // the cache was updated in a transaction not yet known committed
   void view_committed();

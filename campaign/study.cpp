@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "campaign/job_id.hpp"
+#include "campaign/stages.hpp"
 #include "campaign/scene_file.hpp"
 #include "solver/scene.hpp"
 
@@ -17,8 +18,8 @@ namespace fracsph::campaign {
 
 namespace {
 
-const std::vector<std::string> kStudyKeys = {"study",   "grid",        "cases",        "fit",
-                                             "exclude", "convergence", "series_points"};
+const std::vector<std::string> kStudyKeys = {"study",   "grid",        "cases",         "fit",
+                                             "exclude", "convergence", "series_points", "share_setup"};
 constexpr std::size_t kMaxReportedJobErrors = 5;
 
 std::string sentence(std::string s) {
@@ -700,6 +701,12 @@ Study study_from_document(const Document& doc, std::string text, const StudyOpti
     else
       study.series_points = static_cast<int>(it->get<double>());
   }
+  if (auto it = root.find("share_setup"); it != root.end()) {
+    if (!it->is_boolean())
+      c.add("/share_setup", "key 'share_setup': expected true or false, got " + describe(*it));
+    else
+      study.share_setup = it->get<bool>();
+  }
   for (const char* k : {"fit", "exclude"}) {
     if (auto it = root.find(k); it != root.end()) {
       if (!it->is_object())
@@ -759,6 +766,7 @@ Study study_from_document(const Document& doc, std::string text, const StudyOpti
   if (!c.empty()) c.raise();
   expand(c, *decls, study);
   if (!c.empty()) c.raise();
+  if (study.share_setup) plan_setup_stages(study);
   return study;
 }
 

@@ -16,6 +16,8 @@
 //   exclude: {min_capillary_number: 1e-6, max_film_fraction: 0.1, require_steady: true,
 //             max_terminal_mach: 0.1, require_settled: true}
 //   convergence: {quantity: surface_tension, axis: droplet_radius_h, finest: max}
+//   share_setup: true                    # optional (default true): jobs with one set-up share it
+//                                        #   (campaign/stages.hpp)
 //
 // One of grid or cases is required; with both, every case runs at every grid point.
 //
@@ -90,6 +92,7 @@ struct JobSpec {
   solver::SceneSpec spec;  // base values with the grid point, canonical
   std::string case_name;   // cases only
   Expectation expect;      // cases only
+  std::string needs;       // the set-up job this job starts from (campaign/stages.hpp); empty: none
 };
 
 struct Study {
@@ -108,6 +111,8 @@ struct Study {
   std::vector<Expectation> case_expect;
   std::size_t case_factor = static_cast<std::size_t>(-1);  // index of the cases' factor
   std::vector<JobSpec> jobs;
+  bool share_setup = true;
+  std::vector<JobSpec> setups;  // the shared set-up jobs (campaign/stages.hpp), in order of first need
 };
 
 // Reads, validates and expands a study file. Throws InputError only.

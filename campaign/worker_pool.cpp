@@ -24,6 +24,7 @@
 
 #include "campaign/exit_codes.hpp"
 #include "campaign/result_files.hpp"
+#include "campaign/stages.hpp"
 #include "campaign/stop_signal.hpp"
 #include "db/sqlite.hpp"
 #include "solver/io_hdf5.hpp"
@@ -150,11 +151,12 @@ class Progress {
       if (v.size() > 1) varying_.push_back(k);
   }
 
-  // "job 1a2b3c4d5e (wall.s_fs=0.02, bond=1)": the hash and the job's varying parameters.
+  // "job 1a2b3c4d5e (wall.s_fs=0.02, bond=1)": the hash and the job's varying parameters; a
+  // set-up job is "set-up 1a2b3c4d5e (...)".
   std::string job_name(const std::string& id) {
-    std::string s = "job " + short_id(id);
-    if (varying_.empty()) return s;
     const auto job = store_.job(id);
+    std::string s = (job && job->stage == "setup" ? "set-up " : "job ") + short_id(id);
+    if (varying_.empty()) return s;
     if (!job || !job->params.is_object()) return s;
     std::string p;
     for (const auto& k : varying_) {
@@ -251,6 +253,15 @@ void settle_checkpoint(const std::string& dir, const std::string& id, const std:
   fs::remove(checkpoint_path(dir, id), ec);
 }
 
+// A set-up's output is kept while a job that needs it is still to run (pending, running); after
+// the last one it is removed. A job that later needs it again (a retry) starts afresh.
+void release_stage(Store& store, const std::string& dir, const std::string& id) {
+  const auto job = store.job(id);
+  if (!job || job->needs.empty() || store.pending_dependants(job->needs) > 0) return;
+  std::error_code ec;
+  fs::remove(stage_output_path(dir, job->needs), ec);
+}
+
 // Handles a finished worker; returns the job's new state ("" if the result was stale). A worker
 // that could not write its result for lack of space returns its job to pending (the attempt not
 // counted, its checkpoint kept) and sets DISK_FULL, which stops the campaign.
@@ -262,6 +273,7 @@ std::string finish(Store& store, const PoolOptions& o, const Running& r, int sta
     if (!store.ingest(r.id, *file, max_attempts, &state)) return "";
     reason = (*file)["result"].value("reason", "");
     settle_checkpoint(o.dir, r.id, (*file)["result"].value("status", "failed"));
+    release_stage(store, o.dir, r.id);
   } else if (!r.timed_out && WIFEXITED(status) && WEXITSTATUS(status) == kExitDiskFull) {
     reason = "no space left on the disk for its result";
     if (!store.return_to_pending(r.id, r.token, reason)) return "";
@@ -375,11 +387,12 @@ int pool_loop(Store& store, const PoolOptions& o, std::map<pid_t, Running>& runn
         }
       }
     }
+    bool none_claimable = false;  // a claim in this very iteration found nothing to start
     while (!exhausted && static_cast<int>(running.size()) < o.workers && !stop_requested().load() &&
            disk_full.empty()) {
       auto claim = store.claim_next(o.lease_seconds);
       if (!claim) {
-        exhausted = true;
+        exhausted = none_claimable = true;
         break;
       }
       const pid_t pid = spawn_worker(o, *claim);
@@ -387,8 +400,16 @@ int pool_loop(Store& store, const PoolOptions& o, std::map<pid_t, Running>& runn
       store.set_worker_pid(claim->id, claim->token, pid);
     }
     if (running.empty()) {
-      // Retries put failed jobs back to pending: look again before finishing.
-      if (store.counts().by_state.at("pending") == 0) break;
+      // Nothing runs and a claim just now found nothing: what is still pending waits for a
+      // set-up that runs elsewhere (a Slurm task), and nothing here will change that. Otherwise
+      // (a retry put a job back to pending since the last claim) look again.
+      if (none_claimable) {
+        const auto waiting = store.counts().by_state.at("pending");
+        if (waiting > 0 && !o.quiet)
+          std::fprintf(stderr, "%lld pending jobs wait for set-ups that are not done and not running here\n",
+                       static_cast<long long>(waiting));
+        break;
+      }
       exhausted = false;
       continue;
     }
@@ -430,6 +451,7 @@ int pool_loop(Store& store, const PoolOptions& o, std::map<pid_t, Running>& runn
         static_cast<long long>(c.total));
     std::fprintf(stderr, "this run: %lld jobs in %.2f s wall with %d workers (%.3f jobs/s)\n", ran, wall, o.workers,
                  wall > 0 ? static_cast<double>(ran) / wall : 0.0);
+    if (const StageSummary st = store.stage_summary(); st.setups > 0) std::fprintf(stderr, "%s\n", describe(st).c_str());
   }
   if (stopped) return kExitInterrupted;
   return c.by_state.at("failed") > 0 ? kExitFailed : kExitOk;
@@ -492,6 +514,8 @@ int run_job_main(const std::string& dir, const std::string& id, const std::strin
     }
     task.spec.scene = job->scene;
     task.spec.values = values_from_json(job->params);
+    task.stage = job->stage;
+    task.needs = job->needs;
     if (auto sp = store.meta("series_points")) task.series_points = std::stoi(*sp);
   } catch (const std::exception& e) {
     std::cerr << "fracsph run-job: " << e.what() << "\n";
@@ -511,6 +535,11 @@ int run_job_task(const JobTask& task, const std::string& who) {
   opt.checkpoint_every_steps = task.checkpoint_every;
   opt.snapshot_dir = dir + "/snapshots/" + id;  // used only if the job sets snapshots.every
   opt.interrupt = &stop_requested();
+  if (task.stage == "setup") {
+    opt.setup_only = true;
+    opt.setup_output = stage_output_path(dir, id);
+    fs::create_directories(dir + "/stages");
+  }
   // The job's log (the worker's stderr): what runs, where it stands every 10 s of wall time,
   // and how it ended (the guard that fired, for an unstable run).
   std::cerr << who << ": job " << id << ": scene " << spec.scene << ", parameters "
@@ -547,7 +576,24 @@ int run_job_task(const JobTask& task, const std::string& who) {
         restarted = false;
         r = solver::run_scene(spec, opt);
       }
+    } else if (!task.needs.empty() && fs::exists(stage_output_path(dir, task.needs))) {
+      // From the set-up's output; one it cannot start from (another physics version, a set-up
+      // that ends after this run's end) is left aside and the run starts afresh: the same bits.
+      opt.restart_from = stage_output_path(dir, task.needs);
+      opt.restart_from_setup = true;
+      std::cerr << who << ": job " << id << ": starting from set-up " << task.needs << " (" << opt.restart_from
+                << ")\n";
+      r = solver::run_scene(spec, opt);
+      if (r.status == "failed" && r.scalars.empty()) {
+        std::cerr << who << ": set-up output not usable (" << r.reason << "); starting afresh\n";
+        opt.restart_from.clear();
+        opt.restart_from_setup = false;
+        r = solver::run_scene(spec, opt);
+      }
     } else {
+      if (!task.needs.empty())
+        std::cerr << who << ": job " << id << ": the output of set-up " << task.needs
+                  << " is gone; starting afresh (the same bits)\n";
       r = solver::run_scene(spec, opt);
     }
   } catch (const std::exception& e) {
@@ -567,6 +613,8 @@ int run_job_task(const JobTask& task, const std::string& who) {
     std::cerr << who << ": job " << id << ": failed while the disk is full (" << r.reason << "); no result written\n";
     return kExitDiskFull;
   }
+  // The solver names the stage output it started from (carried through later checkpoints).
+  if (auto it = r.texts.find("started_from_setup"); it != r.texts.end()) it->second = task.needs;
   const solver::TimeSeries s = downsample(r.series, task.series_points);
   nlohmann::json file;
   file["job"] = id;

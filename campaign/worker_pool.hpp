@@ -40,9 +40,12 @@ struct JobTask {
   int series_points = 200;
   long checkpoint_every = 0;
   nlohmann::json extra = nlohmann::json::object();  // more top-level keys for the result file
+  std::string stage = "run";  // setup: run the scene's set-up only, its output to DIR/stages/JOB.h5
+  std::string needs;          // the set-up job whose output it starts from (campaign/stages.hpp)
 };
 // Runs the job (continuing from DIR/checkpoints/JOB.h5 if present; the result file then says
-// "resumed_at_step") and writes DIR/results/JOB.TOKEN.json atomically; never opens the store. Returns the exit code
+// "resumed_at_step"; else from its set-up's output DIR/stages/NEEDS.h5 if it needs one and that
+// is there, the result then has the text started_from_setup = NEEDS; else from the start) and writes DIR/results/JOB.TOKEN.json atomically; never opens the store. Returns the exit code
 // (0 ok, 1 failed, 3 interrupted, 4 unstable). WHO prefixes messages.
 int run_job_task(const JobTask& task, const std::string& who);
 

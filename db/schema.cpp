@@ -148,6 +148,14 @@ DROP TABLE jobs;
 ALTER TABLE jobs_v5 RENAME TO jobs;
 CREATE INDEX jobs_state ON jobs(state, seq);
 )SQL",
+      // 5 -> 6: stages. A job is a run (stage 'run', what the analysis reads) or a set-up
+      // ('setup': a scene's set-up shared by the runs whose needs names it; they start from its
+      // output, DIR/stages/ID.h5, once it is done).
+      R"SQL(
+ALTER TABLE jobs ADD COLUMN stage TEXT NOT NULL DEFAULT 'run' CHECK (stage IN ('run', 'setup'));
+ALTER TABLE jobs ADD COLUMN needs TEXT REFERENCES jobs(id);
+CREATE INDEX jobs_needs ON jobs(needs);
+)SQL",
   };
   return steps;
 }
@@ -189,6 +197,11 @@ void refresh_job_results_view(Database& db) {
     while (s.step()) results.push_back(s.text(0));
   }
   std::set<std::string> taken(std::begin(kFixedColumns), std::end(kFixedColumns));
+  bool staged = false;  // schema 6 on: set-up jobs are not in the view
+  {
+    auto s = db.prepare("SELECT COUNT(*) FROM pragma_table_info('jobs') WHERE name = 'stage'");
+    staged = s.step() && s.int64(0) > 0;
+  }
   std::string sql = "CREATE VIEW job_results AS SELECT j.id AS job, j.study, j.scene, j.state, j.attempts, j.reason";
   std::size_t n = std::size(kFixedColumns);
   for (const auto& k : params) {
@@ -204,7 +217,7 @@ void refresh_job_results_view(Database& db) {
            quote_identifier(col);
     ++n;
   }
-  sql += " FROM jobs j ORDER BY j.seq";
+  sql += staged ? " FROM jobs j WHERE j.stage = 'run' ORDER BY j.seq" : " FROM jobs j ORDER BY j.seq";
   db.exec("DROP VIEW IF EXISTS job_results");
   db.exec(sql);
 }
@@ -243,7 +256,7 @@ void migrate_to(Database& db, int target) {
       if (!again) {
         db.exec(steps[static_cast<std::size_t>(v)]);
         // A campaign of an older version gets the view of its own jobs and results at once.
-        if (v + 1 == 4 || v + 1 == 5) refresh_job_results_view(db);
+        if (v + 1 >= 4) refresh_job_results_view(db);
         if (v + 1 == 5) {
           auto check = db.prepare("PRAGMA foreign_key_check");
           if (check.step())

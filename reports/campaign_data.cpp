@@ -67,10 +67,13 @@ CampaignData load_campaign(const std::string& dir) {
   std::map<std::string, const campaign::JobSpec*> spec_of;
   for (const auto& j : c.study.jobs) spec_of[j.id] = &j;
 
-  std::map<std::string, std::size_t> index;
-  auto q = db.prepare("SELECT id, seq, scene, params, state, COALESCE(reason, ''), attempts FROM jobs ORDER BY seq");
+  std::map<std::string, std::pair<std::vector<JobRecord>*, std::size_t>> index;
+  auto q = db.prepare(std::string("SELECT id, seq, scene, params, state, COALESCE(reason, ''), attempts, ") +
+                      (store.staged() ? "stage, COALESCE(needs, '')" : "'run', ''") + " FROM jobs ORDER BY seq");
   while (q.step()) {
     JobRecord r;
+    auto& list = q.text(7) == "setup" ? c.setups : c.jobs;
+    r.needs = q.text(8);
     r.id = q.text(0);
     r.seq = static_cast<std::size_t>(q.int64(1));
     r.scene = q.text(2);
@@ -86,14 +89,14 @@ CampaignData load_campaign(const std::string& dir) {
       r.case_name = it->second->case_name;
       r.expect = it->second->expect;
     }
-    index[r.id] = c.jobs.size();
-    c.jobs.push_back(std::move(r));
+    index[r.id] = {&list, list.size()};
+    list.push_back(std::move(r));
   }
   auto res = db.prepare("SELECT job, name, value, text FROM results");
   while (res.step()) {
     auto it = index.find(res.text(0));
     if (it == index.end()) continue;
-    auto& job = c.jobs[it->second];
+    auto& job = (*it->second.first)[it->second.second];
     if (!res.is_null(2)) job.scalars[res.text(1)] = res.real(2);
     else if (!res.is_null(3)) job.texts[res.text(1)] = res.text(3);
   }
@@ -101,8 +104,9 @@ CampaignData load_campaign(const std::string& dir) {
   while (prov.step()) {
     auto it = index.find(prov.text(0));
     if (it == index.end()) continue;
-    c.jobs[it->second].code_version = prov.text(1);
-    c.jobs[it->second].wall_seconds = prov.real(2);
+    auto& job = (*it->second.first)[it->second.second];
+    job.code_version = prov.text(1);
+    job.wall_seconds = prov.real(2);
   }
   return c;
 }

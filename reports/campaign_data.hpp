@@ -13,6 +13,7 @@ namespace fracsph::reports {
 
 struct JobRecord {
   std::string id, scene, state, reason;
+  std::string needs;  // the set-up job it started from (campaign/stages.hpp); empty: none
   std::size_t seq = 0;
   std::map<std::string, solver::ParamValue> given;  // the job's values as written in the study
   solver::Params params;                           // every key of the scene, defaults filled in
@@ -36,7 +37,8 @@ struct CampaignData {
   std::string dir;
   campaign::Study study;
   std::string created;  // when the study was stored
-  std::vector<JobRecord> jobs;  // in grid order
+  std::vector<JobRecord> jobs;    // the runs, in grid order
+  std::vector<JobRecord> setups;  // the shared set-up jobs (campaign/stages.hpp), in run order
   // The keys that vary across the study's jobs (grid axes and case keys), in file order.
   [[nodiscard]] std::vector<std::string> varying_keys() const;
 };

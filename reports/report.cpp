@@ -523,6 +523,50 @@ std::optional<Section> convergence_section(const CampaignData& c, std::vector<Pl
   return s;
 }
 
+// The shared set-up jobs (campaign/stages.hpp): what each measured before it handed over, how
+// many runs started from it, and the simulated time the sharing saved.
+std::optional<Section> stages_section(const CampaignData& c) {
+  if (c.setups.empty()) return std::nullopt;
+  Section s;
+  s.title = "Set-up stages";
+  std::map<std::string, int> dependants, started;
+  double whole = 0.0;
+  for (const auto& j : c.jobs) {
+    if (!j.needs.empty()) ++dependants[j.needs];
+    if (auto from = j.text("started_from_setup")) ++started[*from];
+    whole += j.scalar("simulated_time").value_or(0.0);
+  }
+  double saved = 0.0;
+  for (const auto& st : c.setups)
+    if (started[st.id] > 0) saved += (started[st.id] - 1) * st.scalar("simulated_time").value_or(0.0);
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%.6g of the %.6g (%.1f%%)", saved, whole, whole > 0 ? 100.0 * saved / whole : 0.0);
+  s.text = "The runs whose set-up (relaxation, s_fs ramp, settling before gravity) is the same start from one set-up "
+           "job's output instead of repeating it; each is bit-identical to the same run made from the start. " +
+           std::to_string(c.setups.size()) + " set-up jobs served " + std::to_string(c.jobs.size()) +
+           " runs; the sharing saved " + buf + " simulated time units the runs would have taken each from t = 0.";
+  Table t;
+  t.title = "Set-up jobs";
+  const std::vector<std::string> keys = {"wall.s_fs", "droplet_radius_h"};
+  t.columns = {"set-up"};
+  for (const auto& k : keys) t.columns.push_back(k);
+  for (const char* col : {"state", "settled", "settle_time", "static_contact_angle_fit_deg", "simulated_time",
+                          "wall_seconds", "jobs", "started_from_it", "reason"})
+    t.columns.emplace_back(col);
+  for (const auto& st : c.setups) {
+    std::vector<Cell> row = {st.id};
+    for (const auto& k : keys) row.push_back(number_cell(st.number(k)));
+    for (Cell cell : {Cell{st.state}, number_cell(st.scalar("settled")), number_cell(st.scalar("settle_time")),
+                      number_cell(st.scalar("static_contact_angle_fit_deg")), number_cell(st.scalar("simulated_time")),
+                      Cell{st.wall_seconds}, Cell{static_cast<double>(dependants[st.id])},
+                      Cell{static_cast<double>(started[st.id])}, Cell{st.reason}})
+      row.push_back(std::move(cell));
+    t.add_row(std::move(row));
+  }
+  s.tables.push_back(std::move(t));
+  return s;
+}
+
 Section stability_section(const CampaignData& c, int& failed) {
   Section s;
   s.title = "Stability";
@@ -683,6 +727,7 @@ ReportOutput write_report(const CampaignData& c, const std::vector<ScalingFit>& 
   if (auto s = contact_angle_section(c, fits, plots)) sections.push_back(std::move(*s));
   if (auto s = sliding_section(c, fits, plots)) sections.push_back(std::move(*s));
   if (auto s = convergence_section(c, plots)) sections.push_back(std::move(*s));
+  if (auto s = stages_section(c)) sections.push_back(std::move(*s));
   sections.push_back(stability_section(c, out.expectations_failed));
   Section jobs;
   jobs.title = "Every job";

@@ -45,6 +45,16 @@ class Scene {
   }
   // Final measurements into the result.
   virtual void finish(const Params& prm, const SimulationState& s, RunResult& out) const = 0;
+
+  // The set-up stage (simulation.hpp: setup_stage; the campaign runs one set-up job for every
+  // distinct set-up and starts its dependants from its output). The keys the set-up never reads:
+  // a run reaches setup_done() in the very same state whatever their values. Every other key is
+  // a set-up key. Empty (the default): the scene has no set-up stage.
+  [[nodiscard]] virtual std::vector<std::string> after_setup_keys(const Params&) const { return {}; }
+  // True from the first state (checked before each step) that lies after the set-up.
+  [[nodiscard]] virtual bool setup_done(const Params&, const SimulationState&) const { return false; }
+  // What a set-up job reports (its run ends where the set-up does).
+  virtual void finish_setup(const Params&, const SimulationState&, RunResult&) const {}
 };
 
 // Keys every scene accepts: threads, cfl, fluid.*, stop.*, relax.*, output.*, snapshots.*.

@@ -108,7 +108,18 @@ void sample(const Scene& scene, const Params& prm, SimulationState& s) {
   s.series.rows.push_back(std::move(row));
 }
 
-CheckpointMeta save_meta(const SimulationState& s, const std::string& scene, const Params& prm) {
+// The canonical text of the set-up keys' values (Scene::after_setup_keys): empty when the
+// scene has no set-up stage.
+std::string setup_canonical(const Scene& scene, const Params& prm) {
+  const std::vector<std::string> after = scene.after_setup_keys(prm);
+  if (after.empty()) return "";
+  Params setup;
+  for (const auto& [k, v] : prm.values())
+    if (std::find(after.begin(), after.end(), k) == after.end()) setup.set(k, v);
+  return setup.canonical();
+}
+
+CheckpointMeta save_meta(const SimulationState& s, const Scene& scene, const Params& prm) {
   CheckpointMeta m;
   m.scalars = s.scene_state;
   m.scalars["run.step"] = static_cast<double>(s.step);
@@ -130,19 +141,30 @@ CheckpointMeta save_meta(const SimulationState& s, const std::string& scene, con
   m.scalars["model.s_fs"] = s.model.s_fs;
   m.scalars["model.extrapolated_wall_velocity"] = s.model.extrapolated_wall_velocity ? 1.0 : 0.0;
   if (s.moving_walls) m.scalars["model.moving_walls"] = 1.0;  // absent: fixed walls (older checkpoints too)
-  m.texts["scene"] = scene;
+  m.texts["scene"] = scene.name();
   m.texts["parameters"] = prm.canonical();
+  if (const std::string setup = setup_canonical(scene, prm); !setup.empty()) m.texts["setup_parameters"] = setup;
   m.texts["dt_limit"] = s.dt_limit;
+  if (!s.started_from_setup.empty()) m.texts["started_from_setup"] = s.started_from_setup;
   m.texts["physics_version"] = std::to_string(physics_version);
   m.series = s.series;
   return m;
 }
 
-void restore(const std::string& path, const std::string& scene, const Params& prm, SimulationState& s) {
+// FROM_SETUP: the checkpoint is a set-up stage's output, whose parameters agree with PRM on the
+// set-up keys (the others are the set-up job's own and never read before it ended).
+void restore(const std::string& path, const Scene& scene, const Params& prm, bool from_setup, SimulationState& s) {
   CheckpointMeta m;
   read_checkpoint(path, s.particles, m);
-  if (m.texts["scene"] != scene || m.texts["parameters"] != prm.canonical())
+  if (m.texts["scene"] != scene.name())
     throw std::runtime_error("checkpoint " + path + " belongs to another scene or other parameters");
+  if (from_setup) {
+    const std::string setup = setup_canonical(scene, prm);
+    if (setup.empty() || m.texts["setup_parameters"] != setup)
+      throw std::runtime_error("set-up stage " + path + " belongs to another set-up (its set-up keys differ)");
+  } else if (m.texts["parameters"] != prm.canonical()) {
+    throw std::runtime_error("checkpoint " + path + " belongs to another scene or other parameters");
+  }
   if (m.texts["physics_version"] != std::to_string(physics_version))
     throw std::runtime_error("checkpoint " + path + " was written by another physics version");
   auto take = [&](const std::string& k) {
@@ -174,6 +196,7 @@ void restore(const std::string& path, const std::string& scene, const Params& pr
   s.model.extrapolated_wall_velocity = take("model.extrapolated_wall_velocity") != 0.0;
   s.moving_walls = m.scalars.count("model.moving_walls") != 0 && take("model.moving_walls") != 0.0;
   s.dt_limit = m.texts["dt_limit"];
+  s.started_from_setup = from_setup ? path : m.texts["started_from_setup"];
   s.scene_state = std::move(m.scalars);
   s.series = std::move(m.series);
   // The lists of the run that wrote the checkpoint, rebuilt from its reference positions (the
@@ -266,6 +289,7 @@ void finish_common(const SimulationState& s, double wall_seconds, RunResult& r) 
   }
   r.texts["dt_limit"] = governing;
   r.texts["code_version"] = code_version;
+  if (!s.started_from_setup.empty()) r.texts["started_from_setup"] = s.started_from_setup;
   r.texts["build_type"] = build_type;
   const int cdmin = s.series.column("density_min"), cdmax = s.series.column("density_max"),
             cm = s.series.column("mach"), cdt = s.series.column("dt");
@@ -307,6 +331,23 @@ std::vector<ParamDecl> scene_parameters(const std::string& name) {
   return decls;
 }
 
+std::optional<SetupStage> setup_stage(const SceneSpec& spec) {
+  const Scene& scene = scene_or_throw(spec.scene);
+  Params prm;
+  if (auto errors = resolve_params(scene_parameters(spec.scene), spec.values, prm); !errors.empty())
+    throw InvalidParameters(std::move(errors));
+  const std::vector<std::string> after = scene.after_setup_keys(prm);
+  if (after.empty()) return std::nullopt;
+  auto is_after = [&](const std::string& k) { return std::find(after.begin(), after.end(), k) != after.end(); };
+  SetupStage st;
+  st.spec.scene = spec.scene;
+  for (const auto& [k, v] : spec.values)
+    if (!is_after(k) || k == "threads") st.spec.values[k] = v;  // threads: bits do not depend on it
+  for (const auto& [k, v] : prm.values())
+    if (!is_after(k)) st.resolved[k] = v;
+  return st;
+}
+
 RunResult run_scene(const SceneSpec& spec, const RunOptions& opt) {
   const Scene& scene = scene_or_throw(spec.scene);
   Params prm;
@@ -319,8 +360,17 @@ RunResult run_scene(const SceneSpec& spec, const RunOptions& opt) {
   SimulationState s;
   configure(prm, s);
   try {
+    if (opt.setup_only && (scene.after_setup_keys(prm).empty() || opt.setup_output.empty()))
+      throw std::runtime_error(scene.after_setup_keys(prm).empty()
+                                   ? "scene " + spec.scene + " has no set-up stage"
+                                   : "a set-up run needs a path for its output");
     if (!opt.restart_from.empty()) {
-      restore(opt.restart_from, spec.scene, prm, s);
+      restore(opt.restart_from, scene, prm, opt.restart_from_setup, s);
+      // A stage ends where it ends: a run that stops earlier cannot start from it.
+      if (opt.restart_from_setup && (s.time > prm.real("stop.end_time") || s.step > prm.integer("stop.max_steps")))
+        throw std::runtime_error("the set-up stage " + opt.restart_from + " ends at t = " + format_number(s.time) +
+                                 " (step " + std::to_string(s.step) + "), after this run's stop.end_time " +
+                                 format_number(prm.real("stop.end_time")) + " or stop.max_steps");
     } else {
       scene.build(prm, s);
       s.series.columns = kCommonColumns;
@@ -351,6 +401,16 @@ RunResult run_scene(const SceneSpec& spec, const RunOptions& opt) {
   try {
     if (s.step == 0) snapshot();
     while (true) {
+      // First, before any stop rule: a dependant started from this state continues with them.
+      if (opt.setup_only && scene.setup_done(prm, s)) {
+        write_checkpoint(opt.setup_output, s.particles, save_meta(s, scene, prm));
+        scene.finish_setup(prm, s, result);
+        result.status = "ok";
+        result.texts["stop_reason"] = "setup_done";
+        finish_common(s, wall(), result);
+        result.series = std::move(s.series);
+        return result;
+      }
       if (s.time >= end_time) {
         stop_reason = "end_time";
         break;
@@ -366,7 +426,7 @@ RunResult run_scene(const SceneSpec& spec, const RunOptions& opt) {
       const bool interrupted = (opt.interrupt && opt.interrupt->load()) ||
                                (opt.interrupt_after_steps >= 0 && s.step - start_step >= opt.interrupt_after_steps);
       if (interrupted) {
-        if (!opt.checkpoint_path.empty()) write_checkpoint(opt.checkpoint_path, s.particles, save_meta(s, spec.scene, prm));
+        if (!opt.checkpoint_path.empty()) write_checkpoint(opt.checkpoint_path, s.particles, save_meta(s, scene, prm));
         result.status = "interrupted";
         result.reason = opt.checkpoint_path.empty() ? "interrupted (no checkpoint path given)"
                                                     : "interrupted; checkpoint written to " + opt.checkpoint_path;
@@ -405,8 +465,9 @@ RunResult run_scene(const SceneSpec& spec, const RunOptions& opt) {
       }
       snapshot();
       if (!opt.checkpoint_path.empty() && opt.checkpoint_every_steps > 0 && s.step % opt.checkpoint_every_steps == 0)
-        write_checkpoint(opt.checkpoint_path, s.particles, save_meta(s, spec.scene, prm));
+        write_checkpoint(opt.checkpoint_path, s.particles, save_meta(s, scene, prm));
     }
+    if (opt.setup_only) throw std::runtime_error("the set-up was not over when the run stopped (" + stop_reason + ")");
     if (s.series.rows.empty() || s.series.rows.back()[1] != static_cast<double>(s.step)) sample(scene, prm, s);
     scene.finish(prm, s, result);
     nonaffine_results(s, result);

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <functional>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -36,6 +37,14 @@ struct RunOptions {
   std::string checkpoint_path;        // empty: no checkpoints
   long checkpoint_every_steps = 0;    // 0: only when interrupted
   std::string restart_from;           // checkpoint to continue from
+  // restart_from is a set-up stage's output (setup_only below): its parameters need to agree
+  // with this run's on the set-up keys only.
+  bool restart_from_setup = false;
+  // Run only the set-up stage: stop at the first state after it (Scene::setup_done), write that
+  // state to setup_output (a checkpoint) and return ok with stop_reason "setup_done". A run that
+  // ends otherwise (end time, step limit) before its set-up is over has status failed.
+  bool setup_only = false;
+  std::string setup_output;
   const std::atomic<bool>* interrupt = nullptr;  // set by a signal: checkpoint and return
   long interrupt_after_steps = -1;    // for tests: behave as interrupted after this many steps
   std::function<void(const Progress&)> progress;  // called at every sample
@@ -55,6 +64,14 @@ std::vector<std::string> scene_names();
 // Every key a scene accepts (its own and the common ones), with defaults and ranges.
 // Throws InvalidParameters for an unknown scene.
 std::vector<ParamDecl> scene_parameters(const std::string& scene);
+
+// The set-up stage of a spec (Scene::after_setup_keys): nothing when the scene has none.
+struct SetupStage {
+  SceneSpec spec;  // what a set-up job runs: the spec's given values of the set-up keys (and threads)
+  std::map<std::string, ParamValue> resolved;  // every set-up key's resolved value: its identity
+};
+// Throws InvalidParameters like run_scene.
+std::optional<SetupStage> setup_stage(const SceneSpec& spec);
 
 // Validates the spec (throws InvalidParameters) and runs it. Physics failures are results
 // (status unstable), never exceptions; I/O failures become status failed with the reason.

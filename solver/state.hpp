@@ -45,6 +45,10 @@ struct SimulationState {
   // Set by the scene's build(); checkpointed. False: walls are fixed, as in every scene but Couette.
   bool moving_walls = false;
 
+  // The set-up stage output this run started from (RunOptions::restart_from_setup), empty if
+  // none: provenance only (result text started_from_setup), checkpointed.
+  std::string started_from_setup;
+
   // The scene's own state (schedules, stop rule), checkpointed with everything else.
   std::map<std::string, double> scene_state;
   TimeSeries series;

@@ -109,11 +109,26 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
   s.model.s_fs = 0.0;
   s.model.extrapolated_wall_velocity = prm.choice("wall.velocity_model") == "extrapolated";
   // What the schedules and diagnostics of both wall scenes read back (checkpointed with the state).
-  s.scene_state["gravity"] = d.gravity;
+  // Not |g|: it follows from the volume and parameters the set-up never reads (drop_on_wall_gravity),
+  // so a set-up stage's output serves every Bond number.
   s.scene_state["wall_surface"] = d.wall.surface();
   s.scene_state["volume"] = d.volume;
   return d;
 }
+
+double drop_on_wall_gravity(const Params& prm, const SimulationState& s) {
+  return gravity_for(prm, s.scene_state.at("volume"));
+}
+
+std::vector<std::string> drop_on_wall_after_setup_keys(const Params& prm) {
+  // Under by_g the drop's radius is its own key and g comes from Bo (eq. 8) only once the drop
+  // has settled; under by_radius, Bo and g set the radius, so they are set-up keys.
+  std::vector<std::string> keys = {"threads", "stop.end_time", "stop.max_steps"};
+  if (prm.choice("gravity_mode") == "by_g") keys.insert(keys.end(), {"bond", "gravity"});
+  return keys;
+}
+
+bool drop_on_wall_setup_done(const SimulationState& s) { return drop_on_wall_settle_time(s).has_value(); }
 
 double drop_on_wall_setup_end(const Params& prm) {
   return std::max(prm.real("relax.time"), prm.real("ramp.s_fs_time"));

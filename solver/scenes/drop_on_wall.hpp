@@ -47,6 +47,14 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
 // ramp.gravity_time. The check runs when a sample is new, so the settle time is a sample time.
 void drop_on_wall_schedule(const Params& prm, SimulationState& s, double gravity, const double direction[3]);
 
+// |g| once ramped up: eq. (8) from the drop's volume (scene_state) and the parameters.
+double drop_on_wall_gravity(const Params& prm, const SimulationState& s);
+// The stage (Scene::after_setup_keys, setup_done): the set-up of a drop on a wall is everything
+// before the settle decision (damped relaxation, s_fs ramp, settling); its output is the state at
+// the first step after it. Keys it never reads: threads, stop.end_time, stop.max_steps, and under
+// gravity_mode by_g bond and gravity (g comes in only after settling). The scenes add their own.
+std::vector<std::string> drop_on_wall_after_setup_keys(const Params& prm);
+bool drop_on_wall_setup_done(const SimulationState& s);
 // End of the set-up: max(relax.time, ramp.s_fs_time).
 double drop_on_wall_setup_end(const Params& prm);
 

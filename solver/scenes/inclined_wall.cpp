@@ -68,7 +68,7 @@ class InclinedWall final : public Scene {
   void update_schedules(const Params& prm, SimulationState& s) const override {
     const double a = prm.real("inclination_deg") * std::numbers::pi / 180.0;
     const double down_slope[3] = {std::sin(a), 0.0, -std::cos(a)};
-    drop_on_wall_schedule(prm, s, s.scene_state.at("gravity"), down_slope);
+    drop_on_wall_schedule(prm, s, drop_on_wall_gravity(prm, s), down_slope);
   }
 
   std::vector<std::string> sample_columns() const override {
@@ -113,6 +113,22 @@ class InclinedWall final : public Scene {
   [[nodiscard]] double energy_window_start(const Params& prm, const SimulationState& s) const override {
     return drop_on_wall_gravity_up_time(prm, s);  // +inf while still settling
   }
+  // The set-up stage: everything before the settle decision (drop_on_wall.hpp). Besides the
+  // keys of drop_on_wall_after_setup_keys, the slope and the measurement of the sliding drop.
+  // measure.front_quantile is a set-up key: the series of the set-up samples the front.
+  std::vector<std::string> after_setup_keys(const Params& prm) const override {
+    auto keys = drop_on_wall_after_setup_keys(prm);
+    keys.insert(keys.end(), {"inclination_deg", "stop.terminal_velocity_rel_tol", "measure.min_fit_time",
+                             "measure.convergence_lag", "measure.last_velocity_window"});
+    return keys;
+  }
+  bool setup_done(const Params&, const SimulationState& s) const override { return drop_on_wall_setup_done(s); }
+  void finish_setup(const Params& prm, const SimulationState& s, RunResult& out) const override {
+    settle_and_static_angle(prm, s, out);
+    out.scalars["droplet_radius"] = drop_radius_for(prm);
+    out.scalars["s_fs"] = prm.real("wall.s_fs");
+  }
+
   void finish(const Params& prm, const SimulationState& s, RunResult& out) const override {
     const double mu = prm.real("fluid.viscosity"), sigma = prm.real("fluid.surface_tension");
     const double rho = prm.real("fluid.density"), volume = s.scene_state.at("volume");
@@ -157,22 +173,12 @@ class InclinedWall final : public Scene {
     out.scalars["reynolds_number"] = rho * v * std::cbrt(volume) / mu;          // eq. (11)
     if (prm.real("bond") * std::sin(alpha) > 0.0)
       out.scalars["ca_over_bo_sin_alpha"] = mu * v / sigma / (prm.real("bond") * std::sin(alpha));
-    out.scalars["gravity"] = s.scene_state.at("gravity");
+    out.scalars["gravity"] = drop_on_wall_gravity(prm, s);
     out.scalars["surface_tension_used"] = sigma;
     out.scalars["droplet_radius"] = drop_radius_for(prm);
     out.scalars["s_fs"] = prm.real("wall.s_fs");
     out.scalars["inclination_deg"] = prm.real("inclination_deg");
-    // Settling (settle_time, settled, static_height_drift: the drift over settle.window before
-    // gravity) and the static contact angle over that same window, before gravity came on.
-    drop_on_wall_settle_results(prm, s, out);
-    if (out.scalars.count("settle_height_drift"))
-      out.scalars["static_height_drift"] = out.scalars["settle_height_drift"];
-    if (const auto settle = drop_on_wall_settle_time(s)) {
-      const double t0 = *settle - prm.real("settle.window");
-      out.scalars["static_contact_angle_fit_deg"] = window_mean(s.series, "contact_angle_fit_deg", t0, *settle);
-      out.scalars["static_contact_angle_cap_deg"] = window_mean(s.series, "contact_angle_cap_deg", t0, *settle);
-      out.scalars["contact_angle_deg"] = out.scalars["static_contact_angle_fit_deg"];
-    }
+    settle_and_static_angle(prm, s, out);
     // Shape at the end (the moving drop).
     out.scalars["droplet_height"] = window_mean(s.series, "droplet_height", s.time - window, s.time);
     out.scalars["base_length"] = window_mean(s.series, "base_length", s.time - window, s.time);
@@ -189,6 +195,20 @@ class InclinedWall final : public Scene {
   }
 
  private:
+  // Settling (settle_time, settled, static_height_drift: the drift over settle.window before
+  // gravity) and the static contact angle over that same window, before gravity came on.
+  static void settle_and_static_angle(const Params& prm, const SimulationState& s, RunResult& out) {
+    drop_on_wall_settle_results(prm, s, out);
+    if (out.scalars.count("settle_height_drift"))
+      out.scalars["static_height_drift"] = out.scalars["settle_height_drift"];
+    if (const auto settle = drop_on_wall_settle_time(s)) {
+      const double t0 = *settle - prm.real("settle.window");
+      out.scalars["static_contact_angle_fit_deg"] = window_mean(s.series, "contact_angle_fit_deg", t0, *settle);
+      out.scalars["static_contact_angle_cap_deg"] = window_mean(s.series, "contact_angle_cap_deg", t0, *settle);
+      out.scalars["contact_angle_deg"] = out.scalars["static_contact_angle_fit_deg"];
+    }
+  }
+
   static double sliding_start(const Params& prm, const SimulationState& s) {
     return drop_on_wall_gravity_up_time(prm, s);
   }

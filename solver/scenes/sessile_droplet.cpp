@@ -44,7 +44,7 @@ class SessileDroplet final : public Scene {
   }
 
   void update_schedules(const Params& prm, SimulationState& s) const override {
-    drop_on_wall_schedule(prm, s, s.scene_state.at("gravity"), kDown);
+    drop_on_wall_schedule(prm, s, drop_on_wall_gravity(prm, s), kDown);
     // The sweep begins once set-up (the s_fs ramp from 0), settling and the gravity ramp are over.
     const double up = drop_on_wall_gravity_up_time(prm, s);
     if (sweeping(prm) && s.time >= up) s.model.s_fs = swept_s_fs(prm, up, s.time);
@@ -112,7 +112,7 @@ class SessileDroplet final : public Scene {
     out.scalars["droplet_height"] = h.mean;
     out.scalars["base_radius"] = a.mean;
     out.scalars["bond_number"] = prm.real("bond");
-    out.scalars["gravity"] = s.scene_state.at("gravity");
+    out.scalars["gravity"] = drop_on_wall_gravity(prm, s);
     out.scalars["surface_tension_used"] = prm.real("fluid.surface_tension");
     out.scalars["droplet_radius"] = drop_radius_for(prm);
     out.scalars["s_fs"] = prm.real("wall.s_fs");

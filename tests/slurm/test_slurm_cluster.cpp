@@ -16,6 +16,7 @@
 
 #include "campaign/store.hpp"
 #include "tests/support/run_fracsph.hpp"
+#include "tests/support/staged_study.hpp"
 
 namespace fs = std::filesystem;
 using fracsph::campaign::Store;
@@ -267,5 +268,28 @@ TEST(SlurmCluster, CancelledAndKilledTasksAreResubmittedAndContinueFromTheirChec
     }() + ".json")));
     EXPECT_FALSE(w.ingest(job1, old, 1));
   }
+  fs::remove_all(d);
+}
+
+// Stages on a real cluster: each run's array waits on its own set-up's task (afterok), so no
+// run starts before its set-up has finished, and every run starts from its set-up's output.
+TEST(SlurmCluster, StagedRunsStartAfterTheirOwnSetupTaskFromItsOutput) {
+  REQUIRE_CLUSTER();
+  const fs::path d = fracsph::testing::scratch_dir("fracsph_slurm", "staged");
+  const fs::path dir = d / "campaign";
+  CliRun r = run_fracsph("slurm submit " + write(d / "s.yaml", fracsph::testing::staged_study("")) + " --dir " +
+                         dir.string() + " --time 5");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("as 3 job arrays"), std::string::npos) << r.output;  // set-ups, then 2 × 2 runs
+  EXPECT_NE(r.output.find("after set-up"), std::string::npos) << r.output;
+  r = run_fracsph("slurm collect " + dir.string() + " --wait --poll 0.5 --timeout 300");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(count(dir, "SELECT COUNT(*) FROM jobs WHERE state = 'done'"), 6);
+  // Every run started (its provenance) after its set-up finished, from that set-up's output.
+  EXPECT_EQ(count(dir,
+                  "SELECT COUNT(*) FROM jobs j JOIN provenance p ON p.job = j.id JOIN provenance s ON s.job = j.needs "
+                  "JOIN results f ON f.job = j.id AND f.name = 'started_from_setup' AND f.text = j.needs "
+                  "WHERE j.stage = 'run' AND p.started >= s.finished"),
+            4);
   fs::remove_all(d);
 }

@@ -163,7 +163,8 @@ fs::path synthetic_sliding_campaign(const std::string& name, double noise) {
   const std::string text =
       "study: synthetic-fig5\nscene: inclined_wall\ndroplet_radius_h: 1.5\n"
       "grid:\n  bond: [0.3, 0.6, 0.9, 1.2]\n  inclination_deg: [20, 45, 70]\n  wall.s_fs: [0.01, 0.03]\n"
-      "fit: {law: ca_vs_bo_sin_alpha, group_by: wall.s_fs}\nexclude: {min_capillary_number: 1e-4}\n";
+      "fit: {law: ca_vs_bo_sin_alpha, group_by: wall.s_fs}\nexclude: {min_capillary_number: 1e-4}\n"
+      "share_setup: false\n";  // results written by hand for the runs alone
   { std::ofstream(dir / "study.yaml") << text; }
   const auto study = campaign::load_study((dir / "study.yaml").string());
   campaign::Store store((dir / "campaign.db").string());

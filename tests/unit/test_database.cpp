@@ -85,10 +85,14 @@ TEST(Database, ReadmeQueriesReturnTheDemoJobs) {
     s_fs.insert(q.real(0));
   }
   EXPECT_EQ(s_fs, (std::set<double>{0.02, 0.04}));
-  // The JSON path the README documents.
-  auto j = store.db().prepare("SELECT COUNT(*) FROM jobs WHERE json_extract(params, '$.\"wall.s_fs\"') = 0.04");
+  // The JSON path the README documents, on the runs (the set-up of each s_fs is a job too).
+  auto j = store.db().prepare(
+      "SELECT COUNT(*) FROM jobs WHERE stage = 'run' AND json_extract(params, '$.\"wall.s_fs\"') = 0.04");
   ASSERT_TRUE(j.step());
   EXPECT_EQ(j.int64(0), 3);
+  auto setups = store.db().prepare("SELECT COUNT(*) FROM jobs WHERE stage = 'setup'");
+  ASSERT_TRUE(setups.step());
+  EXPECT_EQ(setups.int64(0), 2);  // one per s_fs: Bo and the slope are no set-up keys
   fs::remove_all(d);
 }
 

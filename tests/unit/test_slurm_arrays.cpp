@@ -3,6 +3,7 @@
 // from a manifest in a directory without any campaign.db (a task never opens the store).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -39,7 +40,7 @@ TEST(SlurmArrays, SplitHonoursMaxArraySizeWithOffsetsAndThrottle) {
   EXPECT_EQ(*seen.rbegin(), 2499);
 
   // The offset reaches the task as the script's argument; %M and the chaining are on sbatch's line.
-  const auto argv = sbatch_command("/c/slurm/submit-1.sh", "/c/logs/slurm-%A_%a.out", arrays[1], "4242");
+  const auto argv = sbatch_command("/c/slurm/submit-1.sh", "/c/logs/slurm-%A_%a.out", arrays[1], "afterany:4242");
   const std::vector<std::string> expected = {"sbatch", "--parsable", "--array=0-1000%64",
                                              "--output=/c/logs/slurm-%A_%a.out", "--dependency=afterany:4242",
                                              "/c/slurm/submit-1.sh", "1001"};
@@ -161,4 +162,29 @@ TEST(SlurmArrays, TaskRunsItsJobFromTheManifestWithoutTheStore) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("missing.json"), std::string::npos) << r.output;
   fs::remove_all(d);
+}
+
+// Stages: set-ups and runs that can start first; each set-up's runs in arrays that wait on it;
+// runs of a set-up that is neither done nor submitted nor running in Slurm are held.
+TEST(SlurmArrays, SubmissionPlanPutsEachSetupsRunsInArraysWaitingOnIt) {
+  const std::vector<PlanJob> todo = {{"s1", "setup", ""}, {"r1", "run", "s1"}, {"r2", "run", "s2"},
+                                     {"r3", "run", "s1"}, {"r4", "run", ""},   {"r5", "run", "s3"},
+                                     {"r6", "run", "s4"}, {"r7", "run", "s1"}};
+  // s2 is done, s3 runs in Slurm from an earlier submission, s4 is neither.
+  const SubmissionPlan p = plan_submission(todo, {"s2"}, {"s3"}, 2, 0);
+  EXPECT_EQ(p.jobs, (std::vector<std::string>{"s1", "r2", "r4", "r1", "r3", "r7", "r5"}));
+  EXPECT_EQ(p.held, (std::vector<std::string>{"r6"}));
+  ASSERT_EQ(p.arrays.size(), 5u);
+  const std::vector<std::int64_t> offsets = {0, 2, 3, 5, 6};
+  const std::vector<std::string> after = {"", "", "s1", "s1", "s3"};
+  for (std::size_t k = 0; k < p.arrays.size(); ++k) {
+    EXPECT_EQ(p.arrays[k].spec.offset, offsets[k]) << k;
+    EXPECT_EQ(p.arrays[k].after_setup, after[k]) << k;
+  }
+  EXPECT_EQ(p.arrays[2].spec.array, "0-1");
+  EXPECT_EQ(p.arrays[3].spec.array, "0-0");
+  // With an afterok, a dependency that can no longer be met removes the array from the queue.
+  const auto argv = sbatch_command("s.sh", "l", p.arrays[2].spec, "afterok:101_0,afterany:100");
+  EXPECT_NE(std::find(argv.begin(), argv.end(), "--dependency=afterok:101_0,afterany:100"), argv.end());
+  EXPECT_NE(std::find(argv.begin(), argv.end(), "--kill-on-invalid-dep=yes"), argv.end());
 }

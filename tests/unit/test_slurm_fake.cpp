@@ -7,11 +7,15 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "campaign/store.hpp"
+#include "tests/support/campaign_results.hpp"
 #include "tests/support/run_fracsph.hpp"
+#include "tests/support/staged_study.hpp"
 
 namespace fs = std::filesystem;
 using fracsph::campaign::Store;
@@ -149,6 +153,68 @@ TEST(SlurmFake, RefusedArrayVanishedTaskAndLateResult) {
     auto q = s.db().prepare("SELECT COUNT(*) FROM results WHERE name = 'value'");
     ASSERT_TRUE(q.step());
     EXPECT_EQ(q.int64(0), 3);
+  }
+  fs::remove_all(d);
+}
+
+// Stages on Slurm: the set-ups' array first, then per set-up an array of its runs that waits on
+// that set-up's own task (afterok:ARRAY_TASK); the tasks run by hand in that order give the bits
+// of the same study run locally without stages.
+TEST(SlurmFake, StagedStudyWaitsOnEachSetupsOwnTaskAndGivesTheUnstagedBits) {
+  const fs::path d = fracsph::testing::scratch_dir("fracsph_slurm_fake", "staged");
+  FakeSlurm fake(d / "fake");
+  std::ofstream(d / "s.yaml") << fracsph::testing::staged_study("");
+  std::ofstream(d / "p.yaml") << fracsph::testing::staged_study("share_setup: false\n");
+  const fs::path dir = d / "c";
+  CliRun r = run_fracsph("slurm submit " + (d / "s.yaml").string() + " --dir " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream log(d / "fake" / "sbatch.log");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(log, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 3u) << r.output;  // MaxArraySize 2: the 2 set-ups, then 2 runs per set-up
+  EXPECT_EQ(lines[0].find("--dependency"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[1].find("--dependency=afterok:101_0 --kill-on-invalid-dep=yes"), std::string::npos) << lines[1];
+  EXPECT_NE(lines[2].find("--dependency=afterok:101_1 --kill-on-invalid-dep=yes"), std::string::npos) << lines[2];
+  const auto manifest = nlohmann::json::parse(std::ifstream(dir / "slurm" / "manifest-1.json"));
+  ASSERT_EQ(manifest["jobs"].size(), 6u);
+  for (int i = 0; i < 2; ++i) EXPECT_EQ(manifest["jobs"][i]["stage"], "setup");
+  for (int i = 2; i < 6; ++i) {
+    // Array 102 (indices 2, 3) waits on set-up task 101_0, array 103 (4, 5) on 101_1.
+    EXPECT_EQ(manifest["jobs"][i]["needs"], manifest["jobs"][i < 4 ? 0 : 1]["job"]) << i;
+  }
+
+  // Slurm runs the set-ups, then (their dependencies met) the runs.
+  for (int i = 0; i < 2; ++i) {
+    r = run_fracsph("slurm run-task " + dir.string() + " --manifest slurm/manifest-1.json --index " + std::to_string(i));
+    ASSERT_EQ(r.code, 0) << r.output;
+  }
+  fake.queue("101", "0|COMPLETED\n1|COMPLETED\n");
+  fake.queue("102", "0|PENDING\n1|PENDING\n");
+  fake.queue("103", "0|PENDING\n1|PENDING\n");
+  r = run_fracsph("slurm collect " + dir.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  for (int i = 0; i < 2; ++i) EXPECT_EQ(job_state(dir, manifest["jobs"][i]["job"]), "done");
+  for (int i = 2; i < 6; ++i) {
+    r = run_fracsph("slurm run-task " + dir.string() + " --manifest slurm/manifest-1.json --index " + std::to_string(i));
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("starting from set-up"), std::string::npos) << r.output;
+  }
+  fake.queue("102", "0|COMPLETED\n1|COMPLETED\n");
+  fake.queue("103", "0|COMPLETED\n1|COMPLETED\n");
+  r = run_fracsph("slurm collect " + dir.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  for (int i = 2; i < 6; ++i) EXPECT_EQ(job_state(dir, manifest["jobs"][i]["job"]), "done");
+
+  // The same runs made locally without stages: the same bits.
+  r = run_fracsph("run " + (d / "p.yaml").string() + " -j 2 --quiet --dir " + (d / "plain").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto slurm = fracsph::testing::results_of(dir), plain = fracsph::testing::results_of(d / "plain");
+  for (int i = 2; i < 6; ++i) {
+    const std::string job = manifest["jobs"][i]["job"];
+    auto got = slurm.at(job);
+    EXPECT_EQ(got.at("started_from_setup"), manifest["jobs"][i]["needs"]);
+    got.erase("started_from_setup");
+    EXPECT_EQ(got, plain.at(job)) << job;
   }
   fs::remove_all(d);
 }

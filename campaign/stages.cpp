@@ -1,0 +1,48 @@
+#include "campaign/stages.hpp"
+
+#include <map>
+
+#include "campaign/job_id.hpp"
+#include "solver/version.hpp"
+
+namespace fracsph::campaign {
+
+std::string setup_job_id(const std::string& scene, const solver::SetupStage& stage) {
+  return sha256_hex("stage=setup\n" + job_canonical_text(scene, stage.resolved, physics_version));
+}
+
+void plan_setup_stages(Study& study) {
+  struct Group {
+    JobSpec setup;
+    std::vector<std::size_t> jobs;
+  };
+  std::map<std::string, Group> groups;
+  std::vector<std::string> order;  // set-up ids in order of first need
+  for (std::size_t i = 0; i < study.jobs.size(); ++i) {
+    const auto stage = solver::setup_stage(study.jobs[i].spec);  // validated already: no throw
+    if (!stage) continue;
+    const std::string id = setup_job_id(study.jobs[i].spec.scene, *stage);
+    auto [it, fresh] = groups.try_emplace(id);
+    if (fresh) {
+      it->second.setup.id = id;
+      it->second.setup.spec = stage->spec;
+      for (auto& [k, v] : it->second.setup.spec.values) v = canonical_value(v);
+      order.push_back(id);
+    }
+    it->second.jobs.push_back(i);
+  }
+  study.setups.clear();
+  for (const auto& id : order) {
+    Group& g = groups.at(id);
+    if (g.jobs.size() < 2) continue;
+    g.setup.seq = study.setups.size();
+    for (std::size_t i : g.jobs) study.jobs[i].needs = id;
+    study.setups.push_back(std::move(g.setup));
+  }
+}
+
+std::string stage_output_path(const std::string& dir, const std::string& setup_id) {
+  return dir + "/stages/" + setup_id + ".h5";
+}
+
+}  // namespace fracsph::campaign

@@ -1,0 +1,133 @@
+// Set-up stages in the campaign engine (campaign/stages.hpp), through the fracsph binary: jobs
+// that share a set-up start from one set-up job's output and end bit-identical to the same study
+// run without stages; a set-up that cannot run fails its dependants with its reason.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "campaign/store.hpp"
+#include "tests/support/campaign_results.hpp"
+#include "tests/support/run_fracsph.hpp"
+#include "tests/support/staged_study.hpp"
+
+namespace fs = std::filesystem;
+using fracsph::campaign::JobRow;
+using fracsph::campaign::Store;
+using fracsph::testing::CliRun;
+using fracsph::testing::Results;
+using fracsph::testing::results_of;
+using fracsph::testing::run_fracsph;
+
+namespace {
+using fracsph::testing::staged_study;
+
+fs::path write(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+  return p;
+}
+
+std::vector<JobRow> jobs_of(const fs::path& dir, const std::string& stage) {
+  Store s((dir / "campaign.db").string(), true);
+  std::vector<JobRow> out;
+  for (const char* state : {"pending", "running", "done", "failed", "unstable", "cancelled"})
+    for (auto& j : s.jobs_in_state(state))
+      if (j.stage == stage) out.push_back(j);
+  return out;
+}
+
+// The runs' results without what only a staged run has (its set-up's name).
+Results runs_only(const fs::path& dir) {
+  Results all = results_of(dir);
+  Results out;
+  for (const auto& j : jobs_of(dir, "run")) {
+    auto r = all.at(j.id);
+    r.erase("started_from_setup");
+    out[j.id] = r;
+  }
+  return out;
+}
+}  // namespace
+
+TEST(CampaignStages, SharedSetupsGiveTheBitsOfAnUnstagedCampaignAndSaySoInStatus) {
+  const fs::path d = fracsph::testing::scratch_dir("fracsph_stages", "bits");
+  const fs::path staged = d / "staged", plain = d / "plain";
+  CliRun r = run_fracsph("run " + write(d / "s.yaml", staged_study("")).string() + " -j 2 --dir " + staged.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("stages: 2 set-up jobs (2 done) shared by 4 jobs; 4 started from a set-up's output"),
+            std::string::npos)
+      << r.output;
+  r = run_fracsph("run " + write(d / "p.yaml", staged_study("share_setup: false\n")).string() + " -j 2 --quiet --dir " +
+                  plain.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+
+  const auto setups = jobs_of(staged, "setup");
+  const auto runs = jobs_of(staged, "run");
+  ASSERT_EQ(setups.size(), 2u);
+  ASSERT_EQ(runs.size(), 4u);
+  std::set<std::string> setup_ids;
+  for (const auto& s : setups) {
+    EXPECT_EQ(s.state, "done") << s.reason;
+    EXPECT_FALSE(s.params.contains("bond")) << s.params.dump();
+    setup_ids.insert(s.id);
+  }
+  const Results all = results_of(staged);
+  for (const auto& j : runs) {
+    EXPECT_EQ(j.state, "done") << j.reason;
+    EXPECT_EQ(setup_ids.count(j.needs), 1u) << j.needs;
+    EXPECT_EQ(all.at(j.id).at("started_from_setup"), j.needs);  // it did start from it
+  }
+  EXPECT_TRUE(jobs_of(plain, "setup").empty());
+  // The same jobs (ids), the same bits.
+  EXPECT_EQ(runs_only(staged), runs_only(plain));
+  // The set-up outputs are gone once no job needs them.
+  EXPECT_TRUE(!fs::exists(staged / "stages") || fs::is_empty(staged / "stages"));
+
+  r = run_fracsph("status " + staged.string() + " --json");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["stages"]["setups"], 2);
+  EXPECT_EQ(j["stages"]["started_from_setup"], 4);
+  // Each set-up ran once for its two runs: once its simulated time saved.
+  double setup_time = 0.0, whole = 0.0;
+  for (const auto& s : setups) setup_time += std::stod(all.at(s.id).at("simulated_time"));
+  for (const auto& run : runs) whole += std::stod(all.at(run.id).at("simulated_time"));
+  EXPECT_GT(setup_time, 0.0);
+  EXPECT_NEAR(j["stages"]["simulated_time_saved"].get<double>(), setup_time, 1e-9 * setup_time);
+  EXPECT_NEAR(j["stages"]["simulated_time_unstaged"].get<double>(), whole, 1e-9 * whole);
+
+  // The report lists the set-ups; its analysis reads the runs only.
+  r = run_fracsph("report " + staged.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(staged / "report" / "report.md");
+  const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("## Set-up stages"), std::string::npos) << md;
+  EXPECT_NE(md.find("2 set-up jobs served 4 runs"), std::string::npos) << md;
+  fs::remove_all(d);
+}
+
+TEST(CampaignStages, ASetupThatCannotRunFailsItsDependantsWithItsReason) {
+  const fs::path d = fracsph::testing::scratch_dir("fracsph_stages", "failed");
+  // A fixed time step far above the sound-speed limit: the set-up is unstable at its first step.
+  CliRun r = run_fracsph("run " + write(d / "s.yaml", staged_study("time_step.fixed: 5.0\n")).string() +
+                         " -j 2 --quiet --dir " + (d / "c").string());
+  EXPECT_EQ(r.code, 1) << r.output;  // some failed
+  const auto setups = jobs_of(d / "c", "setup");
+  ASSERT_EQ(setups.size(), 2u);
+  for (const auto& s : setups) EXPECT_EQ(s.state, "unstable") << s.reason;
+  const auto runs = jobs_of(d / "c", "run");
+  ASSERT_EQ(runs.size(), 4u);
+  for (const auto& j : runs) {
+    EXPECT_EQ(j.state, "failed");
+    EXPECT_EQ(j.attempts, 0);  // never started
+    EXPECT_NE(j.reason.find("its set-up job " + j.needs.substr(0, 12) + " is unstable: "), std::string::npos)
+        << j.reason;
+  }
+  r = run_fracsph("status " + (d / "c").string());
+  EXPECT_NE(r.output.find("is unstable"), std::string::npos) << r.output;
+  fs::remove_all(d);
+}

@@ -1,0 +1,135 @@
+// Set-up stages in the solver (simulation.hpp: setup_stage, RunOptions::setup_only and
+// restart_from_setup): a run started from a shared set-up's output ends bit-identical to the same
+// run made from the start, whatever the values of the keys the set-up does not read.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include "solver/simulation.hpp"
+
+using namespace fracsph::solver;
+
+namespace {
+bool bitwise_equal(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// A drop on a wall that settles at its first full settle.window (tolerance 1) a little after
+// t = 2, then slides: 110 steps in all.
+SceneSpec sliding(double bond, double inclination, double max_steps) {
+  return SceneSpec{"inclined_wall",
+                   {{"droplet_radius_h", 1.2},
+                    {"wall.length_h", 4.6},
+                    {"ramp.s_fs_time", 0.5},
+                    {"relax.time", 1.0},
+                    {"settle.window", 1.0},
+                    {"settle.tolerance", 1.0},
+                    {"settle.max_time", 1.5},
+                    {"ramp.gravity_time", 0.5},
+                    {"bond", bond},
+                    {"inclination_deg", inclination},
+                    {"stop.end_time", 1e6},
+                    {"stop.max_steps", max_steps},
+                    {"output.sample_every", 1.0},
+                    {"neighbors.skin", 0.05}}};
+}
+
+void expect_identical(const RunResult& a, const RunResult& b) {
+  ASSERT_EQ(a.status, "ok") << a.reason;
+  ASSERT_EQ(b.status, "ok") << b.reason;
+  ASSERT_EQ(a.series.columns, b.series.columns);
+  ASSERT_EQ(a.series.rows.size(), b.series.rows.size());
+  for (std::size_t r = 0; r < a.series.rows.size(); ++r)
+    for (std::size_t c = 0; c < a.series.columns.size(); ++c)
+      ASSERT_TRUE(bitwise_equal(a.series.rows[r][c], b.series.rows[r][c]))
+          << "row " << r << " column " << a.series.columns[c] << ": " << a.series.rows[r][c] << " vs "
+          << b.series.rows[r][c];
+  for (const auto& [k, v] : a.scalars) {
+    if (k == "wall_seconds") continue;
+    ASSERT_TRUE(b.scalars.count(k)) << k;
+    EXPECT_TRUE(bitwise_equal(v, b.scalars.at(k))) << k << ": " << v << " vs " << b.scalars.at(k);
+  }
+  EXPECT_EQ(a.texts.at("settle_reason"), b.texts.at("settle_reason"));
+}
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()) + ".h5")).string();
+}
+}  // namespace
+
+TEST(Stages, SetupKeysOfAnInclinedWallLeaveOutTheSlopeAndTheBondNumber) {
+  const auto st = setup_stage(sliding(3.0, 50.0, 110.0));
+  ASSERT_TRUE(st.has_value());
+  EXPECT_EQ(st->spec.values.count("bond"), 0u);
+  EXPECT_EQ(st->spec.values.count("inclination_deg"), 0u);
+  EXPECT_EQ(st->spec.values.count("stop.max_steps"), 0u);
+  EXPECT_EQ(st->spec.values.count("settle.window"), 1u);
+  EXPECT_EQ(st->resolved.count("wall.s_fs"), 1u);         // resolved: defaults too
+  EXPECT_EQ(st->resolved.count("measure.front_quantile"), 1u);  // the set-up's series samples the front
+  // Two slopes and Bond numbers, one set-up.
+  EXPECT_EQ(st->resolved, setup_stage(sliding(0.5, 20.0, 90.0))->resolved);
+  // Another strength: another set-up.
+  SceneSpec other = sliding(3.0, 50.0, 110.0);
+  other.values["wall.s_fs"] = 0.05;
+  EXPECT_NE(st->resolved, setup_stage(other)->resolved);
+  // Under by_radius the Bond number sets the radius: a set-up key.
+  SceneSpec by_radius = sliding(3.0, 50.0, 110.0);
+  by_radius.values["gravity_mode"] = std::string("by_radius");
+  EXPECT_EQ(setup_stage(by_radius)->resolved.count("bond"), 1u);
+  // A scene without a set-up stage.
+  EXPECT_FALSE(setup_stage(SceneSpec{"zero_gravity_droplet", {}}).has_value());
+}
+
+TEST(Stages, RunsFromASharedSetupEqualRunsFromTheStartBitwise) {
+  const auto st = setup_stage(sliding(3.0, 50.0, 110.0));
+  ASSERT_TRUE(st.has_value());
+  const std::string out = temp_path("fracsph_stage_");
+  RunOptions setup;
+  setup.setup_only = true;
+  setup.setup_output = out;
+  const RunResult s = run_scene(st->spec, setup);
+  ASSERT_EQ(s.status, "ok") << s.reason;
+  EXPECT_EQ(s.texts.at("stop_reason"), "setup_done");
+  ASSERT_TRUE(s.scalars.count("settle_time"));
+  EXPECT_EQ(s.scalars.at("settled"), 1.0) << s.texts.at("settle_reason");
+  ASSERT_TRUE(std::filesystem::exists(out));
+  EXPECT_GT(s.scalars.at("steps"), 20.0);
+  EXPECT_LT(s.scalars.at("steps"), 100.0);  // the set-up is over well before the runs end
+  // Two dependants that differ from the set-up job (which ran at the default Bo and slope) and
+  // from each other in every key it does not read.
+  for (const auto& spec : {sliding(3.0, 50.0, 110.0), sliding(1.0, 20.0, 100.0)}) {
+    RunOptions from;
+    from.restart_from = out;
+    from.restart_from_setup = true;
+    const RunResult staged = run_scene(spec, from);
+    expect_identical(run_scene(spec), staged);
+    EXPECT_GT(staged.scalars.at("gravity"), 0.0);
+  }
+  // A run of another set-up (another s_fs) refuses it, naming why.
+  SceneSpec other = sliding(3.0, 50.0, 110.0);
+  other.values["wall.s_fs"] = 0.05;
+  RunOptions from;
+  from.restart_from = out;
+  from.restart_from_setup = true;
+  const RunResult refused = run_scene(other, from);
+  EXPECT_EQ(refused.status, "failed");
+  EXPECT_NE(refused.reason.find("another set-up"), std::string::npos) << refused.reason;
+  // A run that would end before the set-up does cannot start from it.
+  const RunResult too_short = run_scene(sliding(3.0, 50.0, 10.0), from);
+  EXPECT_EQ(too_short.status, "failed");
+  EXPECT_NE(too_short.reason.find("stop.max_steps"), std::string::npos) << too_short.reason;
+  std::filesystem::remove(out);
+}
+
+TEST(Stages, ASetupRunThatEndsBeforeItsSetupFails) {
+  auto st = setup_stage(sliding(3.0, 50.0, 110.0));
+  ASSERT_TRUE(st.has_value());
+  st->spec.values["stop.max_steps"] = 10.0;  // long before the drop has settled
+  RunOptions setup;
+  setup.setup_only = true;
+  setup.setup_output = temp_path("fracsph_stage_short_");
+  const RunResult r = run_scene(st->spec, setup);
+  EXPECT_EQ(r.status, "failed");
+  EXPECT_NE(r.reason.find("set-up was not over"), std::string::npos) << r.reason;
+  EXPECT_FALSE(std::filesystem::exists(setup.setup_output));
+}
