@@ -326,11 +326,18 @@ Report collect_once(Store& store, const std::string& dir) {
       continue;
     }
     const std::string how = it == tasks->end() ? "left Slurm's queue" : "ended " + it->second;
-    const std::string reason =
+    std::string reason =
         "vanished: Slurm task " + slurm_name + " " + how +
         " without a result (time limit, node failure, cancelled, or no space left for its result); "
         "`fracsph slurm submit " +
         dir + " --resubmit-failed` runs it again from its checkpoint";
+    // A run whose set-up ended without an output: Slurm removed it (its afterok can never be met).
+    if (const auto job = store.job(r.job); job && !job->needs.empty())
+      if (const auto setup = store.job(job->needs);
+          setup && (setup->state == "failed" || setup->state == "unstable" || setup->state == "cancelled"))
+        reason = "its set-up job " + setup->id.substr(0, 12) + " is " + setup->state +
+                 (setup->reason.empty() ? "" : ": " + setup->reason) + " (Slurm task " + slurm_name + " " + how +
+                 ": its dependency could not be met)";
     if (store.record_failure(r.job, r.token, reason, 0, nullptr, set_outcome(r.job, r.token, "vanished")))
       rep.vanished.push_back("job " + short_id(r.job) + " (Slurm task " + slurm_name + ", " + how + ")");
   }

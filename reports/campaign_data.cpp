@@ -72,8 +72,9 @@ CampaignData load_campaign(const std::string& dir) {
                       (store.staged() ? "stage, COALESCE(needs, '')" : "'run', ''") + " FROM jobs ORDER BY seq");
   while (q.step()) {
     JobRecord r;
-    auto& list = q.text(7) == "setup" ? c.setups : c.jobs;
+    r.stage = q.text(7);
     r.needs = q.text(8);
+    auto& list = r.stage == "setup" ? c.setups : c.jobs;
     r.id = q.text(0);
     r.seq = static_cast<std::size_t>(q.int64(1));
     r.scene = q.text(2);

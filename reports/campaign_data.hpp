@@ -13,7 +13,8 @@ namespace fracsph::reports {
 
 struct JobRecord {
   std::string id, scene, state, reason;
-  std::string needs;  // the set-up job it started from (campaign/stages.hpp); empty: none
+  std::string stage = "run";  // run | setup (campaign/stages.hpp)
+  std::string needs;          // the set-up job it starts from; empty: none
   std::size_t seq = 0;
   std::map<std::string, solver::ParamValue> given;  // the job's values as written in the study
   solver::Params params;                           // every key of the scene, defaults filled in

@@ -79,8 +79,16 @@ Table jobs_table(const CampaignData& c, const std::string& state, const std::vec
   t.title = "Jobs";
   t.columns = {"job"};
   for (const auto& k : keys) t.columns.push_back(k);
+  // With stages (campaign/stages.hpp): the set-up jobs first, and for each run its set-up.
+  const bool staged = !c.setups.empty();
+  if (staged) t.columns.insert(t.columns.end(), {"stage", "needs"});
   for (const char* col : {"state", "attempts", "wall_s", "reason"}) t.columns.push_back(col);
-  for (const auto& j : c.jobs) {
+  std::vector<const JobRecord*> listed;
+  for (const auto& j : c.setups) listed.push_back(&j);
+  for (const auto& j : c.jobs) listed.push_back(&j);
+  for (const JobRecord* jp : listed) {
+    const JobRecord& j = *jp;
+    const bool setup = j.stage == "setup";
     if (!state.empty() && j.state != state) continue;
     const bool match = std::all_of(filters.begin(), filters.end(), [&j](const auto& f) {
       const auto num = j.number(f.first);
@@ -91,10 +99,16 @@ Table jobs_table(const CampaignData& c, const std::string& state, const std::vec
     if (!match) continue;
     std::vector<Cell> row = {j.id.substr(0, 12)};
     for (const auto& k : keys) {
-      if (auto v = j.number(k))
+      if (setup && !j.given.count(k))
+        row.emplace_back(std::string("-"));  // a key the set-up does not read
+      else if (auto v = j.number(k))
         row.emplace_back(*v);
       else
         row.emplace_back(j.value_text(k));
+    }
+    if (staged) {
+      row.emplace_back(std::string(setup ? "setup" : "run"));
+      row.emplace_back(j.needs.substr(0, 12));
     }
     row.emplace_back(j.state);
     row.emplace_back(static_cast<double>(j.attempts));
@@ -134,8 +148,9 @@ std::string aligned_text(const Table& t) {
 const JobRecord& find_job(const CampaignData& c, const std::string& prefix) {
   if (prefix.empty()) throw campaign::InputError("JOB: give a job hash or a prefix of one (fracsph jobs lists them)");
   std::vector<const JobRecord*> found;
-  for (const auto& j : c.jobs)
-    if (j.id.rfind(prefix, 0) == 0) found.push_back(&j);
+  for (const auto* list : {&c.setups, &c.jobs})
+    for (const auto& j : *list)
+      if (j.id.rfind(prefix, 0) == 0) found.push_back(&j);
   if (found.size() == 1) return *found[0];
   if (found.empty())
     throw campaign::InputError(c.dir + ": no job starts with '" + prefix + "' (fracsph jobs " + c.dir + " lists them)");

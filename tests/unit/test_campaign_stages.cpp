@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "campaign/store.hpp"
 #include "tests/support/campaign_results.hpp"
@@ -107,6 +108,25 @@ TEST(CampaignStages, SharedSetupsGiveTheBitsOfAnUnstagedCampaignAndSaySoInStatus
   const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(md.find("## Set-up stages"), std::string::npos) << md;
   EXPECT_NE(md.find("2 set-up jobs served 4 runs"), std::string::npos) << md;
+
+  // The job listing: the set-ups first, each run with its set-up; `show` finds a set-up too.
+  r = run_fracsph("jobs " + staged.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::vector<std::string> lines;
+  for (std::size_t at = 0, nl; (nl = r.output.find('\n', at)) != std::string::npos; at = nl + 1)
+    lines.push_back(r.output.substr(at, nl - at));
+  ASSERT_EQ(lines.size(), 7u) << r.output;  // header, 2 set-ups, 4 runs
+  EXPECT_NE(lines[0].find("stage"), std::string::npos) << lines[0];
+  for (std::size_t i = 1; i < 3; ++i) EXPECT_NE(lines[i].find(" setup "), std::string::npos) << lines[i];
+  for (std::size_t i = 3; i < 7; ++i) {
+    const bool names_a_setup = lines[i].find(" " + setups[0].id.substr(0, 12) + " ") != std::string::npos ||
+                               lines[i].find(" " + setups[1].id.substr(0, 12) + " ") != std::string::npos;
+    EXPECT_NE(lines[i].find(" run "), std::string::npos) << lines[i];
+    EXPECT_TRUE(names_a_setup) << lines[i];
+  }
+  r = run_fracsph("show " + staged.string() + " " + setups[0].id.substr(0, 12));
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("static_contact_angle_fit_deg"), std::string::npos) << r.output;
   fs::remove_all(d);
 }
 

@@ -218,3 +218,35 @@ TEST(SlurmFake, StagedStudyWaitsOnEachSetupsOwnTaskAndGivesTheUnstagedBits) {
   }
   fs::remove_all(d);
 }
+
+// A set-up that is unstable on Slurm: its runs' arrays are removed from the queue (their afterok
+// can never be met) and collect fails them with the set-up's reason, not as vanished tasks.
+TEST(SlurmFake, RunsOfAnUnstableSetupFailWithItsReason) {
+  const fs::path d = fracsph::testing::scratch_dir("fracsph_slurm_fake", "staged_unstable");
+  FakeSlurm fake(d / "fake");
+  std::ofstream(d / "s.yaml") << fracsph::testing::staged_study("time_step.fixed: 5.0\n");
+  const fs::path dir = d / "c";
+  CliRun r = run_fracsph("slurm submit " + (d / "s.yaml").string() + " --dir " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (int i = 0; i < 2; ++i) {
+    r = run_fracsph("slurm run-task " + dir.string() + " --manifest slurm/manifest-1.json --index " + std::to_string(i));
+    EXPECT_EQ(r.code, 4) << r.output;  // unstable
+  }
+  fake.queue("101", "0|COMPLETED\n1|COMPLETED\n");  // 102 and 103 are gone: Slurm killed them
+  r = run_fracsph("slurm collect " + dir.string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  const auto manifest = nlohmann::json::parse(std::ifstream(dir / "slurm" / "manifest-1.json"));
+  Store s((dir / "campaign.db").string(), true);
+  for (int i = 0; i < 6; ++i) {
+    const auto job = s.job(manifest["jobs"][i]["job"]);
+    ASSERT_TRUE(job);
+    if (i < 2) {
+      EXPECT_EQ(job->state, "unstable");
+      continue;
+    }
+    EXPECT_EQ(job->state, "failed");
+    EXPECT_EQ(job->reason.rfind("its set-up job " + job->needs.substr(0, 12) + " is unstable: ", 0), 0u)
+        << job->reason;
+  }
+  fs::remove_all(d);
+}
