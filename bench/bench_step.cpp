@@ -15,13 +15,20 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "solver/far_attraction.hpp"
 #include "solver/forces.hpp"
 #include "solver/integrator.hpp"
 #include "solver/neighbors.hpp"
+#include "solver/simulation.hpp"
 #include "solver/state.hpp"
+#include "solver/stepping.hpp"
+#include "solver/version.hpp"
 
 using namespace fracsph::solver;
 
@@ -219,6 +226,76 @@ void BM_WholeStepLongRange(benchmark::State& state) {
   whole_step(state, s);
 }
 
+// A drop of the Fig. 5 study sliding down its wall (studies/fig5-sliding-drops.yaml at Bo = 0.42,
+// alpha = 30 deg, s_fs = 0.03; R = 2 h, one thread): the campaign's own job. Its state is the
+// checkpoint of a run of that scene to t = 2500 (written every 1000 steps: the last one before
+// t = 2500, ~2200 time units after gravity came on), made once and kept beside this executable
+// (sliding-drop-vN.h5, N the physics version; a text file beside it says how steady the drop
+// was there). Counters as for the liquids, over the fluid particles (the rows of the passes):
+// ns_per_entry per fluid neighbour within h (fluid and wall); its ratio to
+// BM_WholeStepLongRange's (the same liquid, periodic) is what bench/README.md reports.
+SceneSpec sliding_drop_spec() {
+  return SceneSpec{"inclined_wall",
+                   {{"droplet_radius_h", 2.0},
+                    {"fluid.s_ff", 0.05},
+                    {"fluid.viscosity", 0.03},
+                    {"wall.velocity_model", std::string("zero")},
+                    {"bond", 0.42},
+                    {"inclination_deg", 30.0},
+                    {"wall.s_fs", 0.03},
+                    {"stop.terminal_velocity_rel_tol", 0.0},
+                    {"stop.end_time", 2500.0},
+                    {"threads", 1.0}}};
+}
+
+std::string sliding_drop_checkpoint() {
+  const auto dir = std::filesystem::read_symlink("/proc/self/exe").parent_path();
+  const std::string path = (dir / ("sliding-drop-v" + std::to_string(fracsph::physics_version) + ".h5")).string();
+  if (std::filesystem::exists(path)) return path;
+  RunOptions opt;
+  opt.checkpoint_path = path + ".part";
+  opt.checkpoint_every_steps = 1000;
+  const RunResult r = run_scene(sliding_drop_spec(), opt);
+  if (r.status != "ok") throw std::runtime_error("the sliding drop for BM_SlidingDropStep: " + r.status + " " + r.reason);
+  std::ofstream(path + ".txt") << "velocity_last " << r.scalars.at("velocity_last") << "\nvelocity_terminal "
+                               << (r.scalars.count("velocity_terminal") ? r.scalars.at("velocity_terminal") : 0.0)
+                               << "\nsimulated_time " << r.scalars.at("simulated_time") << "\nsteps "
+                               << r.scalars.at("steps") << "\n";
+  std::filesystem::rename(opt.checkpoint_path, path);
+  return path;
+}
+
+void BM_SlidingDropStep(benchmark::State& state) {
+  SteppedRun run(sliding_drop_spec(), sliding_drop_checkpoint());
+  for (int k = 0; k < 10; ++k) run.step();  // past the restart's first list rebuild
+  const SimulationState& s = run.state();
+  const std::uint64_t builds0 = s.neighbors.builds;
+  const long steps0 = s.step;
+  for (auto _ : state) run.step();
+  const Particles& p = s.particles;
+  std::uint64_t within = 0;
+  for (std::size_t i = 0; i < p.n_fluid(); ++i) {
+    for (auto k = s.neighbors.begin(i); k < s.neighbors.end(i); ++k) {
+      const auto j = s.neighbors.index[k];
+      double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+      s.neighbors.box.nearest_image(dx, dy, dz);
+      within += dx * dx + dy * dy + dz * dz < 1.0;
+    }
+  }
+  const double n = static_cast<double>(p.n_fluid()), iters = static_cast<double>(state.iterations());
+  state.counters["fluid_particles"] = n;
+  state.counters["wall_particles"] = static_cast<double>(p.n_wall());
+  state.counters["neighbours_within_h"] = static_cast<double>(within) / n;
+  state.counters["neighbour_entries_per_s"] = benchmark::Counter(static_cast<double>(within) * iters, benchmark::Counter::kIsRate);
+  state.counters["ns_per_entry"] =
+      benchmark::Counter(static_cast<double>(within) * iters * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_particle_step"] =
+      benchmark::Counter(n * iters * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["neighbour_builds"] = static_cast<double>(s.neighbors.builds - builds0);
+  state.counters["steps_per_build"] =
+      s.neighbors.builds > builds0 ? static_cast<double>(s.step - steps0) / static_cast<double>(s.neighbors.builds - builds0) : 0.0;
+}
+
 void sizes(benchmark::internal::Benchmark* b) {
   for (long n : {10648L, 97336L})
     for (long t : {1L, 2L}) b->Args({n, t});
@@ -239,5 +316,9 @@ BENCHMARK(BM_WholeStep)->Args({1000000, 1})->Args({1000000, 2})->Iterations(5)->
 // Scaling series, one thread: cost per particle-step and per entry from 10³ to 10⁶.
 BENCHMARK(BM_WholeStepCube)->Arg(1000)->Arg(10648)->Arg(97336)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WholeStepCube)->Arg(1000000)->Iterations(5)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+BENCHMARK(BM_SlidingDropStep)->Unit(benchmark::kMillisecond)->UseRealTime();
+// The periodic liquid at about the drop's size (15³; the smallest box the attraction's range allows).
+BENCHMARK(BM_WholeStepLongRange)->Args({3375, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

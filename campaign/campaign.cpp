@@ -30,7 +30,7 @@ void move_aside(const std::string& dir) {
   for (int i = 1; fs::exists(dest); ++i) dest = fs::path(dir) / ("previous-" + stamp + "-" + std::to_string(i));
   fs::create_directories(dest);
   for (const char* n : {"campaign.db", "campaign.db-wal", "campaign.db-shm", "study.yaml", "study.json", "results",
-                        "checkpoints", "logs"}) {
+                        "checkpoints", "logs", "stages", "snapshots"}) {
     const fs::path p = fs::path(dir) / n;
     if (fs::exists(p)) fs::rename(p, dest / n);
   }
@@ -208,6 +208,10 @@ nlohmann::json study_schema() {
         {"scene", {{"const", name}}},
         {"study", {{"type", "string"}, {"pattern", "^[A-Za-z0-9_][A-Za-z0-9_.-]{0,99}$"}}},
         {"series_points", {{"type", "integer"}, {"minimum", 2}, {"maximum", 100000}, {"default", 200}}},
+        {"share_setup",
+         {{"type", "boolean"},
+          {"default", true},
+          {"description", "jobs with the same set-up start from one shared set-up job (bit-identical)"}}},
         {"fit",
          {{"type", "object"},
           {"additionalProperties", false},

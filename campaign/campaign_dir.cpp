@@ -45,8 +45,9 @@ std::string study_refusal(Store &store, const Study &study, const std::string &d
     return "series_points changed from " + *sp + " to " + std::to_string(study.series_points);
   std::set<std::string> now_ids;
   for (const auto &j : study.jobs) now_ids.insert(j.id);
-  for (const auto &j : study.setups) now_ids.insert(j.id);  // a study with the same set-ups
-  const auto ids = store.job_ids();
+  // The runs only: set-up jobs are the engine's (their ids hash resolved values, which a new
+  // scene key or default changes; share_setup may be switched).
+  const auto ids = store.job_ids(/*runs_only=*/true);
   std::size_t missing = 0;
   for (const auto &id : ids) missing += now_ids.count(id) ? 0 : 1;
   if (missing > 0)

@@ -25,6 +25,7 @@
 #include "campaign/campaign_dir.hpp"
 #include "campaign/exit_codes.hpp"
 #include "campaign/result_files.hpp"
+#include "campaign/stages.hpp"
 #include "campaign/stop_signal.hpp"
 #include "campaign/store.hpp"
 #include "campaign/study.hpp"
@@ -207,6 +208,7 @@ struct Report {
   std::map<std::string, int> in_slurm;  // Slurm state -> count (tasks still there)
   std::vector<std::string> vanished;    // descriptions
   int not_submitted = 0, late = 0, closed = 0;
+  int awaiting_setup = 0;  // runs removed with their set-up's failed task, pending again
   [[nodiscard]] int outstanding() const {
     int n = 0;
     for (const auto& [s, c] : in_slurm) n += c;
@@ -331,16 +333,23 @@ Report collect_once(Store& store, const std::string& dir) {
         " without a result (time limit, node failure, cancelled, or no space left for its result); "
         "`fracsph slurm submit " +
         dir + " --resubmit-failed` runs it again from its checkpoint";
-    // A run whose set-up ended without an output: Slurm removed it (its afterok can never be met).
+    // A run Slurm removed because its set-up's task did not succeed (its afterok can never be
+    // met): if the set-up is to run again (interrupted at its time limit, preempted), the run
+    // waits for it, pending, its attempt not counted; if the set-up ended without an output, the
+    // run is settled with it (Store::settle_dependants) rather than failed as vanished.
     if (const auto job = store.job(r.job); job && !job->needs.empty())
-      if (const auto setup = store.job(job->needs);
-          setup && (setup->state == "failed" || setup->state == "unstable" || setup->state == "cancelled"))
-        reason = "its set-up job " + setup->id.substr(0, 12) + " is " + setup->state +
-                 (setup->reason.empty() ? "" : ": " + setup->reason) + " (Slurm task " + slurm_name + " " + how +
-                 ": its dependency could not be met)";
+      if (const auto setup = store.job(job->needs); setup && setup->state != "done") {
+        const std::string why = "waits for its set-up job " + setup->id.substr(0, 12) + " (" + setup->state +
+                                "): Slurm task " + slurm_name + " " + how + " as its dependency was not met";
+        if (store.return_to_pending(r.job, r.token, why, set_outcome(r.job, r.token, "awaiting-setup")))
+          ++rep.awaiting_setup;
+        continue;
+      }
     if (store.record_failure(r.job, r.token, reason, 0, nullptr, set_outcome(r.job, r.token, "vanished")))
       rep.vanished.push_back("job " + short_id(r.job) + " (Slurm task " + slurm_name + ", " + how + ")");
   }
+  store.settle_dependants();             // the runs of set-ups that ended without an output
+  release_stage_outputs(store, dir);     // and the outputs no run needs any more
   return rep;
 }
 
@@ -360,6 +369,10 @@ void print_report(const Report& rep, Store& store, const std::string& dir) {
   if (rep.late) std::cerr << rep.late << " late result(s) of tasks marked vanished were found and ingested\n";
   if (rep.not_submitted)
     std::cerr << rep.not_submitted << " job(s) whose array sbatch never accepted are pending again\n";
+  if (rep.awaiting_setup)
+    std::cerr << rep.awaiting_setup
+              << " job(s) left Slurm's queue with their set-up's task (not done) and are pending again; "
+                 "`fracsph slurm submit` runs them after it\n";
   if (!rep.vanished.empty()) {
     std::cerr << rep.vanished.size() << " task(s) vanished without a result (recorded as failed; `fracsph slurm submit "
               << dir << " --resubmit-failed` reruns them, from their checkpoints):\n";
@@ -805,6 +818,7 @@ int collect(const CollectArgs& a) {
         total.vanished.insert(total.vanished.end(), rep.vanished.begin(), rep.vanished.end());
         total.late += rep.late;
         total.not_submitted += rep.not_submitted;
+        total.awaiting_setup += rep.awaiting_setup;
         total.in_slurm = rep.in_slurm;
         const bool finished = !a.wait || rep.outstanding() == 0;
         const bool timed_out =

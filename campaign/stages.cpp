@@ -1,6 +1,8 @@
 #include "campaign/stages.hpp"
 
+#include <filesystem>
 #include <map>
+#include <system_error>
 
 #include "campaign/job_id.hpp"
 #include "solver/version.hpp"
@@ -43,6 +45,20 @@ void plan_setup_stages(Study& study) {
 
 std::string stage_output_path(const std::string& dir, const std::string& setup_id) {
   return dir + "/stages/" + setup_id + ".h5";
+}
+
+void release_stage_output(Store& store, const std::string& dir, const std::string& setup_id) {
+  if (setup_id.empty() || store.pending_dependants(setup_id) > 0) return;
+  std::error_code ec;
+  std::filesystem::remove(stage_output_path(dir, setup_id), ec);
+}
+
+void release_stage_outputs(Store& store, const std::string& dir) {
+  std::error_code ec;
+  std::vector<std::string> ids;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/stages", ec))
+    if (e.path().extension() == ".h5") ids.push_back(e.path().stem().string());
+  for (const auto& id : ids) release_stage_output(store, dir, id);
 }
 
 }  // namespace fracsph::campaign

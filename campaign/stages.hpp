@@ -9,6 +9,7 @@
 // fails or is unstable fails its dependants with its reason; a cancelled one cancels them.
 #include <string>
 
+#include "campaign/store.hpp"
 #include "campaign/study.hpp"
 #include "solver/simulation.hpp"
 
@@ -25,5 +26,12 @@ void plan_setup_stages(Study& study);
 
 // Where a set-up job's output lies in a campaign directory.
 std::string stage_output_path(const std::string& dir, const std::string& setup_id);
+
+// A set-up's output is kept while a run that needs it is still to run (pending, running), and
+// removed after the last one (a run that later needs it again starts from t = 0: the same bits).
+// For one set-up (after one of its runs finished), and for every output in DIR/stages (the pool
+// at its start and end, slurm collect: what a crash or another path left).
+void release_stage_output(Store& store, const std::string& dir, const std::string& setup_id);
+void release_stage_outputs(Store& store, const std::string& dir);
 
 }  // namespace fracsph::campaign

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -82,9 +83,9 @@ void Store::add_study_version(const Study& st) {
   t.commit();
 }
 
-std::set<std::string> Store::job_ids() {
+std::set<std::string> Store::job_ids(bool runs_only) {
   std::set<std::string> ids;
-  auto s = db_.prepare("SELECT id FROM jobs");
+  auto s = db_.prepare(runs_only && staged_ ? "SELECT id FROM jobs WHERE stage = 'run'" : "SELECT id FROM jobs");
   while (s.step()) ids.insert(s.text(0));
   return ids;
 }
@@ -101,11 +102,19 @@ std::size_t Store::insert_jobs(const Study& st) {
       "VALUES (?, ?, ?, ?, ?, 'pending', 0, ?, ?, ?)");
   std::size_t added = 0;
   const double now = unix_now();
-  // Set-ups first (they run first), then the runs; a run already stored keeps what it had.
+  // Set-ups first (they run first), then the runs; a run already stored keeps what it had (an
+  // older campaign's runs keep needing no set-up), so only the set-ups a new run needs are added.
   const auto n_setups = static_cast<std::int64_t>(st.setups.size());
+  std::set<std::string> needed;
+  {
+    const std::set<std::string> stored = job_ids();
+    for (const auto& j : st.jobs)
+      if (!j.needs.empty() && !stored.count(j.id)) needed.insert(j.needs);
+  }
   for (const auto* list : {&st.setups, &st.jobs}) {
     const bool setups = list == &st.setups;
     for (const auto& j : *list) {
+      if (setups && !needed.count(j.id)) continue;
       ins.bind(1, j.id)
           .bind(2, st.name)
           .bind(3, base + static_cast<std::int64_t>(j.seq) + (setups ? 0 : n_setups))
@@ -193,15 +202,69 @@ std::vector<JobRow> Store::jobs_in_state(const std::string& state) {
 }
 
 namespace {
+// Settles the pending runs of set-ups that ended without an output (Store::settle_dependants).
 void settle_dependants_in(db::Database& db) {
-  db.prepare(
-        "UPDATE jobs SET state = CASE s.state WHEN 'cancelled' THEN 'cancelled' ELSE 'failed' END, "
-        "reason = 'its set-up job ' || substr(s.id, 1, 12) || ' is ' || s.state || "
-        "CASE WHEN COALESCE(s.reason, '') = '' THEN '' ELSE ': ' || s.reason END, finished = ? "
-        "FROM jobs AS s WHERE jobs.needs = s.id AND jobs.state = 'pending' "
-        "AND s.state IN ('failed', 'unstable', 'cancelled')")
-      .bind(1, unix_now())
-      .run();
+  struct Ended {
+    std::string id, state, reason;
+  };
+  std::vector<Ended> ended;
+  {
+    auto q = db.prepare(
+        "SELECT s.id, s.state, COALESCE(s.reason, '') FROM jobs s WHERE s.stage = 'setup' "
+        "AND s.state IN ('failed', 'unstable', 'cancelled') "
+        "AND EXISTS (SELECT 1 FROM jobs j WHERE j.needs = s.id AND j.state = 'pending')");
+    while (q.step()) ended.push_back({q.text(0), q.text(1), q.text(2)});
+  }
+  const double now = unix_now();
+  for (const auto& e : ended) {
+    if (e.state == "unstable") {
+      // It diverged before any key the runs differ in was read: each run, run from t = 0, would
+      // have diverged the same way, so each gets the set-up's result (series, provenance too).
+      std::vector<std::string> runs;
+      auto q = db.prepare("SELECT id FROM jobs WHERE needs = ? AND state = 'pending'");
+      q.bind(1, e.id);
+      while (q.step()) runs.push_back(q.text(0));
+      for (const auto& r : runs) {
+        for (const char* table : {"results", "series", "provenance"})
+          db.prepare(std::string("DELETE FROM ") + table + " WHERE job = ?").bind(1, r).run();
+        db.prepare("INSERT INTO results(job, name, value, text) SELECT ?, name, value, text FROM results WHERE job = ?")
+            .bind(1, r)
+            .bind(2, e.id)
+            .run();
+        db.prepare("INSERT INTO results(job, name, value, text) VALUES (?, 'unstable_in_setup', NULL, ?)")
+            .bind(1, r)
+            .bind(2, e.id)
+            .run();
+        db.prepare(
+              "INSERT INTO series(job, sample, \"column\", value) SELECT ?, sample, \"column\", value FROM series "
+              "WHERE job = ?")
+            .bind(1, r)
+            .bind(2, e.id)
+            .run();
+        db.prepare(
+              "INSERT INTO provenance(job, code_version, physics_version, build_type, host, started, finished, "
+              "wall_seconds, resumed_at_step) SELECT ?, code_version, physics_version, build_type, host, started, "
+              "finished, 0, resumed_at_step FROM provenance WHERE job = ?")
+            .bind(1, r)
+            .bind(2, e.id)
+            .run();
+        db.prepare("UPDATE jobs SET state = 'unstable', reason = ?, finished = ? WHERE id = ? AND state = 'pending'")
+            .bind(1, e.reason + " (in its set-up job " + e.id.substr(0, 12) + ")")
+            .bind(2, now)
+            .bind(3, r)
+            .run();
+      }
+      continue;
+    }
+    // A failed set-up's reason already starts with "failed: " (ingest).
+    const std::string why = e.reason.rfind("failed: ", 0) == 0 ? e.reason.substr(8) : e.reason;
+    db.prepare("UPDATE jobs SET state = ?, reason = ?, finished = ? WHERE needs = ? AND state = 'pending'")
+        .bind(1, e.state == "cancelled" ? "cancelled" : "failed")
+        .bind(2, "its set-up job " + e.id.substr(0, 12) + " is " + e.state + (why.empty() ? "" : ": " + why))
+        .bind(3, now)
+        .bind(4, e.id)
+        .run();
+  }
 }
 }  // namespace
 
@@ -427,6 +490,16 @@ std::vector<std::string> Store::set_cancelled(const std::vector<std::string>& pr
           (cancel ? ": only pending or failed jobs can be cancelled (a running one: stop the campaign first)"
                   : ": not cancelled"));
     ids.push_back(id);
+  }
+  if (!cancel && staged_ && !prefixes.empty()) {  // an uncancelled set-up takes the runs it cancelled along
+    const std::size_t named = ids.size();
+    auto q = db_.prepare("SELECT id FROM jobs WHERE needs = ? AND state = 'cancelled' ORDER BY seq");
+    for (std::size_t i = 0; i < named; ++i) {
+      q.bind(1, ids[i]);
+      while (q.step())
+        if (std::find(ids.begin(), ids.end(), q.text(0)) == ids.end()) ids.push_back(q.text(0));
+      q.reset();
+    }
   }
   auto u =
       db_.prepare(cancel ? "UPDATE jobs SET state = 'cancelled', reason = 'cancelled by fracsph cancel' WHERE id = ?"

@@ -71,7 +71,7 @@ class Store {
 
   std::optional<StudyRecord> latest_study();
   void add_study_version(const Study& s);
-  std::set<std::string> job_ids();
+  std::set<std::string> job_ids(bool runs_only = false);  // runs_only: no set-up jobs
   // Inserts the jobs not yet present (one transaction); returns how many were new.
   std::size_t insert_jobs(const Study& s);
 
@@ -85,9 +85,11 @@ class Store {
   // attempts + 1, a fresh token, lease. First, the pending jobs of a set-up that failed, was
   // unstable or cancelled get its state and reason (failed; cancelled).
   std::optional<Claim> claim_next(double lease_seconds);
-  // A set-up that ended without an output (failed, unstable) fails the pending jobs that need
-  // it, with its reason; a cancelled one cancels them (uncancelling returns both). One
-  // transaction; claim_next does it first.
+  // The pending runs of a set-up that ended without an output: a failed one fails them with its
+  // reason; an unstable one makes them unstable with its result (it diverged before any key they
+  // differ in was read: each would have diverged the same way from t = 0; result text
+  // unstable_in_setup names it); a cancelled one cancels them (uncancelling it returns them).
+  // One transaction; claim_next does it first.
   void settle_dependants();
   void set_worker_pid(const std::string& id, const std::string& token, std::int64_t pid);
   void renew_leases(double lease_seconds);

@@ -253,13 +253,9 @@ void settle_checkpoint(const std::string& dir, const std::string& id, const std:
   fs::remove(checkpoint_path(dir, id), ec);
 }
 
-// A set-up's output is kept while a job that needs it is still to run (pending, running); after
-// the last one it is removed. A job that later needs it again (a retry) starts afresh.
+// After a run finished: its set-up's output, if no other run needs it any more.
 void release_stage(Store& store, const std::string& dir, const std::string& id) {
-  const auto job = store.job(id);
-  if (!job || job->needs.empty() || store.pending_dependants(job->needs) > 0) return;
-  std::error_code ec;
-  fs::remove(stage_output_path(dir, job->needs), ec);
+  if (const auto job = store.job(id)) release_stage_output(store, dir, job->needs);
 }
 
 // Handles a finished worker; returns the job's new state ("" if the result was stale). A worker
@@ -341,6 +337,7 @@ namespace {
 int pool_loop(Store& store, const PoolOptions& o, std::map<pid_t, Running>& running, std::string& disk_full) {
   fs::create_directories(o.dir + "/results");
   fs::create_directories(o.dir + "/checkpoints");
+  release_stage_outputs(store, o.dir);  // what an earlier run (a crash, Slurm) left unneeded
   Progress progress(store, o);
   bool exhausted = false;
   auto last_lease = std::chrono::steady_clock::now();
@@ -352,6 +349,7 @@ int pool_loop(Store& store, const PoolOptions& o, std::map<pid_t, Running>& runn
   };
   const long long finished_before = finished_jobs();
 
+  bool reaped = false;  // a job finished since the last claim that found nothing
   auto reap = [&](bool block, bool stopping) {
     while (!running.empty()) {
       int status = 0;
@@ -372,6 +370,7 @@ int pool_loop(Store& store, const PoolOptions& o, std::map<pid_t, Running>& runn
       const std::string state = finish(store, o, r, status, stopping, reason, disk_full);
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.started).count();
       if (!state.empty()) progress.job_finished(r.id, state, secs, state == "done" ? "" : reason);
+      reaped = true;
       if (block) return;
     }
   };
@@ -422,7 +421,9 @@ int pool_loop(Store& store, const PoolOptions& o, std::map<pid_t, Running>& runn
       last_tick = now;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (exhausted && store.counts().by_state.at("pending") > 0) exhausted = false;
+    // Claim again only once a job has finished (a retry, a set-up done): runs waiting on a
+    // set-up do not make the loop ask the store 50 times a second.
+    if (exhausted && reaped) exhausted = false, reaped = false;
   }
 
   const bool stopped = stop_requested().load() || !disk_full.empty();
@@ -437,6 +438,7 @@ int pool_loop(Store& store, const PoolOptions& o, std::map<pid_t, Running>& runn
     }
   }
   progress.end();
+  release_stage_outputs(store, o.dir);
   const Counts c = store.counts();
   // The campaign's own timing: the throughput benchmark (bench/campaign-throughput.sh) reads it.
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();

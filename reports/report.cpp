@@ -536,6 +536,8 @@ std::optional<Section> stages_section(const CampaignData& c) {
     if (auto from = j.text("started_from_setup")) ++started[*from];
     whole += j.scalar("simulated_time").value_or(0.0);
   }
+  int served = 0;
+  for (const auto& [id, n] : dependants) served += n;
   double saved = 0.0;
   for (const auto& st : c.setups)
     if (started[st.id] > 0) saved += (started[st.id] - 1) * st.scalar("simulated_time").value_or(0.0);
@@ -543,7 +545,7 @@ std::optional<Section> stages_section(const CampaignData& c) {
   std::snprintf(buf, sizeof buf, "%.6g of the %.6g (%.1f%%)", saved, whole, whole > 0 ? 100.0 * saved / whole : 0.0);
   s.text = "The runs whose set-up (relaxation, s_fs ramp, settling before gravity) is the same start from one set-up "
            "job's output instead of repeating it; each is bit-identical to the same run made from the start. " +
-           std::to_string(c.setups.size()) + " set-up jobs served " + std::to_string(c.jobs.size()) +
+           std::to_string(c.setups.size()) + " set-up jobs served " + std::to_string(served) +
            " runs; the sharing saved " + buf + " simulated time units the runs would have taken each from t = 0.";
   Table t;
   t.title = "Set-up jobs";

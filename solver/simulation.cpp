@@ -14,6 +14,7 @@
 #include "solver/nonaffine.hpp"
 #include "solver/scene.hpp"
 #include "solver/stability.hpp"
+#include "solver/stepping.hpp"
 #include "solver/version.hpp"
 
 namespace fracsph::solver {
@@ -411,11 +412,13 @@ RunResult run_scene(const SceneSpec& spec, const RunOptions& opt) {
         result.series = std::move(s.series);
         return result;
       }
-      if (s.time >= end_time) {
+      // A set-up job runs its set-up to the end whatever the runs' own end (stop.* are keys of
+      // theirs it never reads; a run that ends before its set-up cannot start from it).
+      if (s.time >= end_time && !opt.setup_only) {
         stop_reason = "end_time";
         break;
       }
-      if (s.step >= max_steps) {
+      if (s.step >= max_steps && !opt.setup_only) {
         stop_reason = "max_steps";
         break;
       }
@@ -484,6 +487,20 @@ RunResult run_scene(const SceneSpec& spec, const RunOptions& opt) {
   energy_drift(s, scene.energy_window_start(prm, s), result);
   result.series = std::move(s.series);
   return result;
+}
+
+SteppedRun::SteppedRun(const SceneSpec& spec, const std::string& checkpoint) {
+  scene_ = &scene_or_throw(spec.scene);
+  if (auto errors = resolve_params(scene_parameters(spec.scene), spec.values, prm_); !errors.empty())
+    throw InvalidParameters(std::move(errors));
+  configure(prm_, s_);
+  restore(checkpoint, *scene_, prm_, false, s_);
+}
+
+void SteppedRun::step() {
+  scene_->update_schedules(prm_, s_);
+  advance(s_);
+  set_time_step(s_);
 }
 
 }  // namespace fracsph::solver

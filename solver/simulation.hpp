@@ -41,8 +41,9 @@ struct RunOptions {
   // with this run's on the set-up keys only.
   bool restart_from_setup = false;
   // Run only the set-up stage: stop at the first state after it (Scene::setup_done), write that
-  // state to setup_output (a checkpoint) and return ok with stop_reason "setup_done". A run that
-  // ends otherwise (end time, step limit) before its set-up is over has status failed.
+  // state to setup_output (a checkpoint) and return ok with stop_reason "setup_done". stop.end_time
+  // and stop.max_steps do not apply (keys of the runs, not of their set-up); a run that ends
+  // otherwise before its set-up is over (the scene's own stop rule) has status failed.
   bool setup_only = false;
   std::string setup_output;
   const std::atomic<bool>* interrupt = nullptr;  // set by a signal: checkpoint and return

@@ -130,24 +130,55 @@ TEST(CampaignStages, SharedSetupsGiveTheBitsOfAnUnstagedCampaignAndSaySoInStatus
   fs::remove_all(d);
 }
 
-TEST(CampaignStages, ASetupThatCannotRunFailsItsDependantsWithItsReason) {
-  const fs::path d = fracsph::testing::scratch_dir("fracsph_stages", "failed");
-  // A fixed time step far above the sound-speed limit: the set-up is unstable at its first step.
+// An unstable set-up: each of its runs, run from t = 0, diverges the same way before any key
+// they differ in is read, so each gets the set-up's result (the bits of the unstaged campaign).
+TEST(CampaignStages, AnUnstableSetupMakesItsRunsUnstableWithTheUnstagedResult) {
+  const fs::path d = fracsph::testing::scratch_dir("fracsph_stages", "unstable");
+  // A fixed time step far above the sound-speed limit: unstable at the first step.
   CliRun r = run_fracsph("run " + write(d / "s.yaml", staged_study("time_step.fixed: 5.0\n")).string() +
                          " -j 2 --quiet --dir " + (d / "c").string());
-  EXPECT_EQ(r.code, 1) << r.output;  // some failed
+  EXPECT_EQ(r.code, 0) << r.output;  // unstable is a result, not a failure
+  r = run_fracsph("run " + write(d / "p.yaml", staged_study("time_step.fixed: 5.0\nshare_setup: false\n")).string() +
+                  " -j 2 --quiet --dir " + (d / "p").string());
+  EXPECT_EQ(r.code, 0) << r.output;
   const auto setups = jobs_of(d / "c", "setup");
   ASSERT_EQ(setups.size(), 2u);
   for (const auto& s : setups) EXPECT_EQ(s.state, "unstable") << s.reason;
   const auto runs = jobs_of(d / "c", "run");
   ASSERT_EQ(runs.size(), 4u);
+  const Results staged = results_of(d / "c"), plain = results_of(d / "p");
+  for (const auto& j : runs) {
+    EXPECT_EQ(j.state, "unstable");
+    EXPECT_EQ(j.attempts, 0);  // never started: its set-up's result is its own
+    EXPECT_NE(j.reason.find("(in its set-up job " + j.needs.substr(0, 12) + ")"), std::string::npos) << j.reason;
+    auto got = staged.at(j.id);
+    EXPECT_EQ(got.at("unstable_in_setup"), j.needs);
+    got.erase("unstable_in_setup");
+    EXPECT_EQ(got, plain.at(j.id)) << j.id;
+  }
+  fs::remove_all(d);
+}
+
+// A failed set-up (here: no space for its output's directory is hard to make; a set-up whose
+// scene cannot be built is simpler) fails its runs with its reason; they keep 0 attempts.
+TEST(CampaignStages, AFailedSetupFailsItsRunsWithItsReason) {
+  const fs::path d = fracsph::testing::scratch_dir("fracsph_stages", "failed");
+  // The drop (R = 1.2 h) is too big for a 2.5 h period: build() refuses it, naming the key.
+  std::string text = staged_study("");
+  text.replace(text.find("wall.length_h: 4.6"), 18, "wall.length_h: 2.5");
+  CliRun r = run_fracsph("run " + write(d / "s.yaml", text).string() + " -j 2 --quiet --dir " + (d / "c").string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  for (const auto& s : jobs_of(d / "c", "setup")) EXPECT_EQ(s.state, "failed") << s.reason;
+  const auto runs = jobs_of(d / "c", "run");
+  ASSERT_EQ(runs.size(), 4u);
   for (const auto& j : runs) {
     EXPECT_EQ(j.state, "failed");
-    EXPECT_EQ(j.attempts, 0);  // never started
-    EXPECT_NE(j.reason.find("its set-up job " + j.needs.substr(0, 12) + " is unstable: "), std::string::npos)
-        << j.reason;
+    EXPECT_EQ(j.attempts, 0);
+    EXPECT_EQ(j.reason.rfind("its set-up job " + j.needs.substr(0, 12) + " is failed: ", 0), 0u) << j.reason;
+    EXPECT_NE(j.reason.find("wall.length_h"), std::string::npos) << j.reason;
+    EXPECT_EQ(j.reason.find("failed: failed"), std::string::npos) << j.reason;
   }
   r = run_fracsph("status " + (d / "c").string());
-  EXPECT_NE(r.output.find("is unstable"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("is failed: "), std::string::npos) << r.output;
   fs::remove_all(d);
 }

@@ -220,8 +220,9 @@ TEST(SlurmFake, StagedStudyWaitsOnEachSetupsOwnTaskAndGivesTheUnstagedBits) {
 }
 
 // A set-up that is unstable on Slurm: its runs' arrays are removed from the queue (their afterok
-// can never be met) and collect fails them with the set-up's reason, not as vanished tasks.
-TEST(SlurmFake, RunsOfAnUnstableSetupFailWithItsReason) {
+// can never be met); collect does not take them for vanished tasks but gives them the set-up's
+// result (Store::settle_dependants), as a local campaign does.
+TEST(SlurmFake, RunsOfAnUnstableSetupGetItsResultNotAVanishedTask) {
   const fs::path d = fracsph::testing::scratch_dir("fracsph_slurm_fake", "staged_unstable");
   FakeSlurm fake(d / "fake");
   std::ofstream(d / "s.yaml") << fracsph::testing::staged_study("time_step.fixed: 5.0\n");
@@ -234,19 +235,66 @@ TEST(SlurmFake, RunsOfAnUnstableSetupFailWithItsReason) {
   }
   fake.queue("101", "0|COMPLETED\n1|COMPLETED\n");  // 102 and 103 are gone: Slurm killed them
   r = run_fracsph("slurm collect " + dir.string());
-  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("vanished"), std::string::npos) << r.output;
   const auto manifest = nlohmann::json::parse(std::ifstream(dir / "slurm" / "manifest-1.json"));
   Store s((dir / "campaign.db").string(), true);
   for (int i = 0; i < 6; ++i) {
     const auto job = s.job(manifest["jobs"][i]["job"]);
     ASSERT_TRUE(job);
-    if (i < 2) {
-      EXPECT_EQ(job->state, "unstable");
-      continue;
+    EXPECT_EQ(job->state, "unstable") << job->reason;
+    if (i >= 2) {
+      EXPECT_NE(job->reason.find("(in its set-up job " + job->needs.substr(0, 12) + ")"), std::string::npos)
+          << job->reason;
     }
-    EXPECT_EQ(job->state, "failed");
-    EXPECT_EQ(job->reason.rfind("its set-up job " + job->needs.substr(0, 12) + " is unstable: ", 0), 0u)
-        << job->reason;
   }
+  fs::remove_all(d);
+}
+
+// Set-ups that did not finish on Slurm, and their runs' arrays removed by Slurm: set-up 0 was
+// interrupted at its time limit (its result says so: pending again), so its runs wait for it,
+// pending, their attempt not counted; set-up 1 vanished (TIMEOUT, no result: failed), so its runs
+// fail with its reason. `submit --resubmit-failed` runs all of them again, each run's array
+// waiting on its set-up's new task.
+TEST(SlurmFake, RunsOfAnInterruptedSetupWaitForItAndThoseOfAVanishedOneFailWithIt) {
+  const fs::path d = fracsph::testing::scratch_dir("fracsph_slurm_fake", "staged_interrupted");
+  FakeSlurm fake(d / "fake");
+  std::ofstream(d / "s.yaml") << fracsph::testing::staged_study("");
+  const fs::path dir = d / "c";
+  CliRun r = run_fracsph("slurm submit " + (d / "s.yaml").string() + " --dir " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto manifest = nlohmann::json::parse(std::ifstream(dir / "slurm" / "manifest-1.json"));
+  const nlohmann::json& s0 = manifest["jobs"][0];
+  std::ofstream(dir / "results" / (s0["job"].get<std::string>() + "." + s0["token"].get<std::string>() + ".json"))
+      << nlohmann::json{{"job", s0["job"]}, {"token", s0["token"]}, {"result", {{"status", "interrupted"}}}}.dump();
+  fake.queue("101", "0|TIMEOUT\n1|TIMEOUT\n");
+  r = run_fracsph("slurm collect " + dir.string());
+  EXPECT_NE(r.output.find("job(s) left Slurm's queue with their set-up's task"), std::string::npos) << r.output;
+  {
+    Store s((dir / "campaign.db").string(), true);
+    EXPECT_EQ(s.job(manifest["jobs"][0]["job"])->state, "pending");
+    EXPECT_EQ(s.job(manifest["jobs"][1]["job"])->state, "failed");
+    for (int i = 2; i < 6; ++i) {
+      const auto job = s.job(manifest["jobs"][i]["job"]);
+      ASSERT_TRUE(job);
+      EXPECT_EQ(job->attempts, 0) << job->reason;
+      if (job->needs == manifest["jobs"][0]["job"]) {
+        EXPECT_EQ(job->state, "pending") << job->reason;
+      } else {
+        EXPECT_EQ(job->state, "failed");
+        EXPECT_EQ(job->reason.rfind("its set-up job " + job->needs.substr(0, 12) + " is failed: vanished", 0), 0u)
+            << job->reason;
+      }
+    }
+  }
+  r = run_fracsph("slurm submit " + dir.string() + " --resubmit-failed");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("submitted 6 jobs"), std::string::npos) << r.output;
+  std::ifstream log(d / "fake" / "sbatch.log");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(log, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 6u);
+  EXPECT_NE(lines[4].find("--dependency=afterok:104_0"), std::string::npos) << lines[4];
+  EXPECT_NE(lines[5].find("--dependency=afterok:104_1"), std::string::npos) << lines[5];
   fs::remove_all(d);
 }

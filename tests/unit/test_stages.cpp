@@ -97,13 +97,18 @@ TEST(Stages, RunsFromASharedSetupEqualRunsFromTheStartBitwise) {
   EXPECT_LT(s.scalars.at("steps"), 100.0);  // the set-up is over well before the runs end
   // Two dependants that differ from the set-up job (which ran at the default Bo and slope) and
   // from each other in every key it does not read.
-  for (const auto& spec : {sliding(3.0, 50.0, 110.0), sliding(1.0, 20.0, 100.0)}) {
+  SceneSpec two_threads = sliding(1.0, 20.0, 100.0);
+  two_threads.values["threads"] = 2.0;
+  for (const auto& spec : {sliding(3.0, 50.0, 110.0), two_threads}) {
     RunOptions from;
     from.restart_from = out;
     from.restart_from_setup = true;
     const RunResult staged = run_scene(spec, from);
+    EXPECT_EQ(staged.texts.at("started_from_setup"), out);  // it did start there
     expect_identical(run_scene(spec), staged);
     EXPECT_GT(staged.scalars.at("gravity"), 0.0);
+    // The staged run's own series begins where the set-up ended (its rows before are the set-up's).
+    EXPECT_EQ(staged.series.rows.front(), s.series.rows.front());
   }
   // A run of another set-up (another s_fs) refuses it, naming why.
   SceneSpec other = sliding(3.0, 50.0, 110.0);
@@ -121,15 +126,25 @@ TEST(Stages, RunsFromASharedSetupEqualRunsFromTheStartBitwise) {
   std::filesystem::remove(out);
 }
 
-TEST(Stages, ASetupRunThatEndsBeforeItsSetupFails) {
+TEST(Stages, ASetupJobRunsItsSetupToTheEndWhateverTheRunsEnd) {
+  // stop.end_time and stop.max_steps are the runs' keys: a set-up job given any (here far
+  // before the drop settles) still ends where its set-up does, with the same state.
   auto st = setup_stage(sliding(3.0, 50.0, 110.0));
   ASSERT_TRUE(st.has_value());
-  st->spec.values["stop.max_steps"] = 10.0;  // long before the drop has settled
   RunOptions setup;
   setup.setup_only = true;
-  setup.setup_output = temp_path("fracsph_stage_short_");
-  const RunResult r = run_scene(st->spec, setup);
-  EXPECT_EQ(r.status, "failed");
-  EXPECT_NE(r.reason.find("set-up was not over"), std::string::npos) << r.reason;
-  EXPECT_FALSE(std::filesystem::exists(setup.setup_output));
+  setup.setup_output = temp_path("fracsph_stage_a_");
+  const RunResult a = run_scene(st->spec, setup);
+  st->spec.values["stop.max_steps"] = 10.0;
+  st->spec.values["stop.end_time"] = 0.5;
+  RunOptions short_end = setup;
+  short_end.setup_output = temp_path("fracsph_stage_b_");
+  const RunResult b = run_scene(st->spec, short_end);
+  ASSERT_EQ(a.status, "ok") << a.reason;
+  ASSERT_EQ(b.status, "ok") << b.reason;
+  EXPECT_EQ(b.texts.at("stop_reason"), "setup_done");
+  EXPECT_EQ(a.scalars.at("steps"), b.scalars.at("steps"));
+  EXPECT_TRUE(bitwise_equal(a.scalars.at("settle_time"), b.scalars.at("settle_time")));
+  std::filesystem::remove(setup.setup_output);
+  std::filesystem::remove(short_end.setup_output);
 }

@@ -1,0 +1,28 @@
+#pragma once
+// A run stepped by hand, for benchmarks: the state of a checkpoint with its scene's schedules,
+// advanced by exactly the step run_scene takes (schedules, advance, time step), without samples,
+// stability checks, stop rules or output.
+#include <string>
+
+#include "solver/simulation.hpp"
+#include "solver/state.hpp"
+
+namespace fracsph::solver {
+
+class Scene;
+
+class SteppedRun {
+ public:
+  // Throws InvalidParameters for a bad spec and std::runtime_error for a checkpoint that is not
+  // this spec's (another scene, other parameters, another physics version).
+  SteppedRun(const SceneSpec& spec, const std::string& checkpoint);
+  void step();
+  [[nodiscard]] const SimulationState& state() const { return s_; }
+
+ private:
+  const Scene* scene_ = nullptr;
+  Params prm_;
+  SimulationState s_;
+};
+
+}  // namespace fracsph::solver
