@@ -1,6 +1,8 @@
 #include "solver/walls.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "solver/forces.hpp"
 #include "solver/kernel.hpp"
@@ -14,6 +16,19 @@ void add_flat_wall(Particles& p, const FlatWall& w) {
       for (long j = 0; j < ny; ++j)
         p.add(ParticleKind::Wall, w.x0 + (static_cast<double>(i) + 0.5) * w.spacing,
               w.y0 + (static_cast<double>(j) + 0.5) * w.spacing, w.z_top - layer * w.spacing);
+}
+
+void add_wall_with_relief(Particles& p, const FlatWall& w, const std::vector<long>& shift) {
+  const long nx = std::lround((w.x1 - w.x0) / w.spacing), ny = std::lround((w.y1 - w.y0) / w.spacing);
+  if (shift.size() != static_cast<std::size_t>(nx * ny))
+    throw std::invalid_argument("add_wall_with_relief: " + std::to_string(shift.size()) + " shifts for " +
+                                std::to_string(nx * ny) + " columns");
+  for (int layer = 0; layer < w.layers; ++layer)
+    for (long i = 0; i < nx; ++i)
+      for (long j = 0; j < ny; ++j)
+        p.add(ParticleKind::Wall, w.x0 + (static_cast<double>(i) + 0.5) * w.spacing,
+              w.y0 + (static_cast<double>(j) + 0.5) * w.spacing,
+              w.z_top + (static_cast<double>(shift[static_cast<std::size_t>(i * ny + j)]) - layer) * w.spacing);
 }
 
 void compute_wall_base_density(Particles& p, const Periodicity& box, int threads) {

@@ -2,6 +2,8 @@
 // Wall particles (physics.md, "Walls"): the liquid lattice, at least one kernel support thick;
 // full SPH neighbours of the fluid ("dummy particles"). Fixed, or (SimulationState::moving_walls)
 // moving rigidly at their prescribed velocity Particles::wall_vx… (plane Couette flow).
+#include <vector>
+
 #include "solver/neighbors.hpp"
 #include "solver/particles.hpp"
 
@@ -18,6 +20,11 @@ struct FlatWall {
 };
 
 void add_flat_wall(Particles& p, const FlatWall& w);
+
+// The same wall with a relief: the top site of column (i, j) (x index i, y index j, in the
+// order add_flat_wall fills them) raised by SHIFT[i * ny + j] lattice spacings (lowered when
+// negative), w.layers sites below it. All shifts 0: add_flat_wall's particles, in its order.
+void add_wall_with_relief(Particles& p, const FlatWall& w, const std::vector<long>& shift);
 
 // The fixed wall–wall part of every wall particle's density (eq. 4 over wall neighbours, self
 // included), computed once. It stays valid while walls are fixed, or move as rigid bodies that

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include "solver/rough_surface.hpp"
 #include "solver/scene.hpp"
 
 namespace fracsph::solver {
@@ -25,6 +26,15 @@ std::vector<ParamDecl> drop_on_wall_parameters() {
       D::real("wall.s_fs", 0.03, 0.0, 1.0, "fluid-solid strength s_fs: of the pairwise force, eq. (3), or (long_range) the wall weight "
                                                "s_fs / fluid.far_wall_s_ref"),
       D::integer("wall.layers", 5, 1, 40, "wall thickness in lattice layers (5 layers = 1.18 h >= support)"),
+      D::choice("wall.surface", "flat", {"flat", "self_affine"},
+                "the wall's top: flat, or a Gaussian self-affine surface (solver/rough_surface.hpp), periodic "
+                "on the wall, wall.layers thick under it"),
+      D::real("wall.roughness_rms_h", 0.6, 0.0, 20.0,
+              "self_affine: RMS height of the surface in h (at least the lattice spacing, to show on the lattice)"),
+      D::real("wall.hurst", 0.8, 0.05, 1.0, "self_affine: Hurst exponent H (rock fractures: about 0.8)"),
+      D::real("wall.rolloff_h", 8.0, 1.0, 1e4,
+              "self_affine: roll-off wavelength in h, above which the spectrum is flat (at least 4 h)"),
+      D::integer("wall.roughness_seed", 1, 0, 2147483647, "self_affine: seed of the surface's random phases"),
       D::real("wall.margin_h", 3.0, 0.0, 100.0, "footprint beyond the base radius the drop is expected to reach"),
       D::choice("wall.velocity_model", "zero", {"zero", "extrapolated"},
                 "wall velocity in the viscous term: zero (no slip at the particles) or extrapolated (Adami 2012)"),
@@ -59,6 +69,59 @@ double cap_base_radius(double volume, double theta) {
   return theta >= 0.5 * std::numbers::pi ? rc : rc * std::sin(theta);
 }
 }  // namespace
+
+namespace {
+// wall.surface self_affine: the surface on the wall's columns (periodic on the wall), each
+// column's top raised to the lattice site nearest the surface (FlatWall::surface() is half a
+// spacing above the top site: a column raised by k sites has its surface k spacings up).
+struct RoughWall {
+  std::vector<long> shift;
+  RoughnessStats stats;     // of the surface itself (in h)
+  double lattice_rms = 0.0;  // of the columns' tops as built
+  double mean_shift = 0.0;
+};
+RoughWall rough_wall_relief(const Params& prm, const FlatWall& w) {
+  const double spacing = w.spacing, rms = prm.real("wall.roughness_rms_h"), rolloff = prm.real("wall.rolloff_h");
+  std::vector<ParamError> errors;
+  if (rms < spacing)
+    errors.push_back({"wall.roughness_rms_h", "'wall.roughness_rms_h' must be at least the lattice spacing " + format_number(spacing) +
+                                                  " h with wall.surface self_affine (a smaller relief does not show "
+                                                  "on the particle lattice); got " + format_number(rms)});
+  if (rolloff < 4.0)
+    errors.push_back({"wall.rolloff_h", "'wall.rolloff_h' must be at least 4 h with wall.surface self_affine (the roughness's "
+                                        "wavelengths well above h); got " + format_number(rolloff)});
+  if (!errors.empty()) throw InvalidParameters(std::move(errors));
+  const long nx = std::lround((w.x1 - w.x0) / spacing), ny = std::lround((w.y1 - w.y0) / spacing);
+  SelfAffineSpec spec;
+  spec.hurst = prm.real("wall.hurst");
+  spec.rms = rms;
+  spec.rolloff = rolloff;
+  spec.seed = static_cast<std::uint64_t>(prm.integer("wall.roughness_seed"));
+  const SelfAffineSurface surf(spec, nx, ny, spacing);
+  RoughWall r;
+  r.stats = roughness_of(surf.heights(), nx, ny, spacing);
+  std::vector<double> tops;
+  for (double h : surf.heights()) {
+    r.shift.push_back(std::lround(h / spacing));
+    tops.push_back(static_cast<double>(r.shift.back()) * spacing);
+    r.mean_shift += static_cast<double>(r.shift.back()) / static_cast<double>(surf.heights().size());
+  }
+  r.lattice_rms = roughness_of(tops, nx, ny, spacing).rms;
+  return r;
+}
+}  // namespace
+
+void drop_on_wall_wall_results(const SimulationState& s, RunResult& out) {
+  const auto it = s.scene_state.find("wall.roughness_ratio");
+  if (it == s.scene_state.end()) return;  // a flat wall
+  out.scalars["wall_roughness_ratio"] = it->second;
+  out.scalars["wall_roughness_rms"] = s.scene_state.at("wall.roughness_rms");
+  out.scalars["wall_roughness_rms_lattice"] = s.scene_state.at("wall.roughness_rms_lattice");
+  out.texts["wall_roughness_method"] =
+      "wall.surface self_affine (solver/rough_surface.hpp): wall_roughness_rms and wall_roughness_ratio (r = true "
+      "area / projected, central differences) of the surface sampled on the wall's columns; "
+      "wall_roughness_rms_lattice of the columns' tops as built (each at the lattice site nearest the surface)";
+}
 
 DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double periodic_length_x) {
   DropOnWall d;
@@ -95,7 +158,21 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
     d.wall.x0 = -half_y;
     d.wall.x1 = half_y;
   }
-  add_flat_wall(s.particles, d.wall);
+  double lowest = 0.0, surface = d.wall.surface();
+  if (prm.choice("wall.surface") == "flat") {
+    add_flat_wall(s.particles, d.wall);
+  } else {
+    const RoughWall rough = rough_wall_relief(prm, d.wall);
+    // The drop above the highest column, so it starts clear of the wall.
+    const double lift = static_cast<double>(*std::max_element(rough.shift.begin(), rough.shift.end())) * spacing;
+    for (std::size_t i = 0; i < s.particles.n_fluid(); ++i) s.particles.z[i] += std::max(0.0, lift);
+    add_wall_with_relief(s.particles, d.wall, rough.shift);
+    lowest = static_cast<double>(*std::min_element(rough.shift.begin(), rough.shift.end())) * spacing;
+    surface += rough.mean_shift * spacing;
+    s.scene_state["wall.roughness_rms"] = rough.stats.rms;
+    s.scene_state["wall.roughness_ratio"] = rough.stats.ratio;
+    s.scene_state["wall.roughness_rms_lattice"] = rough.lattice_rms;
+  }
   compute_wall_base_density(s.particles, s.neighbors.box, s.threads);
 
   // A fluid particle beyond the footprint edge has run off the wall or bounced far away.
@@ -104,14 +181,14 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
   s.domain.hi[0] = periodic_length_x > 0.0 ? 1e300 : d.wall.x1 + 2.0;
   s.domain.lo[1] = d.wall.y0 - 2.0;
   s.domain.hi[1] = d.wall.y1 + 2.0;
-  s.domain.lo[2] = d.wall.z_top - d.wall.layers * spacing;
+  s.domain.lo[2] = d.wall.z_top - d.wall.layers * spacing + lowest;
   s.domain.hi[2] = cz + far;
   s.model.s_fs = 0.0;
   s.model.extrapolated_wall_velocity = prm.choice("wall.velocity_model") == "extrapolated";
   // What the schedules and diagnostics of both wall scenes read back (checkpointed with the state).
   // Not |g|: it follows from the volume and parameters the set-up never reads (drop_on_wall_gravity),
   // so a set-up stage's output serves every Bond number.
-  s.scene_state["wall_surface"] = d.wall.surface();
+  s.scene_state["wall_surface"] = surface;  // a rough wall's mean top, half a spacing up
   s.scene_state["volume"] = d.volume;
   return d;
 }

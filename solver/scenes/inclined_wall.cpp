@@ -199,6 +199,7 @@ class InclinedWall final : public Scene {
   // gravity) and the static contact angle over that same window, before gravity came on.
   static void settle_and_static_angle(const Params& prm, const SimulationState& s, RunResult& out) {
     drop_on_wall_settle_results(prm, s, out);
+    drop_on_wall_wall_results(s, out);
     if (out.scalars.count("settle_height_drift"))
       out.scalars["static_height_drift"] = out.scalars["settle_height_drift"];
     if (const auto settle = drop_on_wall_settle_time(s)) {
