@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace fracsph::testing {
 
@@ -25,6 +26,22 @@ inline CliRun run_fracsph(const std::string& args, const std::string& env = "") 
   const int status = ::pclose(pipe);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// Starts fracsph with ARGS (argv[0] first) in the background, its stderr to /dev/null; returns
+// its pid (for kill -9 tests: waitpid it).
+inline pid_t spawn_fracsph(const std::vector<std::string>& args) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    std::vector<std::string> a = args;
+    for (auto& s : a) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    std::freopen("/dev/null", "w", stderr);
+    ::execv(FRACSPH_BINARY, argv.data());
+    ::_exit(127);
+  }
+  return pid;
 }
 
 // A fresh, empty directory under the system temp dir, unique to this process.

@@ -25,19 +25,7 @@ namespace {
 using fracsph::testing::CliRun;
 using fracsph::testing::run_fracsph;
 
-pid_t spawn(const std::vector<std::string>& args) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    std::vector<std::string> a = args;
-    for (auto& s : a) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    std::freopen("/dev/null", "w", stderr);
-    ::execv(FRACSPH_BINARY, argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
+pid_t spawn(const std::vector<std::string>& args) { return fracsph::testing::spawn_fracsph(args); }
 
 fs::path temp_dir(const std::string& name) { return fracsph::testing::scratch_dir("fracsph_campaign", name); }
 

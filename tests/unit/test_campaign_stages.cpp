@@ -1,14 +1,20 @@
 // Set-up stages in the campaign engine (campaign/stages.hpp), through the fracsph binary: jobs
 // that share a set-up start from one set-up job's output and end bit-identical to the same study
-// run without stages; a set-up that cannot run fails its dependants with its reason.
+// run without stages, also through kill -9 and resume; a failed set-up fails its runs with its
+// reason, an unstable one makes them unstable with its result.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "campaign/store.hpp"
@@ -127,6 +133,57 @@ TEST(CampaignStages, SharedSetupsGiveTheBitsOfAnUnstagedCampaignAndSaySoInStatus
   r = run_fracsph("show " + staged.string() + " " + setups[0].id.substr(0, 12));
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("static_contact_angle_fit_deg"), std::string::npos) << r.output;
+  fs::remove_all(d);
+}
+
+// kill -9 of the coordinator while set-ups and runs are under way, again and again, then a
+// resume: every run done once, started from its set-up's output, with the bits of the unstaged
+// campaign.
+TEST(CampaignStages, KillNineDuringSetupsAndRunsThenResumeEqualsUnstaged) {
+  const fs::path d = fracsph::testing::scratch_dir("fracsph_stages", "kill");
+  const fs::path dir = d / "c";
+  const std::string s = write(d / "s.yaml", staged_study("")).string();
+  CliRun r = run_fracsph("run " + write(d / "p.yaml", staged_study("share_setup: false\n")).string() +
+                         " -j 2 --quiet --dir " + (d / "plain").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::mt19937 rng(2026u);  // fixed: a failure can be rerun as it was
+  std::uniform_int_distribution<int> ms(100, 500);
+  // Attempts that continued from a checkpoint an interrupted attempt left (set-ups and runs).
+  auto resumed = [&dir] {
+    int n = 0;
+    if (fs::exists(dir / "logs"))
+      for (const auto& e : fs::directory_iterator(dir / "logs")) {
+        std::ifstream in(e.path());
+        for (std::string line; std::getline(in, line);) n += line.find("continuing from checkpoint") != std::string::npos;
+      }
+    return n;
+  };
+  int kills = 0;
+  for (int round = 0; round < 60 && (kills < 8 || resumed() < 2); ++round) {
+    const pid_t pid = fracsph::testing::spawn_fracsph(
+        {"fracsph", "run", s, "-j", "2", "--quiet", "--checkpoint-every", "5", "--dir", dir.string()});
+    std::this_thread::sleep_for(std::chrono::milliseconds(ms(rng)));
+    int status = 0;
+    if (::waitpid(pid, &status, WNOHANG) == 0) {
+      ::kill(pid, SIGKILL);
+      ++kills;
+    }
+    ::waitpid(pid, &status, 0);
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) break;
+  }
+  r = run_fracsph("run " + s + " -j 2 --quiet --dir " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_GE(kills, 3) << "the campaign finished before it could be killed often";
+  EXPECT_GE(resumed(), 2) << "too few attempts were interrupted mid-run (" << kills << " kills)";
+  for (const auto& j : jobs_of(dir, "setup")) EXPECT_EQ(j.state, "done") << j.reason;
+  const auto runs = jobs_of(dir, "run");
+  ASSERT_EQ(runs.size(), 4u);
+  const Results all = results_of(dir);
+  for (const auto& j : runs) {
+    EXPECT_EQ(j.state, "done") << j.reason;
+    EXPECT_EQ(all.at(j.id).at("started_from_setup"), j.needs) << "after " << kills << " kills";
+  }
+  EXPECT_EQ(runs_only(dir), runs_only(d / "plain")) << "after " << kills << " kills";
   fs::remove_all(d);
 }
 
