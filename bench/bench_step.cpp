@@ -256,7 +256,8 @@ std::string sliding_drop_checkpoint() {
   opt.checkpoint_path = path + ".part";
   opt.checkpoint_every_steps = 1000;
   const RunResult r = run_scene(sliding_drop_spec(), opt);
-  if (r.status != "ok") throw std::runtime_error("the sliding drop for BM_SlidingDropStep: " + r.status + " " + r.reason);
+  if (r.status != "ok")
+    throw std::runtime_error("the sliding drop for BM_SlidingDropStep: " + r.status + " " + r.reason);
   std::ofstream(path + ".txt") << "velocity_last " << r.scalars.at("velocity_last") << "\nvelocity_terminal "
                                << (r.scalars.count("velocity_terminal") ? r.scalars.at("velocity_terminal") : 0.0)
                                << "\nsimulated_time " << r.scalars.at("simulated_time") << "\nsteps "
@@ -286,14 +287,17 @@ void BM_SlidingDropStep(benchmark::State& state) {
   state.counters["fluid_particles"] = n;
   state.counters["wall_particles"] = static_cast<double>(p.n_wall());
   state.counters["neighbours_within_h"] = static_cast<double>(within) / n;
-  state.counters["neighbour_entries_per_s"] = benchmark::Counter(static_cast<double>(within) * iters, benchmark::Counter::kIsRate);
-  state.counters["ns_per_entry"] =
-      benchmark::Counter(static_cast<double>(within) * iters * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["neighbour_entries_per_s"] =
+      benchmark::Counter(static_cast<double>(within) * iters, benchmark::Counter::kIsRate);
+  state.counters["ns_per_entry"] = benchmark::Counter(static_cast<double>(within) * iters * 1e-9,
+                                                      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["ns_per_particle_step"] =
       benchmark::Counter(n * iters * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["neighbour_builds"] = static_cast<double>(s.neighbors.builds - builds0);
   state.counters["steps_per_build"] =
-      s.neighbors.builds > builds0 ? static_cast<double>(s.step - steps0) / static_cast<double>(s.neighbors.builds - builds0) : 0.0;
+      s.neighbors.builds > builds0
+          ? static_cast<double>(s.step - steps0) / static_cast<double>(s.neighbors.builds - builds0)
+          : 0.0;
 }
 
 void sizes(benchmark::internal::Benchmark* b) {

@@ -166,12 +166,16 @@ int campaign_status(const std::string& dir, bool as_json) {
       std::cout << j.dump(2) << "\n";
       return kExitOk;
     }
-    std::cout << "study " << (rec ? rec->name : "?") << " in " << dir << ": " << c.total << " jobs\n";
+    const StageSummary stages = store.stage_summary();
+    std::cout << "study " << (rec ? rec->name : "?") << " in " << dir << ": " << c.total << " jobs";
+    if (stages.setups > 0)
+      std::cout << " (" << c.total - stages.setups << " runs and " << stages.setups << " set-up jobs)";
+    std::cout << "\n";
     for (const auto& [s, n] : c.by_state) std::cout << "  " << s << ": " << n << "\n";
     if (mean > 0) std::cout << "  mean job time: " << mean << " s";
     if (eta >= 0) std::cout << ", ETA " << static_cast<long>(eta) << " s with " << workers << " workers";
     if (mean > 0) std::cout << "\n";
-    if (const StageSummary st = store.stage_summary(); st.setups > 0) std::cout << "  " << describe(st) << "\n";
+    if (stages.setups > 0) std::cout << "  " << describe(stages) << "\n";
     if (!failed.empty()) std::cout << "failures:\n";
     for (const auto& f : failed)
       std::cout << "  " << f.id.substr(0, 12) << " " << f.params.dump() << " (" << f.attempts

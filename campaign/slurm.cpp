@@ -328,11 +328,10 @@ Report collect_once(Store& store, const std::string& dir) {
       continue;
     }
     const std::string how = it == tasks->end() ? "left Slurm's queue" : "ended " + it->second;
-    std::string reason =
-        "vanished: Slurm task " + slurm_name + " " + how +
-        " without a result (time limit, node failure, cancelled, or no space left for its result); "
-        "`fracsph slurm submit " +
-        dir + " --resubmit-failed` runs it again from its checkpoint";
+    std::string reason = "vanished: Slurm task " + slurm_name + " " + how +
+                         " without a result (time limit, node failure, cancelled, or no space left for its result); "
+                         "`fracsph slurm submit " +
+                         dir + " --resubmit-failed` runs it again from its checkpoint";
     // A run Slurm removed because its set-up's task did not succeed (its afterok can never be
     // met): if the set-up is to run again (interrupted at its time limit, preempted), the run
     // waits for it, pending, its attempt not counted; if the set-up ended without an output, the
@@ -348,8 +347,8 @@ Report collect_once(Store& store, const std::string& dir) {
     if (store.record_failure(r.job, r.token, reason, 0, nullptr, set_outcome(r.job, r.token, "vanished")))
       rep.vanished.push_back("job " + short_id(r.job) + " (Slurm task " + slurm_name + ", " + how + ")");
   }
-  store.settle_dependants();             // the runs of set-ups that ended without an output
-  release_stage_outputs(store, dir);     // and the outputs no run needs any more
+  store.settle_dependants();          // the runs of set-ups that ended without an output
+  release_stage_outputs(store, dir);  // and the outputs no run needs any more
   return rep;
 }
 
@@ -768,9 +767,10 @@ int submit(const SubmitArgs& a) {
           .bind(3, arrays[k].offset)
           .run();
       t.commit();
-      ids.push_back(id + " (--array=" + arrays[k].array + ", offset " + std::to_string(arrays[k].offset) +
-                    (plan.arrays[k].after_setup.empty() ? "" : ", after set-up " + plan.arrays[k].after_setup.substr(0, 10)) +
-                    ")");
+      ids.push_back(
+          id + " (--array=" + arrays[k].array + ", offset " + std::to_string(arrays[k].offset) +
+          (plan.arrays[k].after_setup.empty() ? "" : ", after set-up " + plan.arrays[k].after_setup.substr(0, 10)) +
+          ")");
       for (std::int64_t i = 0; i < arrays[k].count; ++i) {
         const JobRow& j = todo[static_cast<std::size_t>(arrays[k].offset + i)];
         if (j.stage == "setup") setup_task[j.id] = id + "_" + std::to_string(i);

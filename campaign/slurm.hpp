@@ -19,13 +19,12 @@
 // Slurm without a result (timeout, node failure, scancel -s KILL) as failed, so that
 // `submit --resubmit-failed` runs them again, from their checkpoints.
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace fracsph::campaign {
 class Store;

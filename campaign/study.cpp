@@ -10,8 +10,8 @@
 #include <unordered_map>
 
 #include "campaign/job_id.hpp"
-#include "campaign/stages.hpp"
 #include "campaign/scene_file.hpp"
+#include "campaign/stages.hpp"
 #include "solver/scene.hpp"
 
 namespace fracsph::campaign {

@@ -453,7 +453,8 @@ int pool_loop(Store& store, const PoolOptions& o, std::map<pid_t, Running>& runn
         static_cast<long long>(c.total));
     std::fprintf(stderr, "this run: %lld jobs in %.2f s wall with %d workers (%.3f jobs/s)\n", ran, wall, o.workers,
                  wall > 0 ? static_cast<double>(ran) / wall : 0.0);
-    if (const StageSummary st = store.stage_summary(); st.setups > 0) std::fprintf(stderr, "%s\n", describe(st).c_str());
+    if (const StageSummary st = store.stage_summary(); st.setups > 0)
+      std::fprintf(stderr, "%s\n", describe(st).c_str());
   }
   if (stopped) return kExitInterrupted;
   return c.by_state.at("failed") > 0 ? kExitFailed : kExitOk;

@@ -45,8 +45,9 @@ struct JobTask {
 };
 // Runs the job (continuing from DIR/checkpoints/JOB.h5 if present; the result file then says
 // "resumed_at_step"; else from its set-up's output DIR/stages/NEEDS.h5 if it needs one and that
-// is there, the result then has the text started_from_setup = NEEDS; else from the start) and writes DIR/results/JOB.TOKEN.json atomically; never opens the store. Returns the exit code
-// (0 ok, 1 failed, 3 interrupted, 4 unstable). WHO prefixes messages.
+// is there, the result then has the text started_from_setup = NEEDS; else from the start) and writes
+// DIR/results/JOB.TOKEN.json atomically; never opens the store. Returns the exit code (0 ok, 1 failed, 3 interrupted, 4
+// unstable). WHO prefixes messages.
 int run_job_task(const JobTask& task, const std::string& who);
 
 // Evenly spaced rows of SERIES (first and last included), at most N.

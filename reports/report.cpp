@@ -543,10 +543,11 @@ std::optional<Section> stages_section(const CampaignData& c) {
     if (started[st.id] > 0) saved += (started[st.id] - 1) * st.scalar("simulated_time").value_or(0.0);
   char buf[160];
   std::snprintf(buf, sizeof buf, "%.6g of the %.6g (%.1f%%)", saved, whole, whole > 0 ? 100.0 * saved / whole : 0.0);
-  s.text = "The runs whose set-up (relaxation, s_fs ramp, settling before gravity) is the same start from one set-up "
-           "job's output instead of repeating it; each is bit-identical to the same run made from the start. " +
-           std::to_string(c.setups.size()) + " set-up jobs served " + std::to_string(served) +
-           " runs; the sharing saved " + buf + " simulated time units the runs would have taken each from t = 0.";
+  s.text =
+      "The runs whose set-up (relaxation, s_fs ramp, settling before gravity) is the same start from one set-up "
+      "job's output instead of repeating it; each is bit-identical to the same run made from the start. " +
+      std::to_string(c.setups.size()) + " set-up jobs served " + std::to_string(served) + " runs; the sharing saved " +
+      buf + " simulated time units the runs would have taken each from t = 0.";
   Table t;
   t.title = "Set-up jobs";
   const std::vector<std::string> keys = {"wall.s_fs", "droplet_radius_h"};

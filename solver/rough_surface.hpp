@@ -13,9 +13,9 @@
 namespace fracsph::solver {
 
 struct SelfAffineSpec {
-  double hurst = 0.8;     // H in (0, 1]
-  double rms = 1.0;       // RMS height over the columns, in h
-  double rolloff = 8.0;   // roll-off wavelength, in h: the spectrum is flat for longer waves
+  double hurst = 0.8;    // H in (0, 1]
+  double rms = 1.0;      // RMS height over the columns, in h
+  double rolloff = 8.0;  // roll-off wavelength, in h: the spectrum is flat for longer waves
   std::uint64_t seed = 1;
 };
 

@@ -362,9 +362,8 @@ RunResult run_scene(const SceneSpec& spec, const RunOptions& opt) {
   configure(prm, s);
   try {
     if (opt.setup_only && (scene.after_setup_keys(prm).empty() || opt.setup_output.empty()))
-      throw std::runtime_error(scene.after_setup_keys(prm).empty()
-                                   ? "scene " + spec.scene + " has no set-up stage"
-                                   : "a set-up run needs a path for its output");
+      throw std::runtime_error(scene.after_setup_keys(prm).empty() ? "scene " + spec.scene + " has no set-up stage"
+                                                                   : "a set-up run needs a path for its output");
     if (!opt.restart_from.empty()) {
       restore(opt.restart_from, scene, prm, opt.restart_from_setup, s);
       // A stage ends where it ends: a run that stops earlier cannot start from it.

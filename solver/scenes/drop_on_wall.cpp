@@ -21,10 +21,12 @@ std::vector<ParamDecl> drop_on_wall_parameters() {
                 "by_g: g from Bo at the given radius; by_radius: radius from Bo at the given g (paper Sec. IV)"),
       D::real("gravity", 1.139e-4, 1e-8, 1.0, "|g| for gravity_mode by_radius (the paper's 0.0001139)"),
       D::real("fluid.surface_tension", 0.246, 0.01, 10.0,
-              "measured sigma used to turn Bo into g (zero-gravity drops of the long_range liquid: 0.229 at R = 3 h, 0.263 at "
+              "measured sigma used to turn Bo into g (zero-gravity drops of the long_range liquid: 0.229 at R = 3 h, "
+              "0.263 at "
               "R = 4 h; the pairwise force of eq. 3 at s_ff = 0.05: 0.21)"),
-      D::real("wall.s_fs", 0.03, 0.0, 1.0, "fluid-solid strength s_fs: of the pairwise force, eq. (3), or (long_range) the wall weight "
-                                               "s_fs / fluid.far_wall_s_ref"),
+      D::real("wall.s_fs", 0.03, 0.0, 1.0,
+              "fluid-solid strength s_fs: of the pairwise force, eq. (3), or (long_range) the wall weight "
+              "s_fs / fluid.far_wall_s_ref"),
       D::integer("wall.layers", 5, 1, 40, "wall thickness in lattice layers (5 layers = 1.18 h >= support)"),
       D::choice("wall.surface", "flat", {"flat", "self_affine"},
                 "the wall's top: flat, or a Gaussian self-affine surface (solver/rough_surface.hpp), periodic "
@@ -76,7 +78,7 @@ namespace {
 // spacing above the top site: a column raised by k sites has its surface k spacings up).
 struct RoughWall {
   std::vector<long> shift;
-  RoughnessStats stats;     // of the surface itself (in h)
+  RoughnessStats stats;      // of the surface itself (in h)
   double lattice_rms = 0.0;  // of the columns' tops as built
   double mean_shift = 0.0;
 };
@@ -84,12 +86,16 @@ RoughWall rough_wall_relief(const Params& prm, const FlatWall& w) {
   const double spacing = w.spacing, rms = prm.real("wall.roughness_rms_h"), rolloff = prm.real("wall.rolloff_h");
   std::vector<ParamError> errors;
   if (rms < spacing)
-    errors.push_back({"wall.roughness_rms_h", "'wall.roughness_rms_h' must be at least the lattice spacing " + format_number(spacing) +
+    errors.push_back({"wall.roughness_rms_h", "'wall.roughness_rms_h' must be at least the lattice spacing " +
+                                                  format_number(spacing) +
                                                   " h with wall.surface self_affine (a smaller relief does not show "
-                                                  "on the particle lattice); got " + format_number(rms)});
+                                                  "on the particle lattice); got " +
+                                                  format_number(rms)});
   if (rolloff < 4.0)
-    errors.push_back({"wall.rolloff_h", "'wall.rolloff_h' must be at least 4 h with wall.surface self_affine (the roughness's "
-                                        "wavelengths well above h); got " + format_number(rolloff)});
+    errors.push_back({"wall.rolloff_h",
+                      "'wall.rolloff_h' must be at least 4 h with wall.surface self_affine (the roughness's "
+                      "wavelengths well above h); got " +
+                          format_number(rolloff)});
   if (!errors.empty()) throw InvalidParameters(std::move(errors));
   const long nx = std::lround((w.x1 - w.x0) / spacing), ny = std::lround((w.y1 - w.y0) / spacing);
   SelfAffineSpec spec;

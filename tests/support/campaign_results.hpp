@@ -16,7 +16,8 @@ using Results = std::map<std::string, std::map<std::string, std::string>>;  // j
 inline Results results_of(const std::filesystem::path& dir) {
   campaign::Store s((dir / "campaign.db").string(), true);
   Results out;
-  auto q = s.db().prepare("SELECT job, name, CASE WHEN value IS NULL THEN COALESCE(text, 'null') ELSE printf('%.17g', value) END "
+  auto q = s.db().prepare(
+      "SELECT job, name, CASE WHEN value IS NULL THEN COALESCE(text, 'null') ELSE printf('%.17g', value) END "
       "FROM results");
   while (q.step())
     if (q.text(1) != "wall_seconds") {

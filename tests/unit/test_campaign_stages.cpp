@@ -154,7 +154,8 @@ TEST(CampaignStages, KillNineDuringSetupsAndRunsThenResumeEqualsUnstaged) {
     if (fs::exists(dir / "logs"))
       for (const auto& e : fs::directory_iterator(dir / "logs")) {
         std::ifstream in(e.path());
-        for (std::string line; std::getline(in, line);) n += line.find("continuing from checkpoint") != std::string::npos;
+        for (std::string line; std::getline(in, line);)
+          n += line.find("continuing from checkpoint") != std::string::npos;
       }
     return n;
   };

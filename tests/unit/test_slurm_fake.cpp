@@ -7,10 +7,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "campaign/store.hpp"
 #include "tests/support/campaign_results.hpp"
@@ -185,7 +184,8 @@ TEST(SlurmFake, StagedStudyWaitsOnEachSetupsOwnTaskAndGivesTheUnstagedBits) {
 
   // Slurm runs the set-ups, then (their dependencies met) the runs.
   for (int i = 0; i < 2; ++i) {
-    r = run_fracsph("slurm run-task " + dir.string() + " --manifest slurm/manifest-1.json --index " + std::to_string(i));
+    r = run_fracsph("slurm run-task " + dir.string() + " --manifest slurm/manifest-1.json --index " +
+                    std::to_string(i));
     ASSERT_EQ(r.code, 0) << r.output;
   }
   fake.queue("101", "0|COMPLETED\n1|COMPLETED\n");
@@ -195,7 +195,8 @@ TEST(SlurmFake, StagedStudyWaitsOnEachSetupsOwnTaskAndGivesTheUnstagedBits) {
   EXPECT_EQ(r.code, 0) << r.output;
   for (int i = 0; i < 2; ++i) EXPECT_EQ(job_state(dir, manifest["jobs"][i]["job"]), "done");
   for (int i = 2; i < 6; ++i) {
-    r = run_fracsph("slurm run-task " + dir.string() + " --manifest slurm/manifest-1.json --index " + std::to_string(i));
+    r = run_fracsph("slurm run-task " + dir.string() + " --manifest slurm/manifest-1.json --index " +
+                    std::to_string(i));
     ASSERT_EQ(r.code, 0) << r.output;
     EXPECT_NE(r.output.find("starting from set-up"), std::string::npos) << r.output;
   }
@@ -230,7 +231,8 @@ TEST(SlurmFake, RunsOfAnUnstableSetupGetItsResultNotAVanishedTask) {
   CliRun r = run_fracsph("slurm submit " + (d / "s.yaml").string() + " --dir " + dir.string());
   ASSERT_EQ(r.code, 0) << r.output;
   for (int i = 0; i < 2; ++i) {
-    r = run_fracsph("slurm run-task " + dir.string() + " --manifest slurm/manifest-1.json --index " + std::to_string(i));
+    r = run_fracsph("slurm run-task " + dir.string() + " --manifest slurm/manifest-1.json --index " +
+                    std::to_string(i));
     EXPECT_EQ(r.code, 4) << r.output;  // unstable
   }
   fake.queue("101", "0|COMPLETED\n1|COMPLETED\n");  // 102 and 103 are gone: Slurm killed them

@@ -64,7 +64,7 @@ TEST(Stages, SetupKeysOfAnInclinedWallLeaveOutTheSlopeAndTheBondNumber) {
   EXPECT_EQ(st->spec.values.count("inclination_deg"), 0u);
   EXPECT_EQ(st->spec.values.count("stop.max_steps"), 0u);
   EXPECT_EQ(st->spec.values.count("settle.window"), 1u);
-  EXPECT_EQ(st->resolved.count("wall.s_fs"), 1u);         // resolved: defaults too
+  EXPECT_EQ(st->resolved.count("wall.s_fs"), 1u);               // resolved: defaults too
   EXPECT_EQ(st->resolved.count("measure.front_quantile"), 1u);  // the set-up's series samples the front
   // Two slopes and Bond numbers, one set-up.
   EXPECT_EQ(st->resolved, setup_stage(sliding(0.5, 20.0, 90.0))->resolved);
