@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstring>
 #include <filesystem>
 
 #include "solver/simulation.hpp"
+#include "tests/support/bitwise_runs.hpp"
 
 using namespace fracsph::solver;
+using fracsph::testing::bitwise_equal;
+using fracsph::testing::expect_identical;
 
 namespace {
 SceneSpec small_drop(int threads) {
@@ -22,26 +24,6 @@ SceneSpec small_drop(int threads) {
                     {"output.sample_every", 1.0},
                     {"neighbors.skin", 0.05},
                     {"threads", static_cast<double>(threads)}}};
-}
-
-bool bitwise_equal(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-void expect_identical(const RunResult& a, const RunResult& b) {
-  ASSERT_EQ(a.status, "ok") << a.reason;
-  ASSERT_EQ(b.status, "ok") << b.reason;
-  ASSERT_EQ(a.series.columns, b.series.columns);
-  ASSERT_EQ(a.series.rows.size(), b.series.rows.size());
-  for (std::size_t r = 0; r < a.series.rows.size(); ++r)
-    for (std::size_t c = 0; c < a.series.columns.size(); ++c)
-      ASSERT_TRUE(bitwise_equal(a.series.rows[r][c], b.series.rows[r][c]))
-          << "row " << r << " column " << a.series.columns[c] << ": " << a.series.rows[r][c] << " vs "
-          << b.series.rows[r][c];
-  for (const auto& [k, v] : a.scalars) {
-    if (k == "wall_seconds") continue;
-    ASSERT_TRUE(b.scalars.count(k)) << k;
-    EXPECT_TRUE(bitwise_equal(v, b.scalars.at(k))) << k << ": " << v << " vs " << b.scalars.at(k);
-  }
-  EXPECT_EQ(a.texts.at("dt_limit"), b.texts.at("dt_limit"));
 }
 }  // namespace
 

@@ -4,15 +4,15 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstring>
 #include <filesystem>
 
 #include "solver/simulation.hpp"
+#include "tests/support/bitwise_runs.hpp"
 
 using namespace fracsph::solver;
+using fracsph::testing::bitwise_equal;
 
 namespace {
-bool bitwise_equal(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // A drop on a wall that settles at its first full settle.window (tolerance 1) a little after
 // t = 2, then slides: 110 steps in all.
@@ -35,20 +35,7 @@ SceneSpec sliding(double bond, double inclination, double max_steps) {
 }
 
 void expect_identical(const RunResult& a, const RunResult& b) {
-  ASSERT_EQ(a.status, "ok") << a.reason;
-  ASSERT_EQ(b.status, "ok") << b.reason;
-  ASSERT_EQ(a.series.columns, b.series.columns);
-  ASSERT_EQ(a.series.rows.size(), b.series.rows.size());
-  for (std::size_t r = 0; r < a.series.rows.size(); ++r)
-    for (std::size_t c = 0; c < a.series.columns.size(); ++c)
-      ASSERT_TRUE(bitwise_equal(a.series.rows[r][c], b.series.rows[r][c]))
-          << "row " << r << " column " << a.series.columns[c] << ": " << a.series.rows[r][c] << " vs "
-          << b.series.rows[r][c];
-  for (const auto& [k, v] : a.scalars) {
-    if (k == "wall_seconds") continue;
-    ASSERT_TRUE(b.scalars.count(k)) << k;
-    EXPECT_TRUE(bitwise_equal(v, b.scalars.at(k))) << k << ": " << v << " vs " << b.scalars.at(k);
-  }
+  fracsph::testing::expect_identical(a, b);
   EXPECT_EQ(a.texts.at("settle_reason"), b.texts.at("settle_reason"));
 }
 
