@@ -229,7 +229,7 @@ void BM_WholeStepLongRange(benchmark::State& state) {
 // A drop of the Fig. 5 study sliding down its wall (studies/fig5-sliding-drops.yaml at Bo = 0.42,
 // alpha = 30 deg, s_fs = 0.03; R = 2 h, one thread): the campaign's own job. Its state is the
 // checkpoint of a run of that scene to t = 2500 (written every 1000 steps: the last one before
-// t = 2500, ~2200 time units after gravity came on), made once and kept beside this executable
+// t = 2500, ~1950 time units after gravity was fully on), made once and kept beside this executable
 // (sliding-drop-vN.h5, N the physics version; a text file beside it says how steady the drop
 // was there). Counters as for the liquids, over the fluid particles (the rows of the passes):
 // ns_per_entry per fluid neighbour within h (fluid and wall); its ratio to

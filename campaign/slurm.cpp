@@ -252,6 +252,7 @@ Store::InTransaction set_outcome(const std::string& job, const std::string& toke
 // One pass over the tasks not yet collected. Caller holds the CoordinatorLock.
 Report collect_once(Store& store, const std::string& dir) {
   Report rep;
+  std::vector<std::string> awaiting;  // runs Slurm took out with their set-up's task
   db::Database& db = store.db();
   // A task marked vanished whose result file turned up later (a slow shared file system, or a
   // task Slurm lost track of that did finish): while its token is still the job's current attempt,
@@ -341,7 +342,7 @@ Report collect_once(Store& store, const std::string& dir) {
         const std::string why = "waits for its set-up job " + setup->id.substr(0, 12) + " (" + setup->state +
                                 "): Slurm task " + slurm_name + " " + how + " as its dependency was not met";
         if (store.return_to_pending(r.job, r.token, why, set_outcome(r.job, r.token, "awaiting-setup")))
-          ++rep.awaiting_setup;
+          awaiting.push_back(r.job);
         continue;
       }
     if (store.record_failure(r.job, r.token, reason, 0, nullptr, set_outcome(r.job, r.token, "vanished")))
@@ -349,6 +350,12 @@ Report collect_once(Store& store, const std::string& dir) {
   }
   store.settle_dependants();          // the runs of set-ups that ended without an output
   release_stage_outputs(store, dir);  // and the outputs no run needs any more
+  // Of the runs Slurm took out with their set-up's task, those still pending (the others were
+  // settled with their set-up just now: unstable with its result).
+  int still_pending = 0;
+  for (const auto& id : awaiting)
+    if (const auto j = store.job(id); j && j->state == "pending") ++still_pending;
+  rep.awaiting_setup = still_pending;
   return rep;
 }
 
@@ -371,7 +378,7 @@ void print_report(const Report& rep, Store& store, const std::string& dir) {
   if (rep.awaiting_setup)
     std::cerr << rep.awaiting_setup
               << " job(s) left Slurm's queue with their set-up's task (not done) and are pending again; "
-                 "`fracsph slurm submit` runs them after it\n";
+                 "`fracsph slurm submit` runs them (after their set-up, or from t = 0 if it failed)\n";
   if (!rep.vanished.empty()) {
     std::cerr << rep.vanished.size() << " task(s) vanished without a result (recorded as failed; `fracsph slurm submit "
               << dir << " --resubmit-failed` reruns them, from their checkpoints):\n";
@@ -619,6 +626,10 @@ int submit(const SubmitArgs& a) {
       todo.insert(todo.end(), failed.begin(), failed.end());
       std::sort(todo.begin(), todo.end(), [](const JobRow& x, const JobRow& y) { return x.seq < y.seq; });
     }
+    // A set-up no run needs any more (its runs done, or running from t = 0) is not run again.
+    todo.erase(std::remove_if(todo.begin(), todo.end(),
+                              [&store](const JobRow& j) { return j.stage == "setup" && store.pending_dependants(j.id) == 0; }),
+               todo.end());
     // Stages: set-ups and ready runs first, each set-up's runs in arrays waiting on its task.
     std::set<std::string> done_setups;
     for (const auto& j : store.jobs_in_state("done"))

@@ -1,5 +1,6 @@
 #include "campaign/stages.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <system_error>
@@ -17,6 +18,7 @@ void plan_setup_stages(Study& study) {
   struct Group {
     JobSpec setup;
     std::vector<std::size_t> jobs;
+    double end_time = 0.0, max_steps = 0.0;  // the latest end of its runs
   };
   std::map<std::string, Group> groups;
   std::vector<std::string> order;  // set-up ids in order of first need
@@ -32,12 +34,24 @@ void plan_setup_stages(Study& study) {
       order.push_back(id);
     }
     it->second.jobs.push_back(i);
+    // The set-up job runs to the latest end any of its runs has, and no further: a run that
+    // ends before the set-up does would not have got further on its own (it then starts from
+    // t = 0, as the set-up job leaves no output).
+    solver::Params prm;
+    if (solver::resolve_params(solver::scene_parameters(study.jobs[i].spec.scene), study.jobs[i].spec.values, prm)
+            .empty() &&
+        prm.has("stop.end_time") && prm.has("stop.max_steps")) {
+      it->second.end_time = std::max(it->second.end_time, prm.real("stop.end_time"));
+      it->second.max_steps = std::max(it->second.max_steps, static_cast<double>(prm.integer("stop.max_steps")));
+    }
   }
   study.setups.clear();
   for (const auto& id : order) {
     Group& g = groups.at(id);
     if (g.jobs.size() < 2) continue;
     g.setup.seq = study.setups.size();
+    if (g.end_time > 0.0) g.setup.spec.values["stop.end_time"] = canonical_value(g.end_time);
+    if (g.max_steps > 0.0) g.setup.spec.values["stop.max_steps"] = canonical_value(g.max_steps);
     for (std::size_t i : g.jobs) study.jobs[i].needs = id;
     study.setups.push_back(std::move(g.setup));
   }

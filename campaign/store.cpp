@@ -7,8 +7,11 @@
 #include <cmath>
 #include <ctime>
 #include <fstream>
+#include <optional>
+#include <utility>
 
 #include "db/schema.hpp"
+#include "solver/simulation.hpp"
 #include "solver/version.hpp"
 
 namespace fracsph::campaign {
@@ -202,6 +205,27 @@ std::vector<JobRow> Store::jobs_in_state(const std::string& state) {
 }
 
 namespace {
+// The stop.end_time and stop.max_steps a run resolves to (its given values or the scene's
+// defaults); nullopt if its parameters no longer resolve.
+std::optional<std::pair<double, double>> run_end_of(const std::string& scene, const std::string& params_json) {
+  solver::Params prm;
+  try {
+    const auto given = values_from_json(nlohmann::json::parse(params_json));
+    if (!solver::resolve_params(solver::scene_parameters(scene), given, prm).empty()) return std::nullopt;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (!prm.has("stop.end_time") || !prm.has("stop.max_steps")) return std::nullopt;
+  return std::make_pair(prm.real("stop.end_time"), static_cast<double>(prm.integer("stop.max_steps")));
+}
+
+std::optional<double> result_value(db::Database& db, const std::string& job, const std::string& name) {
+  auto q = db.prepare("SELECT value FROM results WHERE job = ? AND name = ? AND value IS NOT NULL");
+  q.bind(1, job).bind(2, name);
+  if (!q.step()) return std::nullopt;
+  return q.real(0);
+}
+
 // Settles the pending runs of set-ups that ended without an output (Store::settle_dependants).
 void settle_dependants_in(db::Database& db) {
   struct Ended {
@@ -217,53 +241,69 @@ void settle_dependants_in(db::Database& db) {
   }
   const double now = unix_now();
   for (const auto& e : ended) {
-    if (e.state == "unstable") {
-      // It diverged before any key the runs differ in was read: each run, run from t = 0, would
-      // have diverged the same way, so each gets the set-up's result (series, provenance too).
-      std::vector<std::string> runs;
-      auto q = db.prepare("SELECT id FROM jobs WHERE needs = ? AND state = 'pending'");
-      q.bind(1, e.id);
-      while (q.step()) runs.push_back(q.text(0));
-      for (const auto& r : runs) {
-        for (const char* table : {"results", "series", "provenance"})
-          db.prepare(std::string("DELETE FROM ") + table + " WHERE job = ?").bind(1, r).run();
-        db.prepare("INSERT INTO results(job, name, value, text) SELECT ?, name, value, text FROM results WHERE job = ?")
-            .bind(1, r)
-            .bind(2, e.id)
-            .run();
-        db.prepare("INSERT INTO results(job, name, value, text) VALUES (?, 'unstable_in_setup', NULL, ?)")
-            .bind(1, r)
-            .bind(2, e.id)
-            .run();
-        db.prepare(
-              "INSERT INTO series(job, sample, \"column\", value) SELECT ?, sample, \"column\", value FROM series "
-              "WHERE job = ?")
-            .bind(1, r)
-            .bind(2, e.id)
-            .run();
-        db.prepare(
-              "INSERT INTO provenance(job, code_version, physics_version, build_type, host, started, finished, "
-              "wall_seconds, resumed_at_step) SELECT ?, code_version, physics_version, build_type, host, started, "
-              "finished, 0, resumed_at_step FROM provenance WHERE job = ?")
-            .bind(1, r)
-            .bind(2, e.id)
-            .run();
-        db.prepare("UPDATE jobs SET state = 'unstable', reason = ?, finished = ? WHERE id = ? AND state = 'pending'")
-            .bind(1, e.reason + " (in its set-up job " + e.id.substr(0, 12) + ")")
-            .bind(2, now)
-            .bind(3, r)
-            .run();
-      }
+    if (e.state == "cancelled") {
+      db.prepare("UPDATE jobs SET state = 'cancelled', reason = ?, finished = ? WHERE needs = ? AND state = 'pending'")
+          .bind(1, "its set-up job " + e.id.substr(0, 12) + " is cancelled")
+          .bind(2, now)
+          .bind(3, e.id)
+          .run();
       continue;
     }
-    // A failed set-up's reason already starts with "failed: " (ingest).
-    const std::string why = e.reason.rfind("failed: ", 0) == 0 ? e.reason.substr(8) : e.reason;
-    db.prepare("UPDATE jobs SET state = ?, reason = ?, finished = ? WHERE needs = ? AND state = 'pending'")
-        .bind(1, e.state == "cancelled" ? "cancelled" : "failed")
-        .bind(2, "its set-up job " + e.id.substr(0, 12) + " is " + e.state + (why.empty() ? "" : ": " + why))
-        .bind(3, now)
-        .bind(4, e.id)
-        .run();
+    struct Run {
+      std::string id, scene, params;
+    };
+    std::vector<Run> runs;
+    {
+      auto q = db.prepare("SELECT id, scene, params FROM jobs WHERE needs = ? AND state = 'pending'");
+      q.bind(1, e.id);
+      while (q.step()) runs.push_back({q.text(0), q.text(1), q.text(2)});
+    }
+    const auto step = result_value(db, e.id, "unstable_step"), time = result_value(db, e.id, "unstable_time");
+    for (const auto& r : runs) {
+      // It diverged before any key a run differs in was read: a run that would still be going
+      // then (its own end later, its step limit not reached) diverges the same way from t = 0,
+      // and gets the set-up's result (series, provenance too).
+      const auto end = run_end_of(r.scene, r.params);
+      const bool same_fate = e.state == "unstable" && step && time && end && end->first > *time && end->second >= *step;
+      if (!same_fate) {
+        // A failed set-up (at any step, for any cause: a timeout, a crash), or an unstable one
+        // past this run's own end: the run no longer needs it and runs from t = 0 on its own.
+        db.prepare("UPDATE jobs SET needs = NULL, reason = ? WHERE id = ? AND state = 'pending'")
+            .bind(1, "runs from t = 0: its set-up job " + e.id.substr(0, 12) + " is " + e.state +
+                         (e.reason.empty() ? "" : " (" + e.reason + ")"))
+            .bind(2, r.id)
+            .run();
+        continue;
+      }
+      for (const char* table : {"results", "series", "provenance"})
+        db.prepare(std::string("DELETE FROM ") + table + " WHERE job = ?").bind(1, r.id).run();
+      db.prepare("INSERT INTO results(job, name, value, text) SELECT ?, name, value, text FROM results WHERE job = ?")
+          .bind(1, r.id)
+          .bind(2, e.id)
+          .run();
+      db.prepare("INSERT INTO results(job, name, value, text) VALUES (?, 'unstable_in_setup', NULL, ?)")
+          .bind(1, r.id)
+          .bind(2, e.id)
+          .run();
+      db.prepare(
+            "INSERT INTO series(job, sample, \"column\", value) SELECT ?, sample, \"column\", value FROM series "
+            "WHERE job = ?")
+          .bind(1, r.id)
+          .bind(2, e.id)
+          .run();
+      db.prepare(
+            "INSERT INTO provenance(job, code_version, physics_version, build_type, host, started, finished, "
+            "wall_seconds, resumed_at_step) SELECT ?, code_version, physics_version, build_type, host, started, "
+            "finished, 0, resumed_at_step FROM provenance WHERE job = ?")
+          .bind(1, r.id)
+          .bind(2, e.id)
+          .run();
+      db.prepare("UPDATE jobs SET state = 'unstable', reason = ?, finished = ? WHERE id = ? AND state = 'pending'")
+          .bind(1, e.reason + " (in its set-up job " + e.id.substr(0, 12) + ")")
+          .bind(2, now)
+          .bind(3, r.id)
+          .run();
+    }
   }
 }
 }  // namespace
@@ -493,7 +533,8 @@ std::vector<std::string> Store::set_cancelled(const std::vector<std::string>& pr
   }
   if (!cancel && staged_ && !prefixes.empty()) {  // an uncancelled set-up takes the runs it cancelled along
     const std::size_t named = ids.size();
-    auto q = db_.prepare("SELECT id FROM jobs WHERE needs = ? AND state = 'cancelled' ORDER BY seq");
+    auto q = db_.prepare(
+        "SELECT id FROM jobs WHERE needs = ? AND state = 'cancelled' AND reason LIKE 'its set-up job %' ORDER BY seq");
     for (std::size_t i = 0; i < named; ++i) {
       q.bind(1, ids[i]);
       while (q.step())

@@ -85,11 +85,13 @@ class Store {
   // attempts + 1, a fresh token, lease. First, the pending jobs of a set-up that failed, was
   // unstable or cancelled get its state and reason (failed; cancelled).
   std::optional<Claim> claim_next(double lease_seconds);
-  // The pending runs of a set-up that ended without an output: a failed one fails them with its
-  // reason; an unstable one makes them unstable with its result (it diverged before any key they
-  // differ in was read: each would have diverged the same way from t = 0; result text
-  // unstable_in_setup names it); a cancelled one cancels them (uncancelling it returns them).
-  // One transaction; claim_next does it first.
+  // The pending runs of a set-up that ended without an output. An unstable one gives its result
+  // to each run that would still be going at its divergence (its own stop.end_time later, its
+  // stop.max_steps not reached): it diverged before any key they differ in was read, so each
+  // would diverge the same way from t = 0 (result text unstable_in_setup names it). Any other run
+  // of it, and every run of a failed one, no longer needs it (needs cleared): it runs from t = 0
+  // on its own. A cancelled one cancels them (uncancelling it returns them). One transaction;
+  // claim_next does it first.
   void settle_dependants();
   void set_worker_pid(const std::string& id, const std::string& token, std::int64_t pid);
   void renew_leases(double lease_seconds);

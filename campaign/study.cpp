@@ -372,6 +372,19 @@ void expand(Checker& c, const std::vector<solver::ParamDecl>& decls, Study& stud
       }
       continue;
     }
+    if (const auto between = solver::check_scene_params(job.spec.scene, resolved); !between.empty()) {
+      for (const auto& e : between) {
+        auto it = pointer_of.find(e.key);
+        c.add(it != pointer_of.end() ? it->second : json_pointer_of_key(e.key),
+              "job #" + std::to_string(n + 1) + " (" + point + "): " + e.message);
+      }
+      if (++reported >= kMaxReportedJobErrors) {
+        c.add_raw(c.doc().path + ": (further jobs not checked after " + std::to_string(kMaxReportedJobErrors) +
+                  " errors)");
+        return;
+      }
+      continue;
+    }
     if (study.case_factor < study.factors.size()) {
       job.case_name = study.case_names[idx[study.case_factor]];
       job.expect = study.case_expect[idx[study.case_factor]];

@@ -19,6 +19,10 @@ class Scene {
   // The scene's own keys; a key that is also a common key (common_parameters()) overrides
   // the common declaration, e.g. with another default end time.
   [[nodiscard]] virtual std::vector<ParamDecl> parameters() const = 0;
+  // Checks between keys a declaration's range cannot state (e.g. a bound that depends on the
+  // lattice spacing): each error names its key and the allowed range. run_scene refuses a spec
+  // with any (InvalidParameters), and a study checks every job with it before writing anything.
+  [[nodiscard]] virtual std::vector<ParamError> check(const Params&) const { return {}; }
   // Creates particles and the domain, sets scene-specific model constants.
   virtual void build(const Params& prm, SimulationState& s) const = 0;
   // Called before every step: set-up damping, ramps of gravity and s_fs. Must depend only on

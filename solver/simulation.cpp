@@ -332,6 +332,10 @@ std::vector<ParamDecl> scene_parameters(const std::string& name) {
   return decls;
 }
 
+std::vector<ParamError> check_scene_params(const std::string& scene, const Params& resolved) {
+  return scene_or_throw(scene).check(resolved);
+}
+
 std::optional<SetupStage> setup_stage(const SceneSpec& spec) {
   const Scene& scene = scene_or_throw(spec.scene);
   Params prm;
@@ -354,6 +358,7 @@ RunResult run_scene(const SceneSpec& spec, const RunOptions& opt) {
   Params prm;
   if (auto errors = resolve_params(scene_parameters(spec.scene), spec.values, prm); !errors.empty())
     throw InvalidParameters(std::move(errors));
+  if (auto errors = scene.check(prm); !errors.empty()) throw InvalidParameters(std::move(errors));
 
   const auto t0 = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
@@ -411,13 +416,11 @@ RunResult run_scene(const SceneSpec& spec, const RunOptions& opt) {
         result.series = std::move(s.series);
         return result;
       }
-      // A set-up job runs its set-up to the end whatever the runs' own end (stop.* are keys of
-      // theirs it never reads; a run that ends before its set-up cannot start from it).
-      if (s.time >= end_time && !opt.setup_only) {
+      if (s.time >= end_time) {
         stop_reason = "end_time";
         break;
       }
-      if (s.step >= max_steps && !opt.setup_only) {
+      if (s.step >= max_steps) {
         stop_reason = "max_steps";
         break;
       }
@@ -469,7 +472,17 @@ RunResult run_scene(const SceneSpec& spec, const RunOptions& opt) {
       if (!opt.checkpoint_path.empty() && opt.checkpoint_every_steps > 0 && s.step % opt.checkpoint_every_steps == 0)
         write_checkpoint(opt.checkpoint_path, s.particles, save_meta(s, scene, prm));
     }
-    if (opt.setup_only) throw std::runtime_error("the set-up was not over when the run stopped (" + stop_reason + ")");
+    if (opt.setup_only) {
+      // Its runs end no later (the campaign gives a set-up job their latest end): each of them,
+      // run from t = 0, ends where it would have. No output: they start from the start.
+      scene.finish_setup(prm, s, result);
+      result.status = "ok";
+      result.texts["stop_reason"] = stop_reason;
+      result.texts["setup_output"] = "none: the run ended (" + stop_reason + ") before its set-up was over";
+      finish_common(s, wall(), result);
+      result.series = std::move(s.series);
+      return result;
+    }
     if (s.series.rows.empty() || s.series.rows.back()[1] != static_cast<double>(s.step)) sample(scene, prm, s);
     scene.finish(prm, s, result);
     nonaffine_results(s, result);

@@ -41,9 +41,10 @@ struct RunOptions {
   // with this run's on the set-up keys only.
   bool restart_from_setup = false;
   // Run only the set-up stage: stop at the first state after it (Scene::setup_done), write that
-  // state to setup_output (a checkpoint) and return ok with stop_reason "setup_done". stop.end_time
-  // and stop.max_steps do not apply (keys of the runs, not of their set-up); a run that ends
-  // otherwise before its set-up is over (the scene's own stop rule) has status failed.
+  // state to setup_output (a checkpoint) and return ok with stop_reason "setup_done". A run that
+  // ends otherwise first (stop.end_time, stop.max_steps: the campaign gives a set-up job the
+  // latest of its runs') returns ok with that stop_reason and writes no output (text
+  // setup_output says so): its runs then start from t = 0.
   bool setup_only = false;
   std::string setup_output;
   const std::atomic<bool>* interrupt = nullptr;  // set by a signal: checkpoint and return
@@ -65,6 +66,9 @@ std::vector<std::string> scene_names();
 // Every key a scene accepts (its own and the common ones), with defaults and ranges.
 // Throws InvalidParameters for an unknown scene.
 std::vector<ParamDecl> scene_parameters(const std::string& scene);
+
+// Scene::check of a resolved spec: the errors between keys (empty: none).
+std::vector<ParamError> check_scene_params(const std::string& scene, const Params& resolved);
 
 // The set-up stage of a spec (Scene::after_setup_keys): nothing when the scene has none.
 struct SetupStage {

@@ -1,7 +1,8 @@
 #pragma once
 // A run stepped by hand, for benchmarks: the state of a checkpoint with its scene's schedules,
 // advanced by exactly the step run_scene takes (schedules, advance, time step), without samples,
-// stability checks, stop rules or output.
+// stability checks, stop rules or output. Schedules that decide on samples (a drop's settle
+// decision) never decide here: start from a checkpoint past them.
 #include <string>
 
 #include "solver/simulation.hpp"

@@ -1,5 +1,6 @@
 #include "solver/walls.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -23,12 +24,30 @@ void add_wall_with_relief(Particles& p, const FlatWall& w, const std::vector<lon
   if (shift.size() != static_cast<std::size_t>(nx * ny))
     throw std::invalid_argument("add_wall_with_relief: " + std::to_string(shift.size()) + " shifts for " +
                                 std::to_string(nx * ny) + " columns");
-  for (int layer = 0; layer < w.layers; ++layer)
+  // Each column down to w.layers - 1 sites below the lowest top of itself and its 4 neighbours
+  // (periodic along x, the wall's edge along y): no opening under a column that stands higher
+  // than its neighbour by more than the thickness.
+  auto top = [&](long i, long j) { return shift[static_cast<std::size_t>(((i % nx + nx) % nx) * ny + j)]; };
+  std::vector<long> depth(shift.size());
+  long deepest = 0;
+  for (long i = 0; i < nx; ++i)
+    for (long j = 0; j < ny; ++j) {
+      long low = top(i, j);
+      low = std::min({low, top(i - 1, j), top(i + 1, j)});
+      if (j > 0) low = std::min(low, top(i, j - 1));
+      if (j + 1 < ny) low = std::min(low, top(i, j + 1));
+      const long d = top(i, j) - low + w.layers;
+      depth[static_cast<std::size_t>(i * ny + j)] = d;
+      deepest = std::max(deepest, d);
+    }
+  // Layer by layer from the top, as add_flat_wall (whose particles and order all-zero shifts give).
+  for (long layer = 0; layer < deepest; ++layer)
     for (long i = 0; i < nx; ++i)
       for (long j = 0; j < ny; ++j)
-        p.add(ParticleKind::Wall, w.x0 + (static_cast<double>(i) + 0.5) * w.spacing,
-              w.y0 + (static_cast<double>(j) + 0.5) * w.spacing,
-              w.z_top + (static_cast<double>(shift[static_cast<std::size_t>(i * ny + j)]) - layer) * w.spacing);
+        if (layer < depth[static_cast<std::size_t>(i * ny + j)])
+          p.add(ParticleKind::Wall, w.x0 + (static_cast<double>(i) + 0.5) * w.spacing,
+                w.y0 + (static_cast<double>(j) + 0.5) * w.spacing,
+                w.z_top + static_cast<double>(top(i, j) - layer) * w.spacing);
 }
 
 void compute_wall_base_density(Particles& p, const Periodicity& box, int threads) {

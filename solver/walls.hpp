@@ -23,7 +23,8 @@ void add_flat_wall(Particles& p, const FlatWall& w);
 
 // The same wall with a relief: the top site of column (i, j) (x index i, y index j, in the
 // order add_flat_wall fills them) raised by SHIFT[i * ny + j] lattice spacings (lowered when
-// negative), w.layers sites below it. All shifts 0: add_flat_wall's particles, in its order.
+// negative), down to w.layers - 1 sites below the lowest top of it and its 4 neighbours (periodic
+// along x), so the wall is solid. All shifts 0: add_flat_wall's particles, in its order.
 void add_wall_with_relief(Particles& p, const FlatWall& w, const std::vector<long>& shift);
 
 // The fixed wall–wall part of every wall particle's density (eq. 4 over wall neighbours, self

@@ -1,8 +1,10 @@
 # Paper Fig. 5: sliding drops, 9 Bond numbers x 9 inclinations x 5 fluid-solid strengths = 405
 # jobs. Bo is reached through g at R = 2 h (physics.md, "Cost"), the wall is periodic along the
 # slope, and every run stops once its terminal velocity (exponential fit) is known to 2%.
-# About 5 h on 2 cores (the reduced study measured 88 s per drop): resume across sessions, or
-# run it on Slurm. studies/fig5-sliding-drops-reduced.yaml is its 36-job subset.
+# Physics version 3, estimated from two of its drops (README "Performance"): ~7 h on 2 cores with
+# its 5 shared set-ups, ~16-17 min on 64 Slurm cores; resume across sessions, or run it on Slurm.
+# Its drops did not settle within settle.max_time on version 3 (settled = 0, excluded by
+# require_settled). studies/fig5-sliding-drops-reduced.yaml is its 36-job subset.
 study: fig5-sliding-drops
 scene: inclined_wall
 droplet_radius_h: 2.0

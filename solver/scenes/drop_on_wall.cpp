@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include "solver/kernel.hpp"
 #include "solver/rough_surface.hpp"
 #include "solver/scene.hpp"
 
@@ -34,8 +35,9 @@ std::vector<ParamDecl> drop_on_wall_parameters() {
       D::real("wall.roughness_rms_h", 0.6, 0.0, 20.0,
               "self_affine: RMS height of the surface in h (at least the lattice spacing, to show on the lattice)"),
       D::real("wall.hurst", 0.8, 0.05, 1.0, "self_affine: Hurst exponent H (rock fractures: about 0.8)"),
-      D::real("wall.rolloff_h", 8.0, 1.0, 1e4,
-              "self_affine: roll-off wavelength in h, above which the spectrum is flat (at least 4 h)"),
+      D::real("wall.rolloff_h", 8.0, 4.0, 1e4,
+              "self_affine: roll-off wavelength in h, above which the spectrum is flat (the roughness's "
+              "wavelengths well above h)"),
       D::integer("wall.roughness_seed", 1, 0, 2147483647, "self_affine: seed of the surface's random phases"),
       D::real("wall.margin_h", 3.0, 0.0, 100.0, "footprint beyond the base radius the drop is expected to reach"),
       D::choice("wall.velocity_model", "zero", {"zero", "extrapolated"},
@@ -81,41 +83,48 @@ struct RoughWall {
   RoughnessStats stats;      // of the surface itself (in h)
   double lattice_rms = 0.0;  // of the columns' tops as built
   double mean_shift = 0.0;
+  long highest_under_drop = 0;  // in lattice sites
 };
-RoughWall rough_wall_relief(const Params& prm, const FlatWall& w) {
-  const double spacing = w.spacing, rms = prm.real("wall.roughness_rms_h"), rolloff = prm.real("wall.rolloff_h");
-  std::vector<ParamError> errors;
-  if (rms < spacing)
-    errors.push_back({"wall.roughness_rms_h", "'wall.roughness_rms_h' must be at least the lattice spacing " +
-                                                  format_number(spacing) +
-                                                  " h with wall.surface self_affine (a smaller relief does not show "
-                                                  "on the particle lattice); got " +
-                                                  format_number(rms)});
-  if (rolloff < 4.0)
-    errors.push_back({"wall.rolloff_h",
-                      "'wall.rolloff_h' must be at least 4 h with wall.surface self_affine (the roughness's "
-                      "wavelengths well above h); got " +
-                          format_number(rolloff)});
-  if (!errors.empty()) throw InvalidParameters(std::move(errors));
+RoughWall rough_wall_relief(const Params& prm, const FlatWall& w, double reach) {
+  const double spacing = w.spacing;
   const long nx = std::lround((w.x1 - w.x0) / spacing), ny = std::lround((w.y1 - w.y0) / spacing);
   SelfAffineSpec spec;
   spec.hurst = prm.real("wall.hurst");
-  spec.rms = rms;
-  spec.rolloff = rolloff;
+  spec.rms = prm.real("wall.roughness_rms_h");
+  spec.rolloff = prm.real("wall.rolloff_h");
   spec.seed = static_cast<std::uint64_t>(prm.integer("wall.roughness_seed"));
   const SelfAffineSurface surf(spec, nx, ny, spacing);
   RoughWall r;
+  // The highest column under the drop (within REACH of its axis), which it must start above.
+  r.highest_under_drop = std::numeric_limits<long>::min();
   r.stats = roughness_of(surf.heights(), nx, ny, spacing);
   std::vector<double> tops;
-  for (double h : surf.heights()) {
-    r.shift.push_back(std::lround(h / spacing));
-    tops.push_back(static_cast<double>(r.shift.back()) * spacing);
-    r.mean_shift += static_cast<double>(r.shift.back()) / static_cast<double>(surf.heights().size());
-  }
+  for (long i = 0; i < nx; ++i)
+    for (long j = 0; j < ny; ++j) {
+      r.shift.push_back(std::lround(surf.at(i, j) / spacing));
+      tops.push_back(static_cast<double>(r.shift.back()) * spacing);
+      r.mean_shift += static_cast<double>(r.shift.back()) / static_cast<double>(nx * ny);
+      const double x = w.x0 + (static_cast<double>(i) + 0.5) * spacing, y = w.y0 + (static_cast<double>(j) + 0.5) * spacing;
+      if (std::abs(x) <= reach && std::abs(y) <= reach) r.highest_under_drop = std::max(r.highest_under_drop, r.shift.back());
+    }
+  if (r.highest_under_drop == std::numeric_limits<long>::min()) r.highest_under_drop = 0;
   r.lattice_rms = roughness_of(tops, nx, ny, spacing).rms;
   return r;
 }
 }  // namespace
+
+std::vector<ParamError> drop_on_wall_check(const Params& prm) {
+  std::vector<ParamError> errors;
+  if (prm.choice("wall.surface") == "self_affine") {
+    const double spacing = std::cbrt(1.0 / prm.real("fluid.density")), rms = prm.real("wall.roughness_rms_h");
+    if (rms < spacing)
+      errors.push_back({"wall.roughness_rms_h",
+                        "'wall.roughness_rms_h' must be at least the lattice spacing " + format_number(spacing) +
+                            " h (of fluid.density) with wall.surface self_affine, up to 20: a smaller relief does "
+                            "not show on the particle lattice; got " + format_number(rms)});
+  }
+  return errors;
+}
 
 void drop_on_wall_wall_results(const SimulationState& s, RunResult& out) {
   const auto it = s.scene_state.find("wall.roughness_ratio");
@@ -164,14 +173,14 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
     d.wall.x0 = -half_y;
     d.wall.x1 = half_y;
   }
-  double lowest = 0.0, surface = d.wall.surface();
+  double lowest = 0.0, surface = d.wall.surface(), lift = 0.0;
   if (prm.choice("wall.surface") == "flat") {
     add_flat_wall(s.particles, d.wall);
   } else {
-    const RoughWall rough = rough_wall_relief(prm, d.wall);
-    // The drop above the highest column, so it starts clear of the wall.
-    const double lift = static_cast<double>(*std::max_element(rough.shift.begin(), rough.shift.end())) * spacing;
-    for (std::size_t i = 0; i < s.particles.n_fluid(); ++i) s.particles.z[i] += std::max(0.0, lift);
+    const RoughWall rough = rough_wall_relief(prm, d.wall, d.radius + kernel_support);
+    // The drop clear of the highest column under it (its lowest layer one spacing above).
+    lift = std::max(0.0, static_cast<double>(rough.highest_under_drop) * spacing);
+    for (std::size_t i = 0; i < s.particles.n_fluid(); ++i) s.particles.z[i] += lift;
     add_wall_with_relief(s.particles, d.wall, rough.shift);
     lowest = static_cast<double>(*std::min_element(rough.shift.begin(), rough.shift.end())) * spacing;
     surface += rough.mean_shift * spacing;
@@ -188,7 +197,7 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
   s.domain.lo[1] = d.wall.y0 - 2.0;
   s.domain.hi[1] = d.wall.y1 + 2.0;
   s.domain.lo[2] = d.wall.z_top - d.wall.layers * spacing + lowest;
-  s.domain.hi[2] = cz + far;
+  s.domain.hi[2] = cz + lift + far;
   s.model.s_fs = 0.0;
   s.model.extrapolated_wall_velocity = prm.choice("wall.velocity_model") == "extrapolated";
   // What the schedules and diagnostics of both wall scenes read back (checkpointed with the state).

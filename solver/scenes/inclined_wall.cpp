@@ -65,6 +65,8 @@ class InclinedWall final : public Scene {
     build_drop_on_wall(prm, s, len);
   }
 
+  std::vector<ParamError> check(const Params& prm) const override { return drop_on_wall_check(prm); }
+
   void update_schedules(const Params& prm, SimulationState& s) const override {
     const double a = prm.real("inclination_deg") * std::numbers::pi / 180.0;
     const double down_slope[3] = {std::sin(a), 0.0, -std::cos(a)};

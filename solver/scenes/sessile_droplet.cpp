@@ -43,6 +43,8 @@ class SessileDroplet final : public Scene {
     build_drop_on_wall(prm, s, 0.0);
   }
 
+  std::vector<ParamError> check(const Params& prm) const override { return drop_on_wall_check(prm); }
+
   void update_schedules(const Params& prm, SimulationState& s) const override {
     drop_on_wall_schedule(prm, s, drop_on_wall_gravity(prm, s), kDown);
     // The sweep begins once set-up (the s_fs ramp from 0), settling and the gravity ramp are over.

@@ -217,9 +217,10 @@ TEST(CampaignStages, AnUnstableSetupMakesItsRunsUnstableWithTheUnstagedResult) {
   fs::remove_all(d);
 }
 
-// A failed set-up (here: no space for its output's directory is hard to make; a set-up whose
-// scene cannot be built is simpler) fails its runs with its reason; they keep 0 attempts.
-TEST(CampaignStages, AFailedSetupFailsItsRunsWithItsReason) {
+// A failed set-up (here its scene cannot be built) says nothing of its runs' fate that they
+// would not find themselves: they run from t = 0 on their own (needs cleared) and end as they
+// would unstaged.
+TEST(CampaignStages, AFailedSetupLetsItsRunsRunFromTheStart) {
   const fs::path d = fracsph::testing::scratch_dir("fracsph_stages", "failed");
   // The drop (R = 1.2 h) is too big for a 2.5 h period: build() refuses it, naming the key.
   std::string text = staged_study("");
@@ -231,12 +232,9 @@ TEST(CampaignStages, AFailedSetupFailsItsRunsWithItsReason) {
   ASSERT_EQ(runs.size(), 4u);
   for (const auto& j : runs) {
     EXPECT_EQ(j.state, "failed");
-    EXPECT_EQ(j.attempts, 0);
-    EXPECT_EQ(j.reason.rfind("its set-up job " + j.needs.substr(0, 12) + " is failed: ", 0), 0u) << j.reason;
+    EXPECT_EQ(j.needs, "");
+    EXPECT_EQ(j.attempts, 1);  // its own attempt
     EXPECT_NE(j.reason.find("wall.length_h"), std::string::npos) << j.reason;
-    EXPECT_EQ(j.reason.find("failed: failed"), std::string::npos) << j.reason;
   }
-  r = run_fracsph("status " + (d / "c").string());
-  EXPECT_NE(r.output.find("is failed: "), std::string::npos) << r.output;
   fs::remove_all(d);
 }

@@ -6,10 +6,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <vector>
 
 #include "solver/rough_surface.hpp"
 #include "solver/simulation.hpp"
+#include "solver/walls.hpp"
+#include "tests/support/run_fracsph.hpp"
 
 using namespace fracsph::solver;
 
@@ -101,6 +105,50 @@ TEST(RoughSurface, HeightDifferencesScaleWithTheHurstExponentBelowTheRolloff) {
   }
 }
 
+TEST(RoughSurface, AWallWithReliefFollowsItsColumnsTopsAndIsSolidUnderThem) {
+  FlatWall w;
+  w.x0 = -1.5;
+  w.x1 = 1.5;
+  w.y0 = -1.0;
+  w.y1 = 1.0;
+  w.spacing = 0.25;
+  w.layers = 3;
+  const long nx = 12, ny = 8;
+  // All shifts zero: add_flat_wall's particles, bit for bit, in its order.
+  Particles flat, zero;
+  add_flat_wall(flat, w);
+  add_wall_with_relief(zero, w, std::vector<long>(nx * ny, 0));
+  ASSERT_EQ(flat.size(), zero.size());
+  for (std::size_t k = 0; k < flat.size(); ++k) {
+    EXPECT_EQ(flat.x[k], zero.x[k]);
+    EXPECT_EQ(flat.y[k], zero.y[k]);
+    EXPECT_EQ(flat.z[k], zero.z[k]);
+  }
+  // A relief with steps of up to 5 sites between neighbours (more than the 3 layers).
+  std::vector<long> shift(nx * ny);
+  for (long i = 0; i < nx; ++i)
+    for (long j = 0; j < ny; ++j) shift[i * ny + j] = (i * 7 + j * 3) % 6 - 2;
+  Particles rough;
+  add_wall_with_relief(rough, w, shift);
+  for (long i = 0; i < nx; ++i)
+    for (long j = 0; j < ny; ++j) {
+      const double x = w.x0 + (i + 0.5) * w.spacing, y = w.y0 + (j + 0.5) * w.spacing;
+      std::vector<long> sites;  // the column's sites, in spacings from z_top
+      for (std::size_t k = 0; k < rough.size(); ++k)
+        if (std::abs(rough.x[k] - x) < 1e-9 && std::abs(rough.y[k] - y) < 1e-9)
+          sites.push_back(std::lround((rough.z[k] - w.z_top) / w.spacing));
+      ASSERT_FALSE(sites.empty());
+      std::sort(sites.begin(), sites.end());
+      EXPECT_EQ(sites.back(), shift[i * ny + j]) << "column " << i << ", " << j;  // its top
+      for (std::size_t k = 1; k < sites.size(); ++k) EXPECT_EQ(sites[k] - sites[k - 1], 1);  // no gap
+      long low = shift[i * ny + j];
+      for (long di : {-1L, 1L}) low = std::min(low, shift[((i + di + nx) % nx) * ny + j]);
+      if (j > 0) low = std::min(low, shift[i * ny + j - 1]);
+      if (j + 1 < ny) low = std::min(low, shift[i * ny + j + 1]);
+      EXPECT_EQ(sites.front(), low - (w.layers - 1)) << "column " << i << ", " << j;  // solid under it
+    }
+}
+
 TEST(RoughSurface, ADropSceneBuildsOnARoughWallAndReportsItsRoughness) {
   SceneSpec spec{"sessile_droplet",
                  {{"droplet_radius_h", 1.5},
@@ -117,11 +165,30 @@ TEST(RoughSurface, ADropSceneBuildsOnARoughWallAndReportsItsRoughness) {
   // A flat wall reports no roughness.
   spec.values["wall.surface"] = std::string("flat");
   EXPECT_EQ(run_scene(spec).scalars.count("wall_roughness_ratio"), 0u);
-  // A relief below the lattice spacing is refused, naming the key and the bound.
+  // A relief below the lattice spacing is refused before anything runs, naming the key and the
+  // bound (a study checks every job with the same check).
   spec.values["wall.surface"] = std::string("self_affine");
   spec.values["wall.roughness_rms_h"] = 0.1;
-  const RunResult bad = run_scene(spec);
-  EXPECT_EQ(bad.status, "failed");
-  EXPECT_NE(bad.reason.find("wall.roughness_rms_h"), std::string::npos) << bad.reason;
-  EXPECT_NE(bad.reason.find("at least the lattice spacing"), std::string::npos) << bad.reason;
+  try {
+    run_scene(spec);
+    ADD_FAILURE() << "a relief below the lattice spacing was accepted";
+  } catch (const InvalidParameters& e) {
+    ASSERT_EQ(e.errors().size(), 1u);
+    EXPECT_EQ(e.errors()[0].key, "wall.roughness_rms_h");
+    EXPECT_NE(e.errors()[0].message.find("at least the lattice spacing 0.2943"), std::string::npos)
+        << e.errors()[0].message;
+  }
+}
+
+TEST(RoughSurface, AStudyWithAReliefBelowTheLatticeSpacingIsRefusedBeforeAnythingRuns) {
+  const auto dir = fracsph::testing::scratch_dir("fracsph_rough", "study");
+  std::ofstream(dir / "s.yaml") << "study: rough\nscene: sessile_droplet\nwall.surface: self_affine\n"
+                                   "grid:\n  wall.roughness_rms_h: [0.6, 0.2]\n";
+  const auto r = fracsph::testing::run_fracsph("run " + (dir / "s.yaml").string() + " --dir " + (dir / "c").string());
+  EXPECT_EQ(r.code, 2) << r.output;  // bad input, nothing written
+  EXPECT_NE(r.output.find("job #2 (wall.roughness_rms_h=0.2): 'wall.roughness_rms_h' must be at least the lattice"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "c" / "campaign.db"));
+  std::filesystem::remove_all(dir);
 }

@@ -256,9 +256,9 @@ TEST(SlurmFake, RunsOfAnUnstableSetupGetItsResultNotAVanishedTask) {
 // Set-ups that did not finish on Slurm, and their runs' arrays removed by Slurm: set-up 0 was
 // interrupted at its time limit (its result says so: pending again), so its runs wait for it,
 // pending, their attempt not counted; set-up 1 vanished (TIMEOUT, no result: failed), so its runs
-// fail with its reason. `submit --resubmit-failed` runs all of them again, each run's array
-// waiting on its set-up's new task.
-TEST(SlurmFake, RunsOfAnInterruptedSetupWaitForItAndThoseOfAVanishedOneFailWithIt) {
+// no longer need it and are pending to run from t = 0. `submit --resubmit-failed` runs them all,
+// set-up 0's runs in an array waiting on its new task; set-up 1, needed by none, is left.
+TEST(SlurmFake, RunsOfAnInterruptedSetupWaitForItAndThoseOfAVanishedOneRunFromTheStart) {
   const fs::path d = fracsph::testing::scratch_dir("fracsph_slurm_fake", "staged_interrupted");
   FakeSlurm fake(d / "fake");
   std::ofstream(d / "s.yaml") << fracsph::testing::staged_study("");
@@ -280,23 +280,24 @@ TEST(SlurmFake, RunsOfAnInterruptedSetupWaitForItAndThoseOfAVanishedOneFailWithI
       const auto job = s.job(manifest["jobs"][i]["job"]);
       ASSERT_TRUE(job);
       EXPECT_EQ(job->attempts, 0) << job->reason;
-      if (job->needs == manifest["jobs"][0]["job"]) {
-        EXPECT_EQ(job->state, "pending") << job->reason;
-      } else {
-        EXPECT_EQ(job->state, "failed");
-        EXPECT_EQ(job->reason.rfind("its set-up job " + job->needs.substr(0, 12) + " is failed: vanished", 0), 0u)
-            << job->reason;
-      }
+      EXPECT_EQ(job->state, "pending") << job->reason;
+      if (job->needs.empty())
+        EXPECT_EQ(job->reason.rfind("runs from t = 0: its set-up job ", 0), 0u) << job->reason;
+      else
+        EXPECT_EQ(job->needs, manifest["jobs"][0]["job"]);
     }
   }
   r = run_fracsph("slurm submit " + dir.string() + " --resubmit-failed");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("submitted 6 jobs"), std::string::npos) << r.output;
+  // Set-up 1 is not run again: no run needs it now.
+  EXPECT_NE(r.output.find("submitted 5 jobs"), std::string::npos) << r.output;
   std::ifstream log(d / "fake" / "sbatch.log");
   std::vector<std::string> lines;
   for (std::string line; std::getline(log, line);) lines.push_back(line);
+  // Submission 2: set-up 0 and set-up 1's 2 runs (arrays of 2 and 1), then set-up 0's runs.
   ASSERT_EQ(lines.size(), 6u);
-  EXPECT_NE(lines[4].find("--dependency=afterok:104_0"), std::string::npos) << lines[4];
-  EXPECT_NE(lines[5].find("--dependency=afterok:104_1"), std::string::npos) << lines[5];
+  EXPECT_EQ(lines[3].find("--dependency"), std::string::npos) << lines[3];
+  EXPECT_EQ(lines[4].find("--dependency"), std::string::npos) << lines[4];
+  EXPECT_NE(lines[5].find("--dependency=afterok:104_0"), std::string::npos) << lines[5];
   fs::remove_all(d);
 }

@@ -113,25 +113,20 @@ TEST(Stages, RunsFromASharedSetupEqualRunsFromTheStartBitwise) {
   std::filesystem::remove(out);
 }
 
-TEST(Stages, ASetupJobRunsItsSetupToTheEndWhateverTheRunsEnd) {
-  // stop.end_time and stop.max_steps are the runs' keys: a set-up job given any (here far
-  // before the drop settles) still ends where its set-up does, with the same state.
+TEST(Stages, ASetupJobThatReachesItsRunsEndFirstLeavesNoOutput) {
+  // The campaign gives a set-up job the latest stop.end_time and stop.max_steps of its runs: if
+  // that comes before the set-up is over, none of them gets further than that from t = 0 either,
+  // so it writes no output (they start from the start) and says so.
   auto st = setup_stage(sliding(3.0, 50.0, 110.0));
   ASSERT_TRUE(st.has_value());
+  st->spec.values["stop.max_steps"] = 10.0;  // long before the drop settles
   RunOptions setup;
   setup.setup_only = true;
-  setup.setup_output = temp_path("fracsph_stage_a_");
-  const RunResult a = run_scene(st->spec, setup);
-  st->spec.values["stop.max_steps"] = 10.0;
-  st->spec.values["stop.end_time"] = 0.5;
-  RunOptions short_end = setup;
-  short_end.setup_output = temp_path("fracsph_stage_b_");
-  const RunResult b = run_scene(st->spec, short_end);
-  ASSERT_EQ(a.status, "ok") << a.reason;
-  ASSERT_EQ(b.status, "ok") << b.reason;
-  EXPECT_EQ(b.texts.at("stop_reason"), "setup_done");
-  EXPECT_EQ(a.scalars.at("steps"), b.scalars.at("steps"));
-  EXPECT_TRUE(bitwise_equal(a.scalars.at("settle_time"), b.scalars.at("settle_time")));
-  std::filesystem::remove(setup.setup_output);
-  std::filesystem::remove(short_end.setup_output);
+  setup.setup_output = temp_path("fracsph_stage_short_");
+  const RunResult r = run_scene(st->spec, setup);
+  ASSERT_EQ(r.status, "ok") << r.reason;
+  EXPECT_EQ(r.texts.at("stop_reason"), "max_steps");
+  EXPECT_EQ(r.texts.at("setup_output").rfind("none: ", 0), 0u) << r.texts.at("setup_output");
+  EXPECT_EQ(r.scalars.at("steps"), 10.0);
+  EXPECT_FALSE(std::filesystem::exists(setup.setup_output));
 }
