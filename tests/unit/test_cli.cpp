@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -142,6 +143,16 @@ TEST(Cli, HelpListsSchema) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("\n  schema "), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("run-job"), std::string::npos) << "internal commands stay hidden: " << r.output;
+}
+
+// The committed studies/study.schema.json is what `fracsph schema` prints now: a key declared
+// since (a scene key, a study key) is in the editors' schema too.
+TEST(Cli, CommittedStudySchemaIsCurrent) {
+  const CliRun r = run_fracsph("schema");
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(std::string(FRACSPH_SOURCE_DIR) + "/studies/study.schema.json");
+  const std::string committed((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(r.output, committed) << "regenerate it: build/fracsph schema > studies/study.schema.json";
 }
 
 // test_fast and test_fault are for the campaign engine's tests: not listed, not offered in
