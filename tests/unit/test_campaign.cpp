@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -259,9 +260,12 @@ TEST(Campaign, KillNineOfTheCoordinatorAtTwentyPointsThenResumeEqualsUninterrupt
       for (const auto& e : fs::directory_iterator(fs::path(dir) / "logs")) n += attempts_of(e.path()).interrupted;
     return n;
   };
+  // Under load (the sanitizer build, another test beside this one) a coordinator takes longer
+  // to start its workers: while kills find no worker mid-run, they come later (+100 ms a round).
+  int later = 0, interrupted_before = 0;
   for (int round = 0; round < 100 && (kills < 20 || interrupted_so_far() < 10); ++round) {
     const pid_t pid = spawn({"fracsph", "run", s, "-j", "2", "--quiet", "--checkpoint-every", "5", "--dir", dir});
-    std::this_thread::sleep_for(std::chrono::milliseconds(ms(rng)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(ms(rng) + later));
     int status = 0;
     if (::waitpid(pid, &status, WNOHANG) == 0) {
       ::kill(pid, SIGKILL);
@@ -270,6 +274,9 @@ TEST(Campaign, KillNineOfTheCoordinatorAtTwentyPointsThenResumeEqualsUninterrupt
     ::waitpid(pid, &status, 0);
     if (fs::exists(fs::path(dir) / "campaign.db")) done_at_kills += " " + std::to_string(states_of(dir)["done"]);
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0) break;  // finished before it was killed
+    const int interrupted_now = interrupted_so_far();
+    if (interrupted_now == interrupted_before) later = std::min(later + 100, 3000);
+    interrupted_before = interrupted_now;
   }
   EXPECT_GE(kills, 20) << "the campaign finished after " << kills << " kills; done jobs at each:" << done_at_kills;
   r = run_fracsph("run " + s + " -j 2 --quiet --checkpoint-every 5 --dir " + dir);

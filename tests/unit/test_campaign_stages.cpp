@@ -6,6 +6,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -159,11 +160,11 @@ TEST(CampaignStages, KillNineDuringSetupsAndRunsThenResumeEqualsUnstaged) {
       }
     return n;
   };
-  int kills = 0;
+  int kills = 0, later = 0, resumed_before = 0;  // later: as in Campaign.KillNine… under load
   for (int round = 0; round < 60 && (kills < 8 || resumed() < 2); ++round) {
     const pid_t pid = fracsph::testing::spawn_fracsph(
         {"fracsph", "run", s, "-j", "2", "--quiet", "--checkpoint-every", "5", "--dir", dir.string()});
-    std::this_thread::sleep_for(std::chrono::milliseconds(ms(rng)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(ms(rng) + later));
     int status = 0;
     if (::waitpid(pid, &status, WNOHANG) == 0) {
       ::kill(pid, SIGKILL);
@@ -171,6 +172,9 @@ TEST(CampaignStages, KillNineDuringSetupsAndRunsThenResumeEqualsUnstaged) {
     }
     ::waitpid(pid, &status, 0);
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0) break;
+    const int resumed_now = resumed();
+    if (resumed_now == resumed_before) later = std::min(later + 100, 3000);
+    resumed_before = resumed_now;
   }
   r = run_fracsph("run " + s + " -j 2 --quiet --dir " + dir.string());
   ASSERT_EQ(r.code, 0) << r.output;
