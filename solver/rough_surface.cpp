@@ -14,7 +14,7 @@ double unit(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p
 }  // namespace
 
 SelfAffineSurface::SelfAffineSurface(const SelfAffineSpec& spec, long nx, long ny, double spacing)
-    : nx_(nx), ny_(ny), spacing_(spacing) {
+    : nx_(nx), ny_(ny) {
   if (nx < 2 || ny < 2 || !(spacing > 0.0))
     throw std::invalid_argument("self-affine surface: a grid of at least 2 x 2");
   if (!(spec.hurst > 0.0 && spec.hurst <= 1.0) || !(spec.rms >= 0.0) || !(spec.rolloff > 0.0))

@@ -38,7 +38,6 @@ class SelfAffineSurface {
     std::complex<double> c;  // amplitude × e^{i phase}, scaled to the RMS
   };
   long nx_, ny_;
-  double spacing_;
   std::vector<Mode> modes_;
   std::vector<double> heights_;
   double mean_ = 0.0;  // removed from the grid (rounding), and from height() alike
