@@ -47,7 +47,7 @@ std::vector<ArraySpec> split_arrays(std::int64_t n_jobs, std::int64_t max_array_
 // arrays. First the set-up jobs and the runs that can start at once (no set-up, or a set-up
 // done), split as split_arrays does; then, per set-up still to run, the runs that need it, in
 // arrays of their own whose tasks wait on that set-up's task (afterok:ARRAY_TASK, the array
-// of after_setup), not on a whole array. Runs whose set-up is neither done nor in TODO nor in
+// of after_setup), not on a whole array. Runs whose set-up is neither done nor in the todo list nor in
 // AWAITED (set-ups running in Slurm from an earlier submission) are left out (held).
 struct StagedArray {
   ArraySpec spec;
