@@ -63,7 +63,10 @@ find_package(Threads REQUIRED)
 # 3: the liquid model (docs/liquid-model.md): fluid.cohesion long_range is the default (no pair
 #    force of eq. 3; an attraction of range 2 h, walls weighted s_fs / far_wall_s_ref), sigma
 #    0.246 turns Bo into g, drops settle before gravity, honest sliding velocities.
-set(FRACSPH_PHYSICS_VERSION 3)
+# 4: drops on walls settle damped (settle.damping 0.02 from relax.time until settled, over a
+#    settle.window of 100, settle.max_time 600): undamped, the mu = 0.03 drops of Fig. 5 still
+#    oscillated by 10% in height at settle.max_time 300 and none settled.
+set(FRACSPH_PHYSICS_VERSION 4)
 configure_file(solver/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/version.hpp @ONLY)
 # The commit is read at every build, not at configure time (cmake/code_version.cmake).
 set(FRACSPH_CODE_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/code_version.cpp)

@@ -4,7 +4,8 @@
 # Physics version 3, estimated from two of its drops (README "Performance"): ~7 h on 2 cores with
 # its 5 shared set-ups, ~16-17 min on 64 Slurm cores; resume across sessions, or run it on Slurm.
 # Its drops did not settle within settle.max_time on version 3 (settled = 0, excluded by
-# require_settled). studies/fig5-sliding-drops-reduced.yaml is its 36-job subset.
+# require_settled); version 4 settles them damped (settle.damping).
+# studies/fig5-sliding-drops-reduced.yaml is its 36-job subset.
 study: fig5-sliding-drops
 scene: inclined_wall
 droplet_radius_h: 2.0

@@ -46,9 +46,13 @@ std::vector<ParamDecl> drop_on_wall_parameters() {
       D::real("relax.time", 150.0, 0.0, 1e8, "set-up with damping: covers the s_fs ramp"),
       D::real("settle.tolerance", 0.01, 0.0, 1.0,
               "after set-up, gravity waits until the drop height drifts by at most this (relative) over settle.window"),
-      D::real("settle.window", 30.0, 1.0, 1e6,
-              "time over which the height drift is measured (a least-squares line and the means of its thirds)"),
-      D::real("settle.max_time", 300.0, 0.0, 1e8,
+      D::real("settle.window", 100.0, 1.0, 1e6,
+              "time over which the height drift is measured (a least-squares line and the means of its thirds): "
+              "longer than the drop's oscillation, ~160 at R = 2 h, s_fs = 0.01"),
+      D::real("settle.damping", 0.02, 0.0, 10.0,
+              "damping rate of the settling phase (after relax.time, until settled): v <- v(1 - rate dt); "
+              "undamped, a mu = 0.03 drop oscillates for longer than settle.max_time"),
+      D::real("settle.max_time", 600.0, 0.0, 1e8,
               "longest wait after set-up: then gravity comes on anyway and settled = 0 is recorded"),
       D::real("ramp.gravity_time", 100.0, 0.0, 1e6, "gravity rises linearly over this time once the drop has settled"),
   };
@@ -318,9 +322,9 @@ void drop_on_wall_schedule(const Params& prm, SimulationState& s, double gravity
   const double t = s.time;
   const double t_sfs = prm.real("ramp.s_fs_time");
   s.model.s_fs = prm.real("wall.s_fs") * (t_sfs > 0.0 ? std::min(1.0, t / t_sfs) : 1.0);
-  s.damping = t < prm.real("relax.time") ? prm.real("relax.damping") : 0.0;
   decide_settling(prm, s);
   const auto settle = drop_on_wall_settle_time(s);
+  s.damping = t < prm.real("relax.time") ? prm.real("relax.damping") : (!settle ? prm.real("settle.damping") : 0.0);
   const double t_g = prm.real("ramp.gravity_time");
   const double ramp = !settle ? 0.0 : (t_g > 0.0 ? std::clamp((t - *settle) / t_g, 0.0, 1.0) : 1.0);
   for (int k = 0; k < 3; ++k) s.model.gravity[k] = gravity * ramp * direction[k];

@@ -7,7 +7,9 @@
 #include <limits>
 
 #include "campaign/scene_file.hpp"
+#include "solver/scene.hpp"
 #include "solver/simulation.hpp"
+#include "solver/state.hpp"
 
 using namespace fracsph::solver;
 
@@ -89,15 +91,41 @@ TEST(Settle, RunEndingWhileSettlingHasNoSettleTimeAndNoEnergyWindow) {
 }
 
 TEST(Settle, EndTimeMustPassTheShortestSettling) {
-  // relax.time 150 + min(settle.window 30, settle.max_time 300) + ramp.gravity_time 100 = 280.
-  for (const auto& [end, refused] : {std::pair{270.0, true}, std::pair{290.0, false}}) {
+  // relax.time 150 + min(settle.window 100, settle.max_time 600) + ramp.gravity_time 100 = 350.
+  for (const auto& [end, refused] : {std::pair{340.0, true}, std::pair{360.0, false}}) {
     Params prm;
     ASSERT_TRUE(resolve_params(scene_parameters("inclined_wall"), {{"stop.end_time", end}}, prm).empty());
     const auto why = fracsph::campaign::end_time_before_setup("inclined_wall", prm);
     ASSERT_EQ(why.has_value(), refused) << end;
     if (why) {
-      EXPECT_NE(why->find("above 280"), std::string::npos) << *why;
-      EXPECT_NE(why->find("settle.window = 30"), std::string::npos) << *why;
+      EXPECT_NE(why->find("above 350"), std::string::npos) << *why;
+      EXPECT_NE(why->find("settle.window = 100"), std::string::npos) << *why;
     }
+  }
+}
+
+TEST(Settle, SettleDampingActsFromRelaxTimeUntilTheSettleTimeOnly) {
+  // The set-up damps at relax.damping until relax.time, the settling phase at settle.damping
+  // until the drop has settled (physics version 4: an undamped μ = 0.03 drop oscillates for
+  // longer than settle.max_time), and nothing damps once gravity may come on.
+  for (const char* name : {"inclined_wall", "sessile_droplet"}) {
+    const Scene* scene = find_scene(name);
+    ASSERT_NE(scene, nullptr);
+    Params prm;
+    ASSERT_TRUE(resolve_params(scene_parameters(name),
+                               {{"relax.time", 10.0}, {"relax.damping", 0.3}, {"settle.damping", 0.07}}, prm)
+                    .empty());
+    SimulationState s;
+    s.scene_state["volume"] = 1.0;
+    for (const auto& [t, want] : {std::pair{0.0, 0.3}, std::pair{9.9, 0.3}, std::pair{10.0, 0.07}, std::pair{50.0, 0.07}}) {
+      s.time = t;
+      scene->update_schedules(prm, s);
+      EXPECT_EQ(s.damping, want) << name << " at t = " << t;
+      EXPECT_EQ(s.model.gravity[2], 0.0) << name;
+    }
+    s.scene_state["settle.time"] = 50.0;  // settled: as decide_settling records it
+    s.time = 50.0;
+    scene->update_schedules(prm, s);
+    EXPECT_EQ(s.damping, 0.0) << name;
   }
 }
