@@ -142,7 +142,48 @@ void drop_on_wall_wall_results(const SimulationState& s, RunResult& out) {
       "wall_roughness_rms_lattice of the columns' tops as built (each at the lattice site nearest the surface)";
 }
 
-DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double periodic_length_x) {
+namespace {
+// The upper wall's lowest site of every column, in lattice sites above the lower wall's z_top
+// (lower wall: column tops at z_top + lower[c] sites; an empty LOWER is a flat wall).
+std::vector<long> upper_wall_bottoms(const UpperWall& u, const FlatWall& w, const std::vector<long>& lower,
+                                     double mean_shift) {
+  const long nx = std::lround((w.x1 - w.x0) / w.spacing), ny = std::lround((w.y1 - w.y0) / w.spacing);
+  const long gap = std::lround(u.aperture / w.spacing);  // whole spacings between the mean surfaces
+  std::vector<long> bottom(static_cast<std::size_t>(nx * ny));
+  for (long i = 0; i < nx; ++i)
+    for (long j = 0; j < ny; ++j) {
+      const long src = (((i + u.shift_columns) % nx + nx) % nx) * ny + j;
+      const long top = lower.empty() ? 0 : (u.matched ? lower[static_cast<std::size_t>(src)] : std::lround(mean_shift));
+      bottom[static_cast<std::size_t>(i * ny + j)] = top + gap + 1;
+    }
+  return bottom;
+}
+
+// Fluid sites of the drop closer than one spacing to the upper wall are left out: a site must lie
+// at least one spacing below the lowest site of each column whose corner it sits on.
+void clip_fluid_below(Particles& p, const FlatWall& w, const std::vector<long>& bottom, const Periodicity& box) {
+  const long nx = std::lround((w.x1 - w.x0) / w.spacing), ny = std::lround((w.y1 - w.y0) / w.spacing);
+  std::vector<double> kx, ky, kz;
+  for (std::size_t i = 0; i < p.n_fluid(); ++i) {
+    const long ci = std::lround((box.wrap(0, p.x[i]) - w.x0) / w.spacing), cj = std::lround((p.y[i] - w.y0) / w.spacing);
+    long lowest = std::numeric_limits<long>::max();
+    for (long a = ci - 1; a <= ci; ++a)
+      for (long b = cj - 1; b <= cj; ++b)
+        if (b >= 0 && b < ny) lowest = std::min(lowest, bottom[static_cast<std::size_t>(((a % nx + nx) % nx) * ny + b)]);
+    if (p.z[i] <= w.z_top + static_cast<double>(lowest - 1) * w.spacing + 1e-9 * w.spacing) {
+      kx.push_back(p.x[i]);
+      ky.push_back(p.y[i]);
+      kz.push_back(p.z[i]);
+    }
+  }
+  p.resize(0);
+  p.set_fluid_count(0);
+  for (std::size_t i = 0; i < kx.size(); ++i) p.add(ParticleKind::Fluid, kx[i], ky[i], kz[i]);
+}
+}  // namespace
+
+DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double periodic_length_x,
+                              const UpperWall* upper) {
   DropOnWall d;
   const double spacing = s.time_step.spacing;
   d.radius = drop_radius_for(prm);
@@ -164,7 +205,11 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
   const double ratio = wall_attraction_ratio(prm, prm.real("wall.s_fs"));
   const double deg = std::numbers::pi / 180.0;
   const double theta = std::max(10.0 * deg, std::acos(std::clamp(2.0 * ratio - 1.0, -1.0, 1.0)) - 20.0 * deg);
-  const double reach = std::max(cap_base_radius(d.volume, theta), d.radius) + prm.real("wall.margin_h");
+  double reach = std::max(cap_base_radius(d.volume, theta), d.radius) + prm.real("wall.margin_h");
+  // Between two walls a wetting drop spreads to a disc of about its volume over the gap.
+  if (upper)
+    reach = std::max(reach, std::sqrt(d.volume / (std::numbers::pi * std::max(upper->aperture, spacing))) +
+                                prm.real("wall.margin_h"));
   const double half_y = std::ceil(reach / spacing) * spacing;
   d.wall.y0 = -half_y;
   d.wall.y1 = half_y;
@@ -177,20 +222,64 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
     d.wall.x0 = -half_y;
     d.wall.x1 = half_y;
   }
-  double lowest = 0.0, surface = d.wall.surface(), lift = 0.0;
-  if (prm.choice("wall.surface") == "flat") {
-    add_flat_wall(s.particles, d.wall);
-  } else {
+  double lowest = 0.0, surface = d.wall.surface(), lift = 0.0, mean_shift = 0.0;
+  std::vector<long> relief;  // the lower wall's column tops in sites (empty: flat)
+  if (prm.choice("wall.surface") != "flat") {
     const RoughWall rough = rough_wall_relief(prm, d.wall, d.radius + kernel_support);
     // The drop clear of the highest column under it (its lowest layer one spacing above).
     lift = std::max(0.0, static_cast<double>(rough.highest_under_drop) * spacing);
     for (std::size_t i = 0; i < s.particles.n_fluid(); ++i) s.particles.z[i] += lift;
-    add_wall_with_relief(s.particles, d.wall, rough.shift);
+    relief = rough.shift;
+    mean_shift = rough.mean_shift;
     lowest = static_cast<double>(*std::min_element(rough.shift.begin(), rough.shift.end())) * spacing;
     surface += rough.mean_shift * spacing;
     s.scene_state["wall.roughness_rms"] = rough.stats.rms;
     s.scene_state["wall.roughness_ratio"] = rough.stats.ratio;
     s.scene_state["wall.roughness_rms_lattice"] = rough.lattice_rms;
+  }
+  std::vector<long> bottoms;  // the upper wall's lowest sites (empty: none)
+  if (upper) {
+    bottoms = upper_wall_bottoms(*upper, d.wall, relief, mean_shift);
+    long narrowest = std::numeric_limits<long>::max();
+    for (std::size_t c = 0; c < bottoms.size(); ++c)
+      narrowest = std::min(narrowest, bottoms[c] - 1 - (relief.empty() ? 0 : relief[c]));
+    if (narrowest < 1)
+      throw InvalidParameters({ParamError{
+          "fracture.aperture_h", "'fracture.aperture_h' " + format_number(upper->aperture) +
+                                     " leaves the walls touching where the relief is highest (local aperture " +
+                                     format_number(static_cast<double>(narrowest) * spacing) +
+                                     " h); it must be at least one lattice spacing everywhere: raise it, up to 100, "
+                                     "or lower wall.roughness_rms_h"}});
+    clip_fluid_below(s.particles, d.wall, bottoms, s.neighbors.box);
+    if (s.particles.n_fluid() == 0)
+      throw InvalidParameters({ParamError{"fracture.aperture_h", "'fracture.aperture_h' leaves no room for the drop"}});
+    d.volume = static_cast<double>(s.particles.n_fluid()) / prm.real("fluid.density");
+  }
+  if (relief.empty())
+    add_flat_wall(s.particles, d.wall);
+  else
+    add_wall_with_relief(s.particles, d.wall, relief);
+  double ceiling = 0.0;
+  if (upper) {
+    // The relief negated, built as a lower wall, then mirrored: a column's top site (z_top − b
+    // sites) goes to its lowest site z_top + b sites, its deeper sites above it.
+    const std::size_t first = s.particles.size();
+    std::vector<long> negated(bottoms.size());
+    double mean_bottom = 0.0;
+    for (std::size_t c = 0; c < bottoms.size(); ++c) {
+      negated[c] = -bottoms[c];
+      mean_bottom += static_cast<double>(bottoms[c]) / static_cast<double>(bottoms.size());
+    }
+    add_wall_with_relief(s.particles, d.wall, negated);
+    Particles& p = s.particles;
+    for (std::size_t i = first; i < p.size(); ++i) {
+      p.z[i] = 2.0 * d.wall.z_top - p.z[i];
+      p.z_ref[i] = p.z[i];
+      ceiling = std::max(ceiling, p.z[i]);
+    }
+    const double upper_surface = d.wall.z_top + (mean_bottom - 0.5) * spacing;
+    s.scene_state["upper_surface"] = upper_surface;
+    s.scene_state["aperture"] = upper_surface - surface;
   }
   compute_wall_base_density(s.particles, s.neighbors.box, s.threads);
 
@@ -201,7 +290,7 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
   s.domain.lo[1] = d.wall.y0 - 2.0;
   s.domain.hi[1] = d.wall.y1 + 2.0;
   s.domain.lo[2] = d.wall.z_top - d.wall.layers * spacing + lowest;
-  s.domain.hi[2] = cz + lift + far;
+  s.domain.hi[2] = upper ? ceiling + spacing : cz + lift + far;
   s.model.s_fs = 0.0;
   s.model.extrapolated_wall_velocity = prm.choice("wall.velocity_model") == "extrapolated";
   // What the schedules and diagnostics of both wall scenes read back (checkpointed with the state).
@@ -257,9 +346,9 @@ struct HeightDrift {
   double drift = -1.0;
   std::size_t samples = 0;
 };
-HeightDrift height_drift(const TimeSeries& series, double t, double window) {
+HeightDrift height_drift(const TimeSeries& series, double t, double window, const char* column) {
   HeightDrift d;
-  const int ct = series.column("time"), ch = series.column("droplet_height");
+  const int ct = series.column("time"), ch = series.column(column);
   if (ct < 0 || ch < 0) return d;
   std::vector<double> ts, hs;  // newest first
   for (auto it = series.rows.rbegin(); it != series.rows.rend(); ++it) {
@@ -296,13 +385,13 @@ HeightDrift height_drift(const TimeSeries& series, double t, double window) {
   return d;
 }
 
-void decide_settling(const Params& prm, SimulationState& s) {
+void decide_settling(const Params& prm, SimulationState& s, const char* column) {
   if (s.scene_state.count("settle.time")) return;
   const double t = s.time, setup = drop_on_wall_setup_end(prm), window = prm.real("settle.window");
   const bool sampled_now = !s.series.rows.empty() && s.series.rows.back()[1] == static_cast<double>(s.step);
   const bool timed_out = t >= setup + prm.real("settle.max_time");
   if (t < setup || !(sampled_now || timed_out)) return;
-  const HeightDrift d = height_drift(s.series, t, window);
+  const HeightDrift d = height_drift(s.series, t, window, column);
   const bool settled = t - window >= setup && d.drift >= 0.0 && d.drift <= prm.real("settle.tolerance");
   if (!settled && !timed_out) return;
   s.scene_state["settle.time"] = t;
@@ -318,11 +407,12 @@ std::string g3(double v) {
 }
 }  // namespace
 
-void drop_on_wall_schedule(const Params& prm, SimulationState& s, double gravity, const double direction[3]) {
+void drop_on_wall_schedule(const Params& prm, SimulationState& s, double gravity, const double direction[3],
+                           const char* settle_column) {
   const double t = s.time;
   const double t_sfs = prm.real("ramp.s_fs_time");
   s.model.s_fs = prm.real("wall.s_fs") * (t_sfs > 0.0 ? std::min(1.0, t / t_sfs) : 1.0);
-  decide_settling(prm, s);
+  decide_settling(prm, s, settle_column);
   const auto settle = drop_on_wall_settle_time(s);
   s.damping = t < prm.real("relax.time") ? prm.real("relax.damping") : (!settle ? prm.real("settle.damping") : 0.0);
   const double t_g = prm.real("ramp.gravity_time");

@@ -28,16 +28,30 @@ struct DropOnWall {
 double drop_radius_for(const Params& prm);
 double gravity_for(const Params& prm, double volume);
 
+// A second wall facing the first across a gap (the fracture scene). Its surface lies `aperture`
+// above the lower wall's mean surface, rounded to whole lattice spacings; matched: a copy of the
+// lower wall's relief shifted along the slope by shift_columns columns (so the local aperture is
+// constant when the shift is 0); otherwise flat. It is `wall.layers` thick (over its deepest
+// point, as the lower wall under its relief). Fluid sites closer than one spacing to it are left
+// out, so a drop wider than the gap starts as a bridge.
+struct UpperWall {
+  double aperture = 0.0;
+  bool matched = true;
+  long shift_columns = 0;
+};
 // Builds drop and wall; `periodic_length_x` > 0 makes the wall periodic along x with a period of
 // that length (rounded to whole lattice spacings); the footprint is otherwise as wide as the
 // drop can reach. Sets domain, s_ff/s_fs (s_fs starts at 0), wall velocity model, and the
-// scene_state entries gravity, wall_surface and volume.
-DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double periodic_length_x);
+// scene_state entries wall_surface and volume; with an upper wall also upper_surface and aperture
+// (throws InvalidParameters naming fracture.aperture_h where the walls would touch).
+DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double periodic_length_x,
+                              const UpperWall* upper = nullptr);
 
 // The schedule (issue 13: settled drops before gravity). Set-up: s_fs ramped from 0 over
 // ramp.s_fs_time while velocities are damped until relax.time; it ends at
-// drop_on_wall_setup_end. Then the undamped drop settles: gravity stays off until its height
-// (the droplet_height sample) drifts by at most settle.tolerance over settle.window — the larger
+// drop_on_wall_setup_end. Then the drop settles, damped at settle.damping (physics version 4):
+// gravity stays off until its height (the sample SETTLE_COLUMN, droplet_height unless the scene
+// names another) drifts by at most settle.tolerance over settle.window — the larger
 // of the change along a least-squares line through the window's samples and the spread of the
 // means of its three thirds (an oscillation's turning point fools the line), relative to the
 // mean height, the window lying after set-up — or until settle.max_time after set-up has passed
@@ -45,7 +59,8 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
 // That moment, the settle time, is kept in scene_state (so a restarted run continues
 // bit-identically); gravity |g| then rises along `direction` (unit vector) over
 // ramp.gravity_time. The check runs when a sample is new, so the settle time is a sample time.
-void drop_on_wall_schedule(const Params& prm, SimulationState& s, double gravity, const double direction[3]);
+void drop_on_wall_schedule(const Params& prm, SimulationState& s, double gravity, const double direction[3],
+                           const char* settle_column = "droplet_height");
 
 // |g| once ramped up: eq. (8) from the drop's volume (scene_state) and the parameters.
 double drop_on_wall_gravity(const Params& prm, const SimulationState& s);

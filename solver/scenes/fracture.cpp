@@ -1,0 +1,182 @@
+// Scene fracture (beyond the paper, issue 16): the drop of inclined_wall between two walls facing
+// each other at aperture b, gravity in the fracture plane at inclination α. The lower wall is
+// inclined_wall's (flat or self-affine); the upper wall is a copy of its relief (matched, shifted
+// along the slope by fracture.shift_h) or flat. A drop wider than the gap starts as a capillary
+// bridge (its sites within one spacing of the upper wall are left out); a narrower one starts on
+// the lower wall and may reach the upper one. On top of inclined_wall's measurement (front
+// velocity, fit, static angle on the lower wall): the wetted area on each wall, whether the drop
+// bridges them, and the bridge's pressure, from the virial of eq. (7) at mid-gap, beside
+// Young–Laplace from its measured shape.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "solver/diagnostics.hpp"
+#include "solver/far_attraction.hpp"
+#include "solver/scene.hpp"
+#include "solver/scenes/drop_on_wall.hpp"
+#include "solver/scenes/inclined_wall.hpp"
+
+namespace fracsph::solver {
+namespace {
+
+// A fluid particle wets a wall when a wall particle lies within this many lattice spacings (the
+// first fluid layer sits at 1.22 spacings from the wall's top sites, the second beyond 2.1).
+constexpr double kContactSpacings = 1.5;
+// Wetted area on each wall (h²) above which the drop counts as bridging.
+constexpr double kBridgedArea = 1.0;
+
+class Fracture final : public InclinedWall {
+ public:
+  std::string name() const override { return "fracture"; }
+  std::string summary() const override {
+    return "drop between two walls at aperture b (a fracture), gravity in its plane: bridge, wetted areas, front "
+           "velocity";
+  }
+
+  std::vector<ParamDecl> parameters() const override {
+    using D = ParamDecl;
+    auto d = InclinedWall::parameters();
+    d.push_back(D::real("fracture.aperture_h", 6.0, 1.0, 100.0,
+                        "distance between the walls' mean surfaces in h (whole lattice spacings); a drop wider than "
+                        "this starts as a bridge"));
+    d.push_back(D::choice("fracture.upper_wall", "matched", {"matched", "flat"},
+                          "the upper wall's surface: matched (the lower wall's relief, shifted by fracture.shift_h) "
+                          "or flat"));
+    d.push_back(D::real("fracture.shift_h", 0.0, 0.0, 1e4,
+                        "matched: shift of the upper wall's relief along the slope in h (whole columns); 0 = a "
+                        "constant local aperture"));
+    d.push_back(D::real("measure.virial_depth", 1.2, 0.0, 10.0,
+                        "the bridge pressure's sampling sphere at mid-gap has radius min(waist radius, b/2) minus "
+                        "this (at least half the attraction's range, so no wall-fluid pair reaches into it)"));
+    return d;
+  }
+
+  void build(const Params& prm, SimulationState& s) const override {
+    UpperWall upper;
+    upper.aperture = prm.real("fracture.aperture_h");
+    upper.matched = prm.choice("fracture.upper_wall") == "matched";
+    upper.shift_columns = std::lround(prm.real("fracture.shift_h") / s.time_step.spacing);
+    build_inclined(prm, s, &upper);
+  }
+
+  void update_schedules(const Params& prm, SimulationState& s) const override {
+    // A bridge's height is the gap: it settles by its size on both walls as well.
+    schedule(prm, s, "settle_size");
+  }
+
+  std::vector<std::string> sample_columns() const override {
+    auto c = InclinedWall::sample_columns();
+    c.insert(c.end(), {"wetted_area_lower", "wetted_area_upper", "bridge_waist_radius", "bridge_pressure",
+                       "settle_size"});
+    return c;
+  }
+
+  void sample(const Params& prm, const SimulationState& s, std::vector<double>& row) const override {
+    InclinedWall::sample(prm, s, row);
+    const Bridge b = bridge_of(prm, s);
+    const auto base = InclinedWall::sample_columns();
+    const auto at = std::find(base.begin(), base.end(), "droplet_height") - base.begin();
+    const double height = row[row.size() - base.size() + static_cast<std::size_t>(at)];
+    row.insert(row.end(), {b.wetted_lower, b.wetted_upper, b.waist_radius, b.pressure,
+                           height + std::sqrt(b.wetted_lower) + std::sqrt(b.wetted_upper)});
+  }
+
+  void finish(const Params& prm, const SimulationState& s, RunResult& out) const override {
+    InclinedWall::finish(prm, s, out);
+    const double window = prm.real("measure.last_velocity_window"), t0 = s.time - window;
+    const double lower = window_mean(s.series, "wetted_area_lower", t0, s.time);
+    const double upper = window_mean(s.series, "wetted_area_upper", t0, s.time);
+    const double waist = window_mean(s.series, "bridge_waist_radius", t0, s.time);
+    const double gap = s.scene_state.at("aperture");
+    out.scalars["fracture_aperture"] = gap;
+    out.scalars["wetted_area_lower"] = lower;
+    out.scalars["wetted_area_upper"] = upper;
+    const bool bridged = lower >= kBridgedArea && upper >= kBridgedArea;
+    out.scalars["bridged"] = bridged ? 1.0 : 0.0;
+    out.texts["wetted_area_method"] =
+        "fluid particles with a wall particle of that wall within 1.5 lattice spacings, times spacing^2, mean over "
+        "the last measure.last_velocity_window; bridged = both areas >= 1 h^2";
+    if (!bridged) return;
+    out.scalars["bridge_waist_radius"] = waist;
+    const WindowStats p = window_stats(s.series, "bridge_pressure", t0);
+    if (p.count > 0) {
+      out.scalars["bridge_pressure"] = p.mean;
+      out.scalars["bridge_pressure_stderr"] = p.stderr_;
+    }
+    // Young–Laplace from the shape: ΔP = σ (1/w − 1/r₁), r₁ the meridian's radius through the
+    // contact circles (radius a, the mean of both walls') and the waist (w) at mid-gap.
+    const double a = std::sqrt(0.5 * (lower + upper) / std::numbers::pi), sag = a - waist;
+    const double sigma = prm.real("fluid.surface_tension");
+    out.scalars["bridge_laplace_pressure"] = sigma * (1.0 / waist - 2.0 * sag / (0.25 * gap * gap + sag * sag));
+    out.scalars["bridge_contact_radius"] = a;
+    out.texts["bridge_pressure_method"] =
+        "bridge_pressure: virial pressure of eq. (7) (pair forces and the long-range attraction, fluid pairs) in a "
+        "sphere at mid-gap on the drop's axis, radius min(waist, b/2) - measure.virial_depth, NaN where below h/2 or "
+        "crossing the periodic end; bridge_laplace_pressure = fluid.surface_tension (1/w - 2 (a - w) / ((b/2)^2 + "
+        "(a - w)^2)): waist radius w from the fluid in the mid-gap layer (area from its count and density), contact "
+        "radius a from the mean wetted area, b = fracture_aperture";
+  }
+
+ private:
+  struct Bridge {
+    double wetted_lower = 0.0, wetted_upper = 0.0;  // h²
+    double waist_radius = 0.0;
+    double pressure = std::numeric_limits<double>::quiet_NaN();
+  };
+
+  static Bridge bridge_of(const Params& prm, const SimulationState& s) {
+    const Particles& p = s.particles;
+    const NeighborList& nl = s.neighbors;
+    const std::size_t nf = p.n_fluid();
+    const double sp = s.time_step.spacing, lower = s.scene_state.at("wall_surface");
+    const double gap = s.scene_state.at("aperture"), mid = lower + 0.5 * gap, contact2 = std::pow(kContactSpacings * sp, 2);
+    std::size_t wet_lower = 0, wet_upper = 0, in_mid = 0;
+    double mid_rho = 0.0, cy = 0.0;
+    const std::vector<double> xs = unwrapped_x(p, nl.box);
+    double cx = 0.0;
+    for (std::size_t i = 0; i < nf; ++i) {
+      cx += xs[i] / static_cast<double>(nf);
+      cy += p.y[i] / static_cast<double>(nf);
+      bool lo = false, up = false;
+      if (nl.offsets.size() > nf)
+        for (std::uint64_t k = nl.begin(i); k < nl.end(i); ++k) {
+          const std::uint32_t j = nl.index[k];
+          if (j < nf) continue;
+          double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+          nl.box.nearest_image(dx, dy, dz);
+          if (dx * dx + dy * dy + dz * dz >= contact2) continue;
+          (p.z[j] < mid ? lo : up) = true;
+        }
+      wet_lower += lo;
+      wet_upper += up;
+      if (std::abs(p.z[i] - mid) < 0.5 * sp) {
+        ++in_mid;
+        mid_rho += p.rho[i];
+      }
+    }
+    Bridge b;
+    b.wetted_lower = static_cast<double>(wet_lower) * sp * sp;
+    b.wetted_upper = static_cast<double>(wet_upper) * sp * sp;
+    if (in_mid > 0) b.waist_radius = std::sqrt(static_cast<double>(in_mid) / (mid_rho / in_mid * sp) / std::numbers::pi);
+    if (wet_lower == 0 || wet_upper == 0) return b;
+    const double rv = std::min(b.waist_radius, 0.5 * gap) - prm.real("measure.virial_depth");
+    const double x = nl.box.wrap(0, cx), margin = rv + 0.5 * s.far_attraction.range + nl.skin;
+    if (rv < 0.5 || (nl.box.periodic[0] && (x - margin < nl.box.lo[0] || x + margin > nl.box.lo[0] + nl.box.length[0])))
+      return b;
+    const std::array<double, 3> c = {x, cy, mid};
+    b.pressure = virial_pressure(p, nl, s.model, c, rv) +
+                 far_attraction_virial(p, s.far_neighbors, s.far_attraction, c.data(), rv);
+    return b;
+  }
+};
+
+}  // namespace
+
+const Scene& fracture_scene() {
+  static const Fracture scene;
+  return scene;
+}
+
+}  // namespace fracsph::solver

@@ -1,0 +1,265 @@
+#pragma once
+// Scene inclined_wall (paper Sec. IV, Fig. 5–6): the drop of sessile_droplet on a wall inclined
+// by α, simplest as a horizontal wall with gravity rotated by α (physics.md). The wall is
+// periodic along the slope, so the domain does not grow with the distance travelled. The static
+// contact angle is measured once the drop has settled, before gravity; then the front is tracked,
+// its velocity over the last window measured (velocity_last, what Ca and Re use) and the terminal
+// velocity v∞ found by the exponential fit of velocity_fit.hpp (velocity_terminal), with the
+// verdict steady / supersonic_fit of classify_sliding.
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "solver/diagnostics.hpp"
+#include "solver/kernel.hpp"
+#include "solver/scene.hpp"
+#include "solver/scenes/drop_on_wall.hpp"
+#include "solver/simulation.hpp"
+#include "solver/velocity_fit.hpp"
+
+// The class is here (not in an anonymous namespace) so that scenes of the same drop between other
+// walls (fracture.cpp) extend it: their own keys, build and samples on top of its measurement.
+namespace fracsph::solver {
+
+class InclinedWall : public Scene {
+ public:
+  std::string name() const override { return "inclined_wall"; }
+  std::string summary() const override {
+    return "drop sliding down a wall inclined by alpha: front tracking, terminal velocity, Ca vs Bo sin(alpha)";
+  }
+
+  std::vector<ParamDecl> parameters() const override {
+    using D = ParamDecl;
+    auto d = drop_on_wall_parameters();
+    d.push_back(D::real("inclination_deg", 40.0, 0.0, 90.0, "wall inclination alpha from the horizontal"));
+    d.push_back(D::real("wall.length_h", 0.0, 0.0, 1e4,
+                        "period of the wall along the slope; 0 = 4 R + 10 h (the drop never meets itself)"));
+    d.push_back(D::real("stop.end_time", 3000.0, 0.0, 1e8, "simulated time at which the run stops"));
+    d.push_back(
+        D::real("stop.terminal_velocity_rel_tol", 0.02, 0.0, 1.0,
+                "stop once the fitted terminal velocity is known to this relative tolerance and the drop is steady "
+                "(velocity_last within 0.9 of it) (0 = off)"));
+    d.push_back(D::real("measure.front_quantile", 0.99, 0.5, 1.0,
+                        "front = this quantile of the fluid positions along the slope (one stray particle does not move it)"));
+    d.push_back(D::real("measure.min_fit_time", 300.0, 10.0, 1e6,
+                        "sliding time at full gravity before the terminal velocity is fitted"));
+    d.push_back(D::real("measure.convergence_lag", 100.0, 1.0, 1e6,
+                        "v_inf counts as converged when the fit now and the fit this much earlier agree"));
+    d.push_back(
+        D::real("measure.last_velocity_window", 100.0, 1.0, 1e6,
+                "window at the end of the run over which velocity_last (the measured front velocity) is taken"));
+    return d;
+  }
+
+  void build(const Params& prm, SimulationState& s) const override { build_inclined(prm, s, nullptr); }
+
+  std::vector<ParamError> check(const Params& prm) const override { return drop_on_wall_check(prm); }
+
+  void update_schedules(const Params& prm, SimulationState& s) const override { schedule(prm, s, "droplet_height"); }
+
+ protected:
+  // The drop on the periodic wall, with a second wall above it if UPPER is given (fracture).
+  void build_inclined(const Params& prm, SimulationState& s, const UpperWall* upper) const {
+    const double r = drop_radius_for(prm);
+    const double len = prm.real("wall.length_h") > 0.0 ? prm.real("wall.length_h") : 4.0 * r + 10.0;
+    // The drop must fit in one period with a kernel support to spare: otherwise it starts out
+    // overlapping its own periodic image (and particles outside the periodic box).
+    if (len < 2.0 * r + kernel_support) {
+      std::ostringstream m;
+      m << "'wall.length_h' must be 0 (= 4 R + 10 h) or at least 2 R + h = " << 2.0 * r + kernel_support
+        << " for this drop (R = " << r << " h); got " << len;
+      throw InvalidParameters({ParamError{"wall.length_h", m.str()}});
+    }
+    require_periodic_length(prm, "wall.length_h", len);
+    build_drop_on_wall(prm, s, len, upper);
+  }
+
+  // Gravity down the slope once the drop has settled by the sample SETTLE_COLUMN.
+  static void schedule(const Params& prm, SimulationState& s, const char* settle_column) {
+    const double a = prm.real("inclination_deg") * std::numbers::pi / 180.0;
+    const double down_slope[3] = {std::sin(a), 0.0, -std::cos(a)};
+    drop_on_wall_schedule(prm, s, drop_on_wall_gravity(prm, s), down_slope, settle_column);
+  }
+
+ public:
+
+  std::vector<std::string> sample_columns() const override {
+    return {"s_fs",          "gravity",          "front_x",           "centre_x",           "rear_x",
+            "droplet_height", "base_length",      "contact_angle_cap_deg", "contact_angle_fit_deg", "below_wall",
+            "film_fraction"};
+  }
+
+  void sample(const Params& prm, const SimulationState& s, std::vector<double>& row) const override {
+    const Particles& p = s.particles;
+    const std::vector<double> xs = unwrapped_x(p, s.neighbors.box);
+    const double q = prm.real("measure.front_quantile");
+    const double front = fluid_quantile(p, xs, q), rear = fluid_quantile(p, xs, 1.0 - q);
+    double centre = 0.0;
+    for (double v : xs) centre += v / static_cast<double>(xs.size());
+    const double surface = s.scene_state.at("wall_surface");
+    const DropShape d = sessile_drop_shape(p, xs, surface, s.time_step.spacing);
+    // Film: fluid left more than one base radius + 2 h behind the centre, on the wall.
+    std::size_t film = 0;
+    for (std::size_t i = 0; i < xs.size(); ++i)
+      if (xs[i] < centre - d.base_radius - 2.0 && p.z[i] < surface + 1.0) ++film;
+    const double g = std::sqrt(s.model.gravity[0] * s.model.gravity[0] + s.model.gravity[2] * s.model.gravity[2]);
+    row.insert(row.end(), {s.model.s_fs, g, front, centre, rear, d.height, front - rear, d.contact_angle_cap,
+                           d.contact_angle_fit, static_cast<double>(d.below_wall),
+                           xs.empty() ? 0.0 : static_cast<double>(film) / static_cast<double>(xs.size())});
+  }
+
+  std::optional<std::string> stop_reason(const Params& prm, const SimulationState& s) const override {
+    const double tol = prm.real("stop.terminal_velocity_rel_tol");
+    if (tol <= 0.0 || s.series.rows.empty()) return std::nullopt;
+    // Refit only right after every fifth sample: the fits are cheap, but not per step.
+    if (s.series.rows.back()[1] != static_cast<double>(s.step) || s.series.rows.size() % 5 != 0) return std::nullopt;
+    // The fit must have converged and the drop be steady by the measured velocity (not only by v∞).
+    if (converged(prm, s, s.time) && measure(prm, s, s.series).steady) return "terminal_velocity_converged";
+    return std::nullopt;
+  }
+
+  [[nodiscard]] double energy_conserved_from(const Params& prm) const override {
+    // The earliest the set-up (damping, s_fs ramp), the settling and the gravity ramp can be over.
+    return drop_on_wall_earliest_gravity_up_time(prm);
+  }
+  [[nodiscard]] double energy_window_start(const Params& prm, const SimulationState& s) const override {
+    return drop_on_wall_gravity_up_time(prm, s);  // +inf while still settling
+  }
+  // The set-up stage: everything before the settle decision (drop_on_wall.hpp). Besides the
+  // keys of drop_on_wall_after_setup_keys, the slope and the measurement of the sliding drop.
+  // measure.front_quantile is a set-up key: the series of the set-up samples the front.
+  std::vector<std::string> after_setup_keys(const Params& prm) const override {
+    auto keys = drop_on_wall_after_setup_keys(prm);
+    keys.insert(keys.end(), {"inclination_deg", "stop.terminal_velocity_rel_tol", "measure.min_fit_time",
+                             "measure.convergence_lag", "measure.last_velocity_window"});
+    return keys;
+  }
+  bool setup_done(const Params&, const SimulationState& s) const override { return drop_on_wall_setup_done(s); }
+  void finish_setup(const Params& prm, const SimulationState& s, RunResult& out) const override {
+    settle_and_static_angle(prm, s, out);
+    out.scalars["droplet_radius"] = drop_radius_for(prm);
+    out.scalars["s_fs"] = prm.real("wall.s_fs");
+  }
+
+  void finish(const Params& prm, const SimulationState& s, RunResult& out) const override {
+    const double mu = prm.real("fluid.viscosity"), sigma = prm.real("fluid.surface_tension");
+    const double rho = prm.real("fluid.density"), volume = s.scene_state.at("volume");
+    const double alpha = prm.real("inclination_deg") * std::numbers::pi / 180.0;
+    const double window = prm.real("measure.last_velocity_window");
+    const double c = sound_speed(s);
+    const SlidingVelocity sv = measure(prm, s, s.series);
+    const TerminalVelocityFit& fit = sv.fit;
+    const LineFit com =
+        fit_line(column(s.series, "time", std::max(sliding_start(prm, s), s.time - window), s.time),
+                 column(s.series, "centre_x", std::max(sliding_start(prm, s), s.time - window), s.time));
+    // Measured (velocity_last) and extrapolated (velocity_terminal = v∞) side by side; Ca and Re
+    // from the measured one, as the paper's velocities were measured; *_terminal from v∞.
+    const double v = sv.velocity_last;
+    out.scalars["velocity_last"] = sv.velocity_last;
+    out.scalars["velocity_last_stderr"] = sv.last.slope_stderr;
+    out.scalars["velocity_last_points"] = sv.last.points;
+    if (fit.ok) {
+      out.scalars["velocity_terminal"] = fit.v_inf;
+      out.scalars["velocity_terminal_stderr"] = fit.v_inf_stderr;
+      out.scalars["velocity_terminal_mach"] = sv.terminal_mach;
+      if (fit.v_inf > 0.0) out.scalars["velocity_last_over_terminal"] = sv.ratio;
+      out.scalars["capillary_number_terminal"] = mu * fit.v_inf / sigma;
+      out.scalars["reynolds_number_terminal"] = rho * fit.v_inf * std::cbrt(volume) / mu;
+    }
+    out.scalars["front_velocity"] = v;
+    out.scalars["front_velocity_stderr"] = sv.last.slope_stderr;
+    out.scalars["velocity_time_constant"] = fit.tau;
+    out.scalars["velocity_time_constant_stderr"] = fit.tau_stderr;
+    out.scalars["velocity_fit_points"] = fit.points;
+    out.scalars["velocity_fit_rms"] = fit.rms;
+    out.scalars["velocity_fit_tau_at_bound"] = fit.tau_at_bound ? 1.0 : 0.0;
+    out.scalars["velocity_fit_converged"] = converged(prm, s, s.time) ? 1.0 : 0.0;
+    out.scalars["sound_speed"] = c;
+    out.scalars["steady"] = sv.steady ? 1.0 : 0.0;
+    out.scalars["supersonic_fit"] = sv.supersonic_fit ? 1.0 : 0.0;
+    out.texts["steady_reason"] = sv.reason;
+    out.scalars["centre_of_mass_velocity"] = com.slope;
+    out.scalars["capillary_number"] = mu * v / sigma;                           // Ca = μ v / σ
+    out.scalars["bond_number"] = prm.real("bond");                              // eq. (8)
+    out.scalars["bond_sin_alpha"] = prm.real("bond") * std::sin(alpha);
+    out.scalars["reynolds_number"] = rho * v * std::cbrt(volume) / mu;          // eq. (11)
+    if (prm.real("bond") * std::sin(alpha) > 0.0)
+      out.scalars["ca_over_bo_sin_alpha"] = mu * v / sigma / (prm.real("bond") * std::sin(alpha));
+    out.scalars["gravity"] = drop_on_wall_gravity(prm, s);
+    out.scalars["surface_tension_used"] = sigma;
+    out.scalars["droplet_radius"] = drop_radius_for(prm);
+    out.scalars["s_fs"] = prm.real("wall.s_fs");
+    out.scalars["inclination_deg"] = prm.real("inclination_deg");
+    settle_and_static_angle(prm, s, out);
+    // Shape at the end (the moving drop).
+    out.scalars["droplet_height"] = window_mean(s.series, "droplet_height", s.time - window, s.time);
+    out.scalars["base_length"] = window_mean(s.series, "base_length", s.time - window, s.time);
+    out.scalars["film_fraction"] = window_mean(s.series, "film_fraction", s.time - window, s.time);
+    out.scalars["fluid_below_wall"] = s.series.rows.empty() ? 0.0 : s.series.rows.back()[static_cast<std::size_t>(s.series.column("below_wall"))];
+    out.texts["front_velocity_method"] =
+        "front = measure.front_quantile of the unwrapped fluid x along the slope; velocity_last (= front_velocity, "
+        "what capillary_number and reynolds_number use) = least-squares slope of the front over the last "
+        "measure.last_velocity_window at full gravity (the measured mean front velocity); velocity_terminal = v_inf of "
+        "x(t) = x0 + v_inf t - B (1 - exp(-t/tau)) fitted (golden section on tau, least squares) from full gravity on "
+        "(capillary_number_terminal, reynolds_number_terminal); steady = velocity_last within [0.9, 1/0.9] of "
+        "velocity_terminal; supersonic_fit = velocity_terminal > 0.1 sound_speed (the EOS sound speed at the "
+        "liquid's rest density)";
+  }
+
+ protected:
+  // Settling (settle_time, settled, static_height_drift: the drift over settle.window before
+  // gravity) and the static contact angle over that same window, before gravity came on.
+  static void settle_and_static_angle(const Params& prm, const SimulationState& s, RunResult& out) {
+    drop_on_wall_settle_results(prm, s, out);
+    drop_on_wall_wall_results(s, out);
+    if (out.scalars.count("settle_height_drift"))
+      out.scalars["static_height_drift"] = out.scalars["settle_height_drift"];
+    if (const auto settle = drop_on_wall_settle_time(s)) {
+      const double t0 = *settle - prm.real("settle.window");
+      out.scalars["static_contact_angle_fit_deg"] = window_mean(s.series, "contact_angle_fit_deg", t0, *settle);
+      out.scalars["static_contact_angle_cap_deg"] = window_mean(s.series, "contact_angle_cap_deg", t0, *settle);
+      out.scalars["contact_angle_deg"] = out.scalars["static_contact_angle_fit_deg"];
+    }
+  }
+
+  static double sliding_start(const Params& prm, const SimulationState& s) {
+    return drop_on_wall_gravity_up_time(prm, s);
+  }
+
+  // The liquid's sound speed at rest, c = sqrt(dP/drho) at the EOS's zero-pressure density (the
+  // time step uses each particle's own density).
+  static double sound_speed(const SimulationState& s) { return std::sqrt(s.model.eos.sound_speed2(s.model.eos.rho0)); }
+
+  static SlidingVelocity measure(const Params& prm, const SimulationState& s, const TimeSeries& series) {
+    return measure_sliding(column(series, "time", -1e300, s.time), column(series, "front_x", -1e300, s.time),
+                           sliding_start(prm, s), prm.real("measure.last_velocity_window"), sound_speed(s));
+  }
+
+  static std::vector<double> column(const TimeSeries& s, const std::string& name, double t0, double t1) {
+    std::vector<double> out;
+    const int c = s.column(name), ct = s.column("time");
+    for (const auto& row : s.rows)
+      if (row[static_cast<std::size_t>(ct)] >= t0 && row[static_cast<std::size_t>(ct)] <= t1)
+        out.push_back(row[static_cast<std::size_t>(c)]);
+    return out;
+  }
+
+  static TerminalVelocityFit fit_front(const TimeSeries& s, double t0, double t1) {
+    return fit_terminal_velocity(column(s, "time", t0, t1), column(s, "front_x", t0, t1), 5.0, 2e4);
+  }
+
+  // Converged: the fit over the sliding phase now and the one that ended convergence_lag earlier
+  // agree within the tolerance, and the standard error is within it too.
+  static bool converged(const Params& prm, const SimulationState& st, double now) {
+    const TimeSeries& s = st.series;
+    const double t0 = sliding_start(prm, st), tol = prm.real("stop.terminal_velocity_rel_tol");
+    const double lag = prm.real("measure.convergence_lag");
+    if (tol <= 0.0 || !std::isfinite(t0) || now - lag < t0 + prm.real("measure.min_fit_time")) return false;
+    const TerminalVelocityFit a = fit_front(s, t0, now), b = fit_front(s, t0, now - lag);
+    if (!a.ok || !b.ok || a.v_inf <= 0.0) return false;
+    return std::abs(a.v_inf - b.v_inf) <= tol * a.v_inf && a.v_inf_stderr <= tol * a.v_inf;
+  }
+};
+
+}  // namespace fracsph::solver

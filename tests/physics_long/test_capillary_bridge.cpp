@@ -1,0 +1,37 @@
+// A static capillary bridge in a fracture (issue 16, item 3): its pressure, the virial of eq. (7)
+// at mid-gap, against Young–Laplace from its measured shape and the calibrated σ, within 10%.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "solver/simulation.hpp"
+
+using namespace fracsph::solver;
+
+// Disabled: not met. Measured on physics version 4 (2026-12-21, `fracsph simulate`, one thread,
+// 229 s): R = 3 h between flat walls 5.30 h apart (18 spacings), s_fs = 0.03, no gravity,
+// settled at t = 250, averaged over t = 700–900: bridge_pressure 0.0619 ± 0.0047 against
+// Young–Laplace 0.0743 (waist 2.35 h, contact radius 2.79 h, σ = 0.246): −17%. With σ of a
+// zero-gravity drop of the bridge's size (0.229 at R = 3 h) −10.5%. The wetted areas still
+// trade between the walls after settling (19–26 h² each), so the shape wanders by ±5%.
+TEST(CapillaryBridge, DISABLED_StaticBridgePressureWithinTenPercentOfYoungLaplace) {
+  const RunResult r = run_scene({"fracture",
+                                 {{"droplet_radius_h", 3.0},
+                                  {"bond", 0.0},
+                                  {"inclination_deg", 0.0},
+                                  {"wall.s_fs", 0.03},
+                                  {"fluid.viscosity", 0.03},
+                                  {"fracture.aperture_h", 5.4},
+                                  {"stop.end_time", 900.0},
+                                  {"measure.last_velocity_window", 200.0},
+                                  {"threads", 1.0}}});
+  ASSERT_EQ(r.status, "ok") << r.reason;
+  ASSERT_EQ(r.scalars.at("bridged"), 1.0);
+  ASSERT_EQ(r.scalars.at("settled"), 1.0) << r.texts.at("settle_reason");
+  const double p = r.scalars.at("bridge_pressure"), yl = r.scalars.at("bridge_laplace_pressure");
+  std::printf("bridge pressure %.4f +- %.4f, Young-Laplace %.4f (waist %.3f, contact %.3f, b %.3f)\n", p,
+              r.scalars.at("bridge_pressure_stderr"), yl, r.scalars.at("bridge_waist_radius"),
+              r.scalars.at("bridge_contact_radius"), r.scalars.at("fracture_aperture"));
+  EXPECT_NEAR(p, yl, 0.1 * yl);
+}

@@ -1,0 +1,156 @@
+// The fracture scene (solver/scenes/fracture.cpp): two walls at aperture b, the upper one a copy
+// of the lower one's relief (matched, optionally shifted) or flat; a drop wider than the gap
+// starts as a bridge. Geometry as built, the refusal of touching walls, and what a short run
+// reports on each wall.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include "solver/scene.hpp"
+#include "solver/simulation.hpp"
+#include "solver/state.hpp"
+
+using namespace fracsph::solver;
+
+namespace {
+const double kSpacing = std::cbrt(1.0 / 39.2);
+
+void build(const std::map<std::string, ParamValue>& values, SimulationState& s) {
+  Params prm;
+  const auto errors = resolve_params(scene_parameters("fracture"), values, prm);
+  ASSERT_TRUE(errors.empty()) << errors.front().message;
+  s.time_step.spacing = kSpacing;
+  find_scene("fracture")->build(prm, s);
+}
+
+// Per wall column (x, y rounded to sites): the lower wall's top and the upper wall's lowest site.
+struct Column {
+  double lower_top = -1e300, upper_bottom = 1e300;
+};
+std::map<std::pair<long, long>, Column> columns(const SimulationState& s) {
+  const Particles& p = s.particles;
+  const double mid = 0.5 * (s.scene_state.at("wall_surface") + s.scene_state.at("upper_surface"));
+  std::map<std::pair<long, long>, Column> c;
+  for (std::size_t i = p.n_fluid(); i < p.size(); ++i) {
+    Column& col = c[{std::lround(2.0 * p.x[i] / kSpacing), std::lround(2.0 * p.y[i] / kSpacing)}];
+    if (p.z[i] < mid)
+      col.lower_top = std::max(col.lower_top, p.z[i]);
+    else
+      col.upper_bottom = std::min(col.upper_bottom, p.z[i]);
+  }
+  return c;
+}
+}  // namespace
+
+TEST(Fracture, FlatWallsStandAtTheApertureInWholeSpacingsWithTheFluidBetween) {
+  SimulationState s;
+  build({{"droplet_radius_h", 1.5}, {"fracture.aperture_h", 6.0}}, s);
+  const double b = s.scene_state.at("aperture");
+  EXPECT_NEAR(b, std::round(6.0 / kSpacing) * kSpacing, 1e-12);  // 20 spacings = 5.888 h
+  const auto cols = columns(s);
+  ASSERT_FALSE(cols.empty());
+  for (const auto& [k, c] : cols) {
+    ASSERT_EQ(c.lower_top, 0.0);
+    ASSERT_NEAR(c.upper_bottom - c.lower_top, b + kSpacing, 1e-9);
+  }
+  // Both walls have the same particles (the upper one is the lower one mirrored).
+  EXPECT_EQ(s.particles.n_wall() % 2, 0u);
+  // A drop of radius 1.5 h in a gap of 6 h sits on the lower wall, clear of the upper one.
+  const Particles& p = s.particles;
+  double top = -1e300, bottom = 1e300;
+  for (std::size_t i = 0; i < p.n_fluid(); ++i) top = std::max(top, p.z[i]), bottom = std::min(bottom, p.z[i]);
+  EXPECT_NEAR(bottom, kSpacing, 1e-12);
+  EXPECT_LT(top, b - 2.0);
+}
+
+TEST(Fracture, ADropWiderThanTheGapStartsAsABridgeOneSpacingFromEachWall) {
+  SimulationState wide, free;
+  build({{"droplet_radius_h", 2.0}, {"fracture.aperture_h", 3.0}}, wide);
+  build({{"droplet_radius_h", 2.0}, {"fracture.aperture_h", 8.0}}, free);
+  EXPECT_LT(wide.particles.n_fluid(), free.particles.n_fluid());  // the cap above the gap is left out
+  const double upper_site = wide.scene_state.at("upper_surface") + 0.5 * kSpacing;
+  double top = -1e300;
+  for (std::size_t i = 0; i < wide.particles.n_fluid(); ++i) top = std::max(top, wide.particles.z[i]);
+  EXPECT_NEAR(upper_site - top, kSpacing, 1e-9);
+  // The volume that sets g is the drop's as built.
+  EXPECT_NEAR(wide.scene_state.at("volume"), static_cast<double>(wide.particles.n_fluid()) / 39.2, 1e-12);
+}
+
+TEST(Fracture, MatchedRoughWallsKeepTheLocalApertureAndShiftedOnesVaryIt) {
+  const std::map<std::string, ParamValue> rough = {{"droplet_radius_h", 1.5},
+                                                   {"fracture.aperture_h", 6.0},
+                                                   {"wall.surface", std::string("self_affine")},
+                                                   {"wall.roughness_rms_h", 0.6},
+                                                   {"wall.rolloff_h", 6.0}};
+  SimulationState matched;
+  build(rough, matched);
+  double lo = 1e300, hi = -1e300;
+  for (const auto& [k, c] : columns(matched)) {
+    lo = std::min(lo, c.upper_bottom - c.lower_top);
+    hi = std::max(hi, c.upper_bottom - c.lower_top);
+  }
+  EXPECT_NEAR(hi - lo, 0.0, 1e-9) << "a matched copy keeps the gap";
+  auto shifted_values = rough;
+  shifted_values["fracture.shift_h"] = 3.0;
+  SimulationState shifted;
+  build(shifted_values, shifted);
+  lo = 1e300, hi = -1e300;
+  for (const auto& [k, c] : columns(shifted)) {
+    lo = std::min(lo, c.upper_bottom - c.lower_top);
+    hi = std::max(hi, c.upper_bottom - c.lower_top);
+  }
+  EXPECT_GT(hi - lo, 2.0 * kSpacing) << "a shifted copy opens and closes the gap";
+  // The mean aperture is the same (a cyclic shift keeps the mean relief).
+  EXPECT_NEAR(shifted.scene_state.at("aperture"), matched.scene_state.at("aperture"), 1e-9);
+}
+
+TEST(Fracture, WallsThatWouldTouchAreRefusedNamingTheAperture) {
+  SimulationState s;
+  Params prm;
+  ASSERT_TRUE(resolve_params(scene_parameters("fracture"),
+                             {{"droplet_radius_h", 1.5},
+                              {"fracture.aperture_h", 1.0},
+                              {"fracture.shift_h", 4.0},
+                              {"wall.surface", std::string("self_affine")},
+                              {"wall.roughness_rms_h", 1.5},
+                              {"wall.rolloff_h", 8.0}},
+                             prm)
+                  .empty());
+  s.time_step.spacing = kSpacing;
+  try {
+    find_scene("fracture")->build(prm, s);
+    ADD_FAILURE() << "touching walls were built";
+  } catch (const InvalidParameters& e) {
+    ASSERT_EQ(e.errors().size(), 1u);
+    EXPECT_EQ(e.errors()[0].key, "fracture.aperture_h");
+    EXPECT_NE(e.errors()[0].message.find("leaves the walls touching"), std::string::npos) << e.errors()[0].message;
+  }
+}
+
+TEST(Fracture, AShortRunReportsTheBridgeOnBothWallsAndAFreeDropOnOne) {
+  // A short set-up (damped 5, settle window 5): enough for the wetted areas, not for physics.
+  const std::map<std::string, ParamValue> quick = {{"droplet_radius_h", 1.5},   {"relax.time", 5.0},
+                                                   {"ramp.s_fs_time", 5.0},     {"settle.window", 5.0},
+                                                   {"ramp.gravity_time", 5.0},  {"stop.end_time", 30.0},
+                                                   {"bond", 0.5},               {"inclination_deg", 0.0},
+                                                   {"measure.last_velocity_window", 10.0}};
+  auto bridge = quick;
+  bridge["fracture.aperture_h"] = 2.4;
+  const RunResult b = run_scene(SceneSpec{"fracture", bridge});
+  ASSERT_EQ(b.status, "ok") << b.reason;
+  EXPECT_EQ(b.scalars.at("bridged"), 1.0);
+  EXPECT_GT(b.scalars.at("wetted_area_lower"), 1.0);
+  EXPECT_GT(b.scalars.at("wetted_area_upper"), 1.0);
+  EXPECT_TRUE(b.scalars.count("bridge_laplace_pressure"));
+  EXPECT_NEAR(b.scalars.at("fracture_aperture"), std::round(2.4 / kSpacing) * kSpacing, 1e-12);
+  auto apart = quick;
+  apart["fracture.aperture_h"] = 6.0;
+  const RunResult f = run_scene(SceneSpec{"fracture", apart});
+  ASSERT_EQ(f.status, "ok") << f.reason;
+  EXPECT_EQ(f.scalars.at("bridged"), 0.0);
+  EXPECT_GT(f.scalars.at("wetted_area_lower"), 1.0);
+  EXPECT_EQ(f.scalars.at("wetted_area_upper"), 0.0);
+  EXPECT_EQ(f.scalars.count("bridge_pressure"), 0u);
+}
