@@ -65,7 +65,9 @@ find_package(Threads REQUIRED)
 #    0.246 turns Bo into g, drops settle before gravity, honest sliding velocities.
 # 4: drops on walls settle damped (settle.damping 0.02 from relax.time until settled, over a
 #    settle.window of 100, settle.max_time 600): undamped, the mu = 0.03 drops of Fig. 5 still
-#    oscillated by 10% in height at settle.max_time 300 and none settled.
+#    oscillated by 10% in height at settle.max_time 300 and none settled; the drop scenes' walls
+#    default to wall.velocity_model extrapolated (no slip at the surface; zero slips by 0.17 h),
+#    and the Fig. 5 studies use it; new scene fracture.
 set(FRACSPH_PHYSICS_VERSION 4)
 configure_file(solver/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/version.hpp @ONLY)
 # The commit is read at every build, not at configure time (cmake/code_version.cmake).

@@ -4,6 +4,7 @@
 // Lists are built from the reference positions (x_ref: positions at the build), which are part
 // of the checkpoint, so a restarted run rebuilds the very same lists in the same order and
 // the per-particle summation order (and with it every bit of the result) is unchanged.
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <type_traits>
@@ -42,12 +43,18 @@ struct Periodicity {
     if constexpr ((kAxes & 4u) != 0)
       dz += static_cast<double>(dz < -half[2]) * length[2] - static_cast<double>(dz > half[2]) * length[2];
   }
-  // Maps a coordinate back into [lo, lo + length) on a periodic axis.
+  // Maps a coordinate back into [lo, lo + length) on a periodic axis (from at most one period out).
   [[nodiscard]] double wrap(int axis, double v) const {
     if (!periodic[axis]) return v;
     if (v >= lo[axis] + length[axis]) return v - length[axis];
     if (v < lo[axis]) return v + length[axis];
     return v;
+  }
+  // The same from any number of periods out (an unwrapped coordinate, e.g. a centre of mass).
+  [[nodiscard]] double wrap_any(int axis, double v) const {
+    if (!periodic[axis]) return v;
+    const double w = v - length[axis] * std::floor((v - lo[axis]) / length[axis]);
+    return w >= lo[axis] + length[axis] ? w - length[axis] : w;  // floor's rounding at the top edge
   }
 };
 

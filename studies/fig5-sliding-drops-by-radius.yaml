@@ -12,7 +12,7 @@ scene: inclined_wall
 gravity_mode: by_radius
 gravity: 1.139e-4
 fluid: {viscosity: 0.03}
-wall: {velocity_model: zero}
+wall: {velocity_model: extrapolated}
 stop: {terminal_velocity_rel_tol: 0.02, end_time: 3000}
 grid:
   bond: [0.5, 1.0, 1.5]

@@ -10,7 +10,7 @@ study: fig5-sliding-drops
 scene: inclined_wall
 droplet_radius_h: 2.0
 fluid: {s_ff: 0.05, viscosity: 0.03}
-wall: {velocity_model: zero}
+wall: {velocity_model: extrapolated}
 stop: {terminal_velocity_rel_tol: 0.02, end_time: 3000}
 grid:
   bond: [0.14, 0.28, 0.42, 0.56, 0.70, 0.84, 0.98, 1.22, 1.50]

@@ -40,8 +40,10 @@ std::vector<ParamDecl> drop_on_wall_parameters() {
               "wavelengths well above h)"),
       D::integer("wall.roughness_seed", 1, 0, 2147483647, "self_affine: seed of the surface's random phases"),
       D::real("wall.margin_h", 3.0, 0.0, 100.0, "footprint beyond the base radius the drop is expected to reach"),
-      D::choice("wall.velocity_model", "zero", {"zero", "extrapolated"},
-                "wall velocity in the viscous term: zero (no slip at the particles) or extrapolated (Adami 2012)"),
+      D::choice("wall.velocity_model", "extrapolated", {"zero", "extrapolated"},
+                "wall velocity in the viscous term: extrapolated (Adami 2012, no slip at the wall surface; the "
+                "default from physics version 4) or zero (no slip at the particles: a slip of 0.17 h in a "
+                "Poiseuille channel)"),
       D::real("ramp.s_fs_time", 100.0, 0.0, 1e6, "s_fs rises linearly from 0 over this time (damped)"),
       D::real("relax.time", 150.0, 0.0, 1e8, "set-up with damping: covers the s_fs ramp"),
       D::real("settle.tolerance", 0.01, 0.0, 1.0,
@@ -148,14 +150,17 @@ namespace {
 std::vector<long> upper_wall_bottoms(const UpperWall& u, const FlatWall& w, const std::vector<long>& lower,
                                      double mean_shift) {
   const long nx = std::lround((w.x1 - w.x0) / w.spacing), ny = std::lround((w.y1 - w.y0) / w.spacing);
-  const long gap = std::lround(u.aperture / w.spacing);  // whole spacings between the mean surfaces
-  std::vector<long> bottom(static_cast<std::size_t>(nx * ny));
-  for (long i = 0; i < nx; ++i)
-    for (long j = 0; j < ny; ++j) {
-      const long src = (((i + u.shift_columns) % nx + nx) % nx) * ny + j;
-      const long top = lower.empty() ? 0 : (u.matched ? lower[static_cast<std::size_t>(src)] : std::lround(mean_shift));
-      bottom[static_cast<std::size_t>(i * ny + j)] = top + gap + 1;
-    }
+  // Whole spacings between the surfaces: of a matched copy the gap itself; of a flat wall over a
+  // relief the mean relief plus the gap, rounded once.
+  const double gap = u.aperture / w.spacing;
+  const long flat_bottom = std::lround((lower.empty() ? 0.0 : mean_shift) + gap) + 1;
+  std::vector<long> bottom(static_cast<std::size_t>(nx * ny), flat_bottom);
+  if (u.matched && !lower.empty())
+    for (long i = 0; i < nx; ++i)
+      for (long j = 0; j < ny; ++j) {
+        const long src = (((i + u.shift_columns) % nx + nx) % nx) * ny + j;
+        bottom[static_cast<std::size_t>(i * ny + j)] = lower[static_cast<std::size_t>(src)] + std::lround(gap) + 1;
+      }
   return bottom;
 }
 
@@ -163,14 +168,32 @@ std::vector<long> upper_wall_bottoms(const UpperWall& u, const FlatWall& w, cons
 // at least one spacing below the lowest site of each column whose corner it sits on.
 void clip_fluid_below(Particles& p, const FlatWall& w, const std::vector<long>& bottom, const Periodicity& box) {
   const long nx = std::lround((w.x1 - w.x0) / w.spacing), ny = std::lround((w.y1 - w.y0) / w.spacing);
+  // A site on a column boundary (u whole) touches the two columns beside it, half a spacing away
+  // along that axis; one over a column's centre lies under it, and a spacing from its neighbours.
+  // It must stay a site below a column it is less than a spacing from horizontally (both axes
+  // touching: 0.71 or 0.5 spacings), and may face the others at the same height.
+  auto touching = [](double u, std::vector<std::pair<long, long>>& out) {
+    out.clear();
+    const long r = std::lround(u);
+    if (std::abs(u - static_cast<double>(r)) < 0.25) {
+      out = {{r - 1, 1}, {r, 1}};
+    } else {
+      const long c = static_cast<long>(std::floor(u));
+      out = {{c, 1}, {c - 1, 0}, {c + 1, 0}};
+    }
+  };
   std::vector<double> kx, ky, kz;
+  std::vector<std::pair<long, long>> ax, ay;  // (column, sites it must stay below its bottom)
   for (std::size_t i = 0; i < p.n_fluid(); ++i) {
-    const long ci = std::lround((box.wrap(0, p.x[i]) - w.x0) / w.spacing), cj = std::lround((p.y[i] - w.y0) / w.spacing);
-    long lowest = std::numeric_limits<long>::max();
-    for (long a = ci - 1; a <= ci; ++a)
-      for (long b = cj - 1; b <= cj; ++b)
-        if (b >= 0 && b < ny) lowest = std::min(lowest, bottom[static_cast<std::size_t>(((a % nx + nx) % nx) * ny + b)]);
-    if (p.z[i] <= w.z_top + static_cast<double>(lowest - 1) * w.spacing + 1e-9 * w.spacing) {
+    touching((box.wrap(0, p.x[i]) - w.x0) / w.spacing, ax);
+    touching((p.y[i] - w.y0) / w.spacing, ay);
+    long ceiling = std::numeric_limits<long>::max();  // the highest site allowed, in sites above z_top
+    for (const auto& [a, da] : ax)
+      for (const auto& [b, db] : ay)
+        if (b >= 0 && b < ny)
+          ceiling = std::min(ceiling, bottom[static_cast<std::size_t>(((a % nx + nx) % nx) * ny + b)] -
+                                          std::min(da, db));
+    if (p.z[i] <= w.z_top + static_cast<double>(ceiling) * w.spacing + 1e-9 * w.spacing) {
       kx.push_back(p.x[i]);
       ky.push_back(p.y[i]);
       kz.push_back(p.z[i]);
@@ -240,9 +263,20 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
   std::vector<long> bottoms;  // the upper wall's lowest sites (empty: none)
   if (upper) {
     bottoms = upper_wall_bottoms(*upper, d.wall, relief, mean_shift);
+    // The upper wall's lowest site of each column against the lower wall's top of it and of its 4
+    // neighbours (periodic along x): at least 2 sites apart, or the walls touch.
+    const long nx = std::lround((d.wall.x1 - d.wall.x0) / spacing), ny = std::lround((d.wall.y1 - d.wall.y0) / spacing);
+    auto top = [&](long i, long j) {
+      return relief.empty() ? 0L : relief[static_cast<std::size_t>(((i % nx + nx) % nx) * ny + j)];
+    };
     long narrowest = std::numeric_limits<long>::max();
-    for (std::size_t c = 0; c < bottoms.size(); ++c)
-      narrowest = std::min(narrowest, bottoms[c] - 1 - (relief.empty() ? 0 : relief[c]));
+    for (long i = 0; i < nx; ++i)
+      for (long j = 0; j < ny; ++j) {
+        long high = std::max({top(i, j), top(i - 1, j), top(i + 1, j)});
+        if (j > 0) high = std::max(high, top(i, j - 1));
+        if (j + 1 < ny) high = std::max(high, top(i, j + 1));
+        narrowest = std::min(narrowest, bottoms[static_cast<std::size_t>(i * ny + j)] - 1 - high);
+      }
     if (narrowest < 1)
       throw InvalidParameters({ParamError{
           "fracture.aperture_h", "'fracture.aperture_h' " + format_number(upper->aperture) +
@@ -254,6 +288,7 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
     if (s.particles.n_fluid() == 0)
       throw InvalidParameters({ParamError{"fracture.aperture_h", "'fracture.aperture_h' leaves no room for the drop"}});
     d.volume = static_cast<double>(s.particles.n_fluid()) / prm.real("fluid.density");
+    d.gravity = gravity_for(prm, d.volume);
   }
   if (relief.empty())
     add_flat_wall(s.particles, d.wall);
@@ -272,6 +307,8 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
     }
     add_wall_with_relief(s.particles, d.wall, negated);
     Particles& p = s.particles;
+    // Which wall a wall particle belongs to, through every reordering: its id (checkpointed).
+    s.scene_state["upper_wall_first_id"] = static_cast<double>(p.id[first]);
     for (std::size_t i = first; i < p.size(); ++i) {
       p.z[i] = 2.0 * d.wall.z_top - p.z[i];
       p.z_ref[i] = p.z[i];
@@ -375,6 +412,11 @@ HeightDrift height_drift(const TimeSeries& series, double t, double window, cons
     third_sum[k] += hs[i];
     ++third_n[k];
   }
+  if (third_n[0] > 0 && third_n[1] > 0 && third_n[2] > 0 &&
+      std::all_of(hs.begin(), hs.end(), [](double h) { return h == 0.0; })) {
+    d.drift = 0.0;  // a size that stayed zero (no contact with a wall) does not drift
+    return d;
+  }
   if (!(stt > 0.0) || !(mh > 0.0) || third_n[0] == 0 || third_n[1] == 0 || third_n[2] == 0) return d;
   double lo = 1e300, hi = -1e300;
   for (int k = 0; k < 3; ++k) {
@@ -385,13 +427,19 @@ HeightDrift height_drift(const TimeSeries& series, double t, double window, cons
   return d;
 }
 
-void decide_settling(const Params& prm, SimulationState& s, const char* column) {
+void decide_settling(const Params& prm, SimulationState& s, const std::vector<std::string>& columns) {
   if (s.scene_state.count("settle.time")) return;
   const double t = s.time, setup = drop_on_wall_setup_end(prm), window = prm.real("settle.window");
   const bool sampled_now = !s.series.rows.empty() && s.series.rows.back()[1] == static_cast<double>(s.step);
   const bool timed_out = t >= setup + prm.real("settle.max_time");
   if (t < setup || !(sampled_now || timed_out)) return;
-  const HeightDrift d = height_drift(s.series, t, window, column);
+  // The largest drift of the columns (any one not measurable: not measurable).
+  HeightDrift d;
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    const HeightDrift c = height_drift(s.series, t, window, columns[k].c_str());
+    if (k == 0 || c.drift < 0.0 || (d.drift >= 0.0 && c.drift > d.drift)) d.drift = c.drift;
+    d.samples = k == 0 ? c.samples : std::min(d.samples, c.samples);
+  }
   const bool settled = t - window >= setup && d.drift >= 0.0 && d.drift <= prm.real("settle.tolerance");
   if (!settled && !timed_out) return;
   s.scene_state["settle.time"] = t;
@@ -408,11 +456,11 @@ std::string g3(double v) {
 }  // namespace
 
 void drop_on_wall_schedule(const Params& prm, SimulationState& s, double gravity, const double direction[3],
-                           const char* settle_column) {
+                           const std::vector<std::string>& settle_columns) {
   const double t = s.time;
   const double t_sfs = prm.real("ramp.s_fs_time");
   s.model.s_fs = prm.real("wall.s_fs") * (t_sfs > 0.0 ? std::min(1.0, t / t_sfs) : 1.0);
-  decide_settling(prm, s, settle_column);
+  decide_settling(prm, s, settle_columns);
   const auto settle = drop_on_wall_settle_time(s);
   s.damping = t < prm.real("relax.time") ? prm.real("relax.damping") : (!settle ? prm.real("settle.damping") : 0.0);
   const double t_g = prm.real("ramp.gravity_time");

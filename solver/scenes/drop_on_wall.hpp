@@ -4,6 +4,7 @@
 // while velocities are damped, the drop left to settle, then gravity ramped up, then the
 // measurement.
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "solver/params.hpp"
@@ -50,8 +51,8 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
 // The schedule (issue 13: settled drops before gravity). Set-up: s_fs ramped from 0 over
 // ramp.s_fs_time while velocities are damped until relax.time; it ends at
 // drop_on_wall_setup_end. Then the drop settles, damped at settle.damping (physics version 4):
-// gravity stays off until its height (the sample SETTLE_COLUMN, droplet_height unless the scene
-// names another) drifts by at most settle.tolerance over settle.window — the larger
+// gravity stays off until its height (the sample droplet_height, or each of the scene's
+// SETTLE_COLUMNS) drifts by at most settle.tolerance over settle.window — the larger
 // of the change along a least-squares line through the window's samples and the spread of the
 // means of its three thirds (an oscillation's turning point fools the line), relative to the
 // mean height, the window lying after set-up — or until settle.max_time after set-up has passed
@@ -60,7 +61,7 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
 // bit-identically); gravity |g| then rises along `direction` (unit vector) over
 // ramp.gravity_time. The check runs when a sample is new, so the settle time is a sample time.
 void drop_on_wall_schedule(const Params& prm, SimulationState& s, double gravity, const double direction[3],
-                           const char* settle_column = "droplet_height");
+                           const std::vector<std::string>& settle_columns = {"droplet_height"});
 
 // |g| once ramped up: eq. (8) from the drop's volume (scene_state) and the parameters.
 double drop_on_wall_gravity(const Params& prm, const SimulationState& s);

@@ -1,5 +1,6 @@
 // Scene fracture (beyond the paper, issue 16): the drop of inclined_wall between two walls facing
-// each other at aperture b, gravity in the fracture plane at inclination α. The lower wall is
+// each other at aperture b, the fracture inclined by α as inclined_wall's wall (gravity g sin α
+// along the walls, g cos α across them towards the lower one; α = 90°: a vertical fracture). The lower wall is
 // inclined_wall's (flat or self-affine); the upper wall is a copy of its relief (matched, shifted
 // along the slope by fracture.shift_h) or flat. A drop wider than the gap starts as a capillary
 // bridge (its sites within one spacing of the upper wall are left out); a narrower one starts on
@@ -8,9 +9,13 @@
 // bridges them, and the bridge's pressure, from the virial of eq. (7) at mid-gap, beside
 // Young–Laplace from its measured shape.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "solver/diagnostics.hpp"
 #include "solver/far_attraction.hpp"
@@ -24,7 +29,7 @@ namespace {
 // A fluid particle wets a wall when a wall particle lies within this many lattice spacings (the
 // first fluid layer sits at 1.22 spacings from the wall's top sites, the second beyond 2.1).
 constexpr double kContactSpacings = 1.5;
-// Wetted area on each wall (h²) above which the drop counts as bridging.
+// Wetted area on each wall (h²) from which on a sample counts as bridged.
 constexpr double kBridgedArea = 1.0;
 
 class Fracture final : public InclinedWall {
@@ -62,25 +67,20 @@ class Fracture final : public InclinedWall {
   }
 
   void update_schedules(const Params& prm, SimulationState& s) const override {
-    // A bridge's height is the gap: it settles by its size on both walls as well.
-    schedule(prm, s, "settle_size");
+    // A bridge's height is the gap: it settles by its wetted area on each wall as well.
+    schedule(prm, s, {"droplet_height", "wetted_area_lower", "wetted_area_upper"});
   }
 
   std::vector<std::string> sample_columns() const override {
     auto c = InclinedWall::sample_columns();
-    c.insert(c.end(), {"wetted_area_lower", "wetted_area_upper", "bridge_waist_radius", "bridge_pressure",
-                       "settle_size"});
+    c.insert(c.end(), {"wetted_area_lower", "wetted_area_upper", "bridge_waist_radius", "bridge_pressure", "bridged"});
     return c;
   }
 
   void sample(const Params& prm, const SimulationState& s, std::vector<double>& row) const override {
     InclinedWall::sample(prm, s, row);
     const Bridge b = bridge_of(prm, s);
-    const auto base = InclinedWall::sample_columns();
-    const auto at = std::find(base.begin(), base.end(), "droplet_height") - base.begin();
-    const double height = row[row.size() - base.size() + static_cast<std::size_t>(at)];
-    row.insert(row.end(), {b.wetted_lower, b.wetted_upper, b.waist_radius, b.pressure,
-                           height + std::sqrt(b.wetted_lower) + std::sqrt(b.wetted_upper)});
+    row.insert(row.end(), {b.wetted_lower, b.wetted_upper, b.waist_radius, b.pressure, b.bridged ? 1.0 : 0.0});
   }
 
   void finish(const Params& prm, const SimulationState& s, RunResult& out) const override {
@@ -93,11 +93,13 @@ class Fracture final : public InclinedWall {
     out.scalars["fracture_aperture"] = gap;
     out.scalars["wetted_area_lower"] = lower;
     out.scalars["wetted_area_upper"] = upper;
-    const bool bridged = lower >= kBridgedArea && upper >= kBridgedArea;
+    // Bridged: in every sample of the window (a bridge that broke, or a drop on each wall, is not).
+    const bool bridged = window_mean(s.series, "bridged", t0, s.time) == 1.0 && waist > 0.0;
     out.scalars["bridged"] = bridged ? 1.0 : 0.0;
     out.texts["wetted_area_method"] =
-        "fluid particles with a wall particle of that wall within 1.5 lattice spacings, times spacing^2, mean over "
-        "the last measure.last_velocity_window; bridged = both areas >= 1 h^2";
+        "fluid particles with a particle of that wall within 1.5 lattice spacings, times spacing^2, mean over the "
+        "last measure.last_velocity_window; bridged = in every sample of that window both areas >= 1 h^2 and fluid "
+        "at mid-gap";
     if (!bridged) return;
     out.scalars["bridge_waist_radius"] = waist;
     const WindowStats p = window_stats(s.series, "bridge_pressure", t0);
@@ -124,6 +126,7 @@ class Fracture final : public InclinedWall {
     double wetted_lower = 0.0, wetted_upper = 0.0;  // h²
     double waist_radius = 0.0;
     double pressure = std::numeric_limits<double>::quiet_NaN();
+    bool bridged = false;
   };
 
   static Bridge bridge_of(const Params& prm, const SimulationState& s) {
@@ -132,6 +135,7 @@ class Fracture final : public InclinedWall {
     const std::size_t nf = p.n_fluid();
     const double sp = s.time_step.spacing, lower = s.scene_state.at("wall_surface");
     const double gap = s.scene_state.at("aperture"), mid = lower + 0.5 * gap, contact2 = std::pow(kContactSpacings * sp, 2);
+    const auto first_upper = static_cast<std::int64_t>(s.scene_state.at("upper_wall_first_id"));
     std::size_t wet_lower = 0, wet_upper = 0, in_mid = 0;
     double mid_rho = 0.0, cy = 0.0;
     const std::vector<double> xs = unwrapped_x(p, nl.box);
@@ -147,11 +151,12 @@ class Fracture final : public InclinedWall {
           double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
           nl.box.nearest_image(dx, dy, dz);
           if (dx * dx + dy * dy + dz * dz >= contact2) continue;
-          (p.z[j] < mid ? lo : up) = true;
+          (p.id[j] < first_upper ? lo : up) = true;
         }
       wet_lower += lo;
       wet_upper += up;
-      if (std::abs(p.z[i] - mid) < 0.5 * sp) {
+      // The waist: the fluid in [mid − Δ, mid + Δ), two lattice layers whatever the gap's parity.
+      if (p.z[i] >= mid - sp && p.z[i] < mid + sp) {
         ++in_mid;
         mid_rho += p.rho[i];
       }
@@ -159,10 +164,15 @@ class Fracture final : public InclinedWall {
     Bridge b;
     b.wetted_lower = static_cast<double>(wet_lower) * sp * sp;
     b.wetted_upper = static_cast<double>(wet_upper) * sp * sp;
-    if (in_mid > 0) b.waist_radius = std::sqrt(static_cast<double>(in_mid) / (mid_rho / in_mid * sp) / std::numbers::pi);
-    if (wet_lower == 0 || wet_upper == 0) return b;
+    if (in_mid > 0)
+      b.waist_radius = std::sqrt(static_cast<double>(in_mid) / (mid_rho / static_cast<double>(in_mid) * 2.0 * sp) /
+                                 std::numbers::pi);
+    b.bridged = b.wetted_lower >= kBridgedArea && b.wetted_upper >= kBridgedArea && in_mid > 0;
+    if (!b.bridged) return b;
     const double rv = std::min(b.waist_radius, 0.5 * gap) - prm.real("measure.virial_depth");
-    const double x = nl.box.wrap(0, cx), margin = rv + 0.5 * s.far_attraction.range + nl.skin;
+    // The axis in the periodic box (the drop may have slid many periods).
+    const double x = nl.box.wrap_any(0, cx);
+    const double margin = rv + 0.5 * s.far_attraction.range + nl.skin;
     if (rv < 0.5 || (nl.box.periodic[0] && (x - margin < nl.box.lo[0] || x + margin > nl.box.lo[0] + nl.box.length[0])))
       return b;
     const std::array<double, 3> c = {x, cy, mid};

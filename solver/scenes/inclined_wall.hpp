@@ -6,10 +6,14 @@
 // its velocity over the last window measured (velocity_last, what Ca and Re use) and the terminal
 // velocity v∞ found by the exponential fit of velocity_fit.hpp (velocity_terminal), with the
 // verdict steady / supersonic_fit of classify_sliding.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "solver/diagnostics.hpp"
 #include "solver/kernel.hpp"
@@ -56,7 +60,7 @@ class InclinedWall : public Scene {
 
   std::vector<ParamError> check(const Params& prm) const override { return drop_on_wall_check(prm); }
 
-  void update_schedules(const Params& prm, SimulationState& s) const override { schedule(prm, s, "droplet_height"); }
+  void update_schedules(const Params& prm, SimulationState& s) const override { schedule(prm, s, {"droplet_height"}); }
 
  protected:
   // The drop on the periodic wall, with a second wall above it if UPPER is given (fracture).
@@ -75,11 +79,11 @@ class InclinedWall : public Scene {
     build_drop_on_wall(prm, s, len, upper);
   }
 
-  // Gravity down the slope once the drop has settled by the sample SETTLE_COLUMN.
-  static void schedule(const Params& prm, SimulationState& s, const char* settle_column) {
+  // Gravity down the slope once the drop has settled by each of the samples SETTLE_COLUMNS.
+  static void schedule(const Params& prm, SimulationState& s, const std::vector<std::string>& settle_columns) {
     const double a = prm.real("inclination_deg") * std::numbers::pi / 180.0;
     const double down_slope[3] = {std::sin(a), 0.0, -std::cos(a)};
-    drop_on_wall_schedule(prm, s, drop_on_wall_gravity(prm, s), down_slope, settle_column);
+    drop_on_wall_schedule(prm, s, drop_on_wall_gravity(prm, s), down_slope, settle_columns);
   }
 
  public:

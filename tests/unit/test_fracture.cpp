@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <utility>
 
@@ -55,8 +56,12 @@ TEST(Fracture, FlatWallsStandAtTheApertureInWholeSpacingsWithTheFluidBetween) {
     ASSERT_EQ(c.lower_top, 0.0);
     ASSERT_NEAR(c.upper_bottom - c.lower_top, b + kSpacing, 1e-9);
   }
-  // Both walls have the same particles (the upper one is the lower one mirrored).
-  EXPECT_EQ(s.particles.n_wall() % 2, 0u);
+  // Both walls have the same particles (the upper one is the lower one mirrored), told apart by id.
+  const auto first_upper = static_cast<std::int64_t>(s.scene_state.at("upper_wall_first_id"));
+  std::size_t lower_n = 0, upper_n = 0;
+  for (std::size_t i = s.particles.n_fluid(); i < s.particles.size(); ++i)
+    (s.particles.id[i] < first_upper ? lower_n : upper_n) += 1;
+  EXPECT_EQ(lower_n, upper_n);
   // A drop of radius 1.5 h in a gap of 6 h sits on the lower wall, clear of the upper one.
   const Particles& p = s.particles;
   double top = -1e300, bottom = 1e300;
@@ -106,6 +111,34 @@ TEST(Fracture, MatchedRoughWallsKeepTheLocalApertureAndShiftedOnesVaryIt) {
   EXPECT_NEAR(shifted.scene_state.at("aperture"), matched.scene_state.at("aperture"), 1e-9);
 }
 
+TEST(Fracture, OnRoughWallsAtASmallApertureEveryUpperWallSiteLiesAboveTheLowerWallOfItsColumn) {
+  // Valleys of the upper wall reach below mid-gap here: the walls are told apart by id, and the
+  // relief keeps them apart column by column.
+  SimulationState s;
+  build({{"droplet_radius_h", 1.5},
+         {"fracture.aperture_h", 2.0},
+         {"wall.surface", std::string("self_affine")},
+         {"wall.roughness_rms_h", 0.6},
+         {"wall.rolloff_h", 6.0}},
+        s);
+  const Particles& p = s.particles;
+  const auto first_upper = static_cast<std::int64_t>(s.scene_state.at("upper_wall_first_id"));
+  const double mid = 0.5 * (s.scene_state.at("wall_surface") + s.scene_state.at("upper_surface"));
+  std::map<std::pair<long, long>, Column> cols;
+  std::size_t upper_below_mid = 0;
+  for (std::size_t i = p.n_fluid(); i < p.size(); ++i) {
+    Column& c = cols[{std::lround(2.0 * p.x[i] / kSpacing), std::lround(2.0 * p.y[i] / kSpacing)}];
+    if (p.id[i] < first_upper) {
+      c.lower_top = std::max(c.lower_top, p.z[i]);
+    } else {
+      c.upper_bottom = std::min(c.upper_bottom, p.z[i]);
+      upper_below_mid += p.z[i] < mid;
+    }
+  }
+  EXPECT_GT(upper_below_mid, 0u) << "the case should have upper-wall valleys below mid-gap";
+  for (const auto& [k, c] : cols) EXPECT_GE(c.upper_bottom - c.lower_top, 2.0 * kSpacing - 1e-9);
+}
+
 TEST(Fracture, WallsThatWouldTouchAreRefusedNamingTheAperture) {
   SimulationState s;
   Params prm;
@@ -143,7 +176,9 @@ TEST(Fracture, AShortRunReportsTheBridgeOnBothWallsAndAFreeDropOnOne) {
   EXPECT_EQ(b.scalars.at("bridged"), 1.0);
   EXPECT_GT(b.scalars.at("wetted_area_lower"), 1.0);
   EXPECT_GT(b.scalars.at("wetted_area_upper"), 1.0);
-  EXPECT_TRUE(b.scalars.count("bridge_laplace_pressure"));
+  ASSERT_TRUE(b.scalars.count("bridge_laplace_pressure"));
+  EXPECT_TRUE(std::isfinite(b.scalars.at("bridge_laplace_pressure")));
+  EXPECT_GT(b.scalars.at("bridge_waist_radius"), 0.5);
   EXPECT_NEAR(b.scalars.at("fracture_aperture"), std::round(2.4 / kSpacing) * kSpacing, 1e-12);
   auto apart = quick;
   apart["fracture.aperture_h"] = 6.0;
@@ -153,4 +188,15 @@ TEST(Fracture, AShortRunReportsTheBridgeOnBothWallsAndAFreeDropOnOne) {
   EXPECT_GT(f.scalars.at("wetted_area_lower"), 1.0);
   EXPECT_EQ(f.scalars.at("wetted_area_upper"), 0.0);
   EXPECT_EQ(f.scalars.count("bridge_pressure"), 0u);
+}
+
+TEST(Fracture, AnUnwrappedCoordinateManyPeriodsOutWrapsIntoTheBox) {
+  // The bridge's axis is the mean of the unwrapped x: after sliding 1.5 periods and more it must
+  // still land in the box (Periodicity::wrap takes off one period only).
+  Periodicity box;
+  box.set(0, -5.0, 10.0);
+  for (const auto& [v, want] : {std::pair{3.0, 3.0}, std::pair{17.0, -3.0}, std::pair{123.5, 3.5},
+                                std::pair{-26.0, 4.0}, std::pair{5.0, -5.0}})
+    EXPECT_NEAR(box.wrap_any(0, v), want, 1e-12) << v;
+  EXPECT_EQ(box.wrap_any(1, 123.5), 123.5);  // not periodic
 }
