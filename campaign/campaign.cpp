@@ -271,6 +271,9 @@ nlohmann::json study_schema() {
         case solver::ParamType::Choice:
           p = {{"enum", d.choices}, {"default", d.default_choice}};
           break;
+        case solver::ParamType::File:
+          p = {{"type", "string"}, {"default", d.default_choice}};
+          break;
       }
       p["description"] = d.doc;
       // A dotted key may be written dotted or as nested mappings; the schema lists the dotted form.

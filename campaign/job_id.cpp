@@ -4,7 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 
+#include "solver/scene.hpp"
+#include "solver/simulation.hpp"
 #include "solver/version.hpp"
 
 namespace fracsph::campaign {
@@ -109,6 +113,19 @@ std::string job_canonical_text(const std::string& scene, const std::map<std::str
                                int physics_version) {
   std::string s = "scene=" + scene + "\nphysics_version=" + std::to_string(physics_version) + "\n";
   for (const auto& [k, v] : values) s += k + "=" + canonical_value_text(v) + "\n";
+  // A file key's content is part of the job: another map under the same name is another job.
+  if (solver::find_scene(scene))
+    for (const auto& d : solver::scene_parameters(scene)) {
+      const auto it = values.find(d.key);
+      if (d.type != solver::ParamType::File || it == values.end() || !std::holds_alternative<std::string>(it->second) ||
+          std::get<std::string>(it->second).empty())
+        continue;
+      std::ifstream in(std::get<std::string>(it->second), std::ios::binary);
+      const std::string content = in.is_open() ? std::string((std::istreambuf_iterator<char>(in)),
+                                                             std::istreambuf_iterator<char>())
+                                               : std::string();
+      s += d.key + ".content=" + (in.is_open() ? sha256_hex(content) : std::string("unreadable")) + "\n";
+    }
   return s;
 }
 

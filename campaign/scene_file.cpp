@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <set>
@@ -241,7 +242,21 @@ solver::SceneSpec scene_spec_from_document(const Document& doc, const std::vecto
     if (const auto decls = declarations(scene, problems)) validate(*decls, flat, problems);
   }
   if (!problems.empty()) throw InputError(problems.in_file_order());
+  resolve_file_paths(scene, flat.values, doc.path);
   return solver::SceneSpec{scene, flat.values};
+}
+
+void resolve_file_paths(const std::string& scene, std::map<std::string, solver::ParamValue>& values,
+                        const std::string& document_path) {
+  if (document_path.empty() || !solver::find_scene(scene)) return;
+  const std::filesystem::path dir = std::filesystem::path(document_path).parent_path();
+  for (const auto& d : solver::scene_parameters(scene)) {
+    if (d.type != solver::ParamType::File) continue;
+    const auto it = values.find(d.key);
+    if (it == values.end() || !std::holds_alternative<std::string>(it->second)) continue;
+    const std::string& v = std::get<std::string>(it->second);
+    if (!v.empty() && std::filesystem::path(v).is_relative()) it->second = (dir / v).lexically_normal().string();
+  }
 }
 
 solver::SceneSpec load_scene_file(const std::string& path) { return scene_spec_from_document(load_document(path)); }

@@ -8,6 +8,7 @@
 // Every key is checked against the scene's declarations (solver::scene_parameters), and all
 // problems of a file are reported at once, each pointing at the line (YAML) or JSON Pointer
 // of the offending key.
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +24,12 @@ namespace fracsph::campaign {
 // Throws InputError with one message per problem.
 solver::SceneSpec scene_spec_from_document(const Document& doc,
                                            const std::vector<std::string>& ignore_top_level = {});
+
+// Values of file keys (solver::ParamType::File) given as relative paths are taken relative to
+// the directory of the document that gives them (DOCUMENT_PATH; "" leaves them to the working
+// directory), so a study finds its height maps wherever it is run from. Idempotent.
+void resolve_file_paths(const std::string& scene, std::map<std::string, solver::ParamValue>& values,
+                        const std::string& document_path);
 
 // load_document(path) followed by scene_spec_from_document.
 solver::SceneSpec load_scene_file(const std::string& path);

@@ -344,6 +344,7 @@ void expand(Checker& c, const std::vector<solver::ParamDecl>& decls, Study& stud
         pointer_of[a.key] = a.value_pointers[idx[f]];
         point += (point.empty() ? "" : ", ") + a.key + "=" + value_text(a.values[idx[f]]);
       }
+    resolve_file_paths(job.spec.scene, job.spec.values, c.doc().path);
     solver::Params resolved;
     const auto errors = solver::resolve_params(decls, job.spec.values, resolved);
     if (!errors.empty()) {

@@ -117,7 +117,7 @@ int list_scenes() {
   for (const auto& name : public_scene_names()) {
     std::cout << name << "\n";
     for (const auto& d : solver::scene_parameters(name)) {
-      std::string def = d.type == solver::ParamType::Choice    ? d.default_choice
+      std::string def = d.type == solver::ParamType::Choice || d.type == solver::ParamType::File ? d.default_choice
                         : d.type == solver::ParamType::Boolean ? (d.default_number != 0 ? "true" : "false")
                                                                : solver::format_number(d.default_number);
       std::cout << "  " << d.key << " = " << def << "   (" << d.allowed() << ") " << d.doc << "\n";

@@ -43,6 +43,14 @@ ParamDecl ParamDecl::choice(std::string key, std::string def, std::vector<std::s
   return d;
 }
 
+ParamDecl ParamDecl::file(std::string key, std::string doc) {
+  ParamDecl d;
+  d.key = std::move(key);
+  d.type = ParamType::File;
+  d.doc = std::move(doc);
+  return d;
+}
+
 ParamDecl& ParamDecl::mark_required() {
   required = true;
   return *this;
@@ -62,6 +70,8 @@ std::string ParamDecl::allowed() const {
       return "a whole number in [" + format_number(min) + ", " + format_number(max) + "]";
     case ParamType::Boolean:
       return "true or false";
+    case ParamType::File:
+      return "a file path (text)";
     case ParamType::Choice: {
       std::string s = "one of ";
       for (std::size_t i = 0; i < choices.size(); ++i) s += (i ? ", " : "") + choices[i];
@@ -99,6 +109,9 @@ std::optional<std::string> check(const ParamDecl& d, const ParamValue& v) {
     case ParamType::Boolean:
       if (!std::holds_alternative<bool>(v)) return expected;
       return std::nullopt;
+    case ParamType::File:
+      if (!std::holds_alternative<std::string>(v)) return expected;
+      return std::nullopt;
     case ParamType::Choice: {
       if (!std::holds_alternative<std::string>(v)) return expected;
       for (const auto& c : d.choices)
@@ -129,7 +142,7 @@ std::vector<ParamError> resolve_params(const std::vector<ParamDecl>& decls,
       resolved.set(d.key, it->second);
     } else if (d.required) {
       errors.push_back({d.key, "missing required key '" + d.key + "' (" + d.allowed() + ")"});
-    } else if (d.type == ParamType::Choice) {
+    } else if (d.type == ParamType::Choice || d.type == ParamType::File) {
       resolved.set(d.key, d.default_choice);
     } else if (d.type == ParamType::Boolean) {
       resolved.set(d.key, d.default_number != 0.0);

@@ -10,13 +10,15 @@
 
 namespace fracsph::solver {
 
-enum class ParamType { Real, Integer, Boolean, Choice };
+// File: a path to an input file (text; "" = none). A campaign resolves a relative path against
+// the file that names it and puts the file's content into the job's identity.
+enum class ParamType { Real, Integer, Boolean, Choice, File };
 
 struct ParamDecl {
   std::string key;
   ParamType type = ParamType::Real;
   std::string doc;
-  // Default for Real/Integer/Boolean (Boolean: 0 or 1); for Choice see default_choice.
+  // Default for Real/Integer/Boolean (Boolean: 0 or 1); for Choice and File see default_choice.
   double default_number = 0.0;
   std::string default_choice;
   // Allowed closed range for Real and Integer.
@@ -31,6 +33,7 @@ struct ParamDecl {
   static ParamDecl boolean(std::string key, bool def, std::string doc);
   static ParamDecl choice(std::string key, std::string def, std::vector<std::string> allowed,
                           std::string doc);
+  static ParamDecl file(std::string key, std::string doc);  // default "": none
   ParamDecl& mark_required();
 
   // "a number in [0.001, 1000]" / "one of zero, extrapolated" / "true or false"
@@ -52,6 +55,7 @@ class Params {
   [[nodiscard]] long long integer(const std::string& key) const;
   [[nodiscard]] bool boolean(const std::string& key) const;
   [[nodiscard]] const std::string& choice(const std::string& key) const;
+  [[nodiscard]] const std::string& file(const std::string& key) const { return choice(key); }
   [[nodiscard]] bool has(const std::string& key) const { return values_.count(key) != 0; }
   [[nodiscard]] const std::map<std::string, ParamValue>& values() const { return values_; }
   void set(const std::string& key, ParamValue v) { values_[key] = std::move(v); }

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include "solver/height_map.hpp"
 #include "solver/kernel.hpp"
 #include "solver/rough_surface.hpp"
 #include "solver/scene.hpp"
@@ -29,9 +30,16 @@ std::vector<ParamDecl> drop_on_wall_parameters() {
               "fluid-solid strength s_fs: of the pairwise force, eq. (3), or (long_range) the wall weight "
               "s_fs / fluid.far_wall_s_ref"),
       D::integer("wall.layers", 5, 1, 40, "wall thickness in lattice layers (5 layers = 1.18 h >= support)"),
-      D::choice("wall.surface", "flat", {"flat", "self_affine"},
-                "the wall's top: flat, or a Gaussian self-affine surface (solver/rough_surface.hpp), periodic "
-                "on the wall, wall.layers thick under it"),
+      D::choice("wall.surface", "flat", {"flat", "self_affine", "height_map"},
+                "the wall's top: flat, a Gaussian self-affine surface (solver/rough_surface.hpp), periodic on "
+                "the wall, or a surface from a file (wall.height_map); wall.layers thick under it"),
+      D::file("wall.height_map",
+              "height_map: a CSV grid of surface heights, one row per y, the values of a row along the slope, in "
+              "the file's length unit ('#' lines are comments); periodic on its box"),
+      D::real("wall.height_map_spacing", 0.5, 1e-6, 1e6, "height_map: the grid's cell size in the file's length unit"),
+      D::real("wall.height_map_unit_h", 1.0, 1e-6, 1e6,
+              "height_map: one length unit of the file (its heights and spacing) in h: 1 for a map in h, h per mm "
+              "for a map in mm"),
       D::real("wall.roughness_rms_h", 0.6, 0.0, 20.0,
               "self_affine: RMS height of the surface in h (at least the lattice spacing, to show on the lattice)"),
       D::real("wall.hurst", 0.8, 0.05, 1.0, "self_affine: Hurst exponent H (rock fractures: about 0.8)"),
@@ -91,23 +99,45 @@ struct RoughWall {
   double mean_shift = 0.0;
   long highest_under_drop = 0;  // in lattice sites
 };
+// The surface's heights (h) on the wall's columns, in SelfAffineSurface's order (i * ny + j):
+// self_affine generated, or height_map read and sampled at the column centres, less its mean
+// there (the mean surface at the flat wall's, as a generated one).
+std::vector<double> wall_surface_heights(const Params& prm, const FlatWall& w, long nx, long ny) {
+  if (prm.choice("wall.surface") == "self_affine") {
+    SelfAffineSpec spec;
+    spec.hurst = prm.real("wall.hurst");
+    spec.rms = prm.real("wall.roughness_rms_h");
+    spec.rolloff = prm.real("wall.rolloff_h");
+    spec.seed = static_cast<std::uint64_t>(prm.integer("wall.roughness_seed"));
+    return SelfAffineSurface(spec, nx, ny, w.spacing).heights();
+  }
+  const HeightMap map = read_height_map(prm.file("wall.height_map"));
+  const double cell = prm.real("wall.height_map_spacing") * prm.real("wall.height_map_unit_h");
+  std::vector<double> h;
+  double mean = 0.0;
+  for (long i = 0; i < nx; ++i)
+    for (long j = 0; j < ny; ++j) {
+      // Columns from the wall's corner, so a periodic wall sees the map's period.
+      const double x = (static_cast<double>(i) + 0.5) * w.spacing, y = (static_cast<double>(j) + 0.5) * w.spacing;
+      h.push_back(height_at(map, x / cell, y / cell) * prm.real("wall.height_map_unit_h"));
+      mean += h.back() / static_cast<double>(nx * ny);
+    }
+  for (double& v : h) v -= mean;
+  return h;
+}
+
 RoughWall rough_wall_relief(const Params& prm, const FlatWall& w, double reach) {
   const double spacing = w.spacing;
   const long nx = std::lround((w.x1 - w.x0) / spacing), ny = std::lround((w.y1 - w.y0) / spacing);
-  SelfAffineSpec spec;
-  spec.hurst = prm.real("wall.hurst");
-  spec.rms = prm.real("wall.roughness_rms_h");
-  spec.rolloff = prm.real("wall.rolloff_h");
-  spec.seed = static_cast<std::uint64_t>(prm.integer("wall.roughness_seed"));
-  const SelfAffineSurface surf(spec, nx, ny, spacing);
+  const std::vector<double> heights = wall_surface_heights(prm, w, nx, ny);
   RoughWall r;
   // The highest column under the drop (within REACH of its axis), which it must start above.
   r.highest_under_drop = std::numeric_limits<long>::min();
-  r.stats = roughness_of(surf.heights(), nx, ny, spacing);
+  r.stats = roughness_of(heights, nx, ny, spacing);
   std::vector<double> tops;
   for (long i = 0; i < nx; ++i)
     for (long j = 0; j < ny; ++j) {
-      r.shift.push_back(std::lround(surf.at(i, j) / spacing));
+      r.shift.push_back(std::lround(heights[static_cast<std::size_t>(i * ny + j)] / spacing));
       tops.push_back(static_cast<double>(r.shift.back()) * spacing);
       r.mean_shift += static_cast<double>(r.shift.back()) / static_cast<double>(nx * ny);
       const double x = w.x0 + (static_cast<double>(i) + 0.5) * spacing, y = w.y0 + (static_cast<double>(j) + 0.5) * spacing;
@@ -119,8 +149,35 @@ RoughWall rough_wall_relief(const Params& prm, const FlatWall& w, double reach) 
 }
 }  // namespace
 
-std::vector<ParamError> drop_on_wall_check(const Params& prm) {
+std::vector<ParamError> drop_on_wall_check(const Params& prm, double periodic_length_x) {
   std::vector<ParamError> errors;
+  if (prm.choice("wall.surface") == "height_map") {
+    const std::string& path = prm.file("wall.height_map");
+    if (path.empty()) {
+      errors.push_back({"wall.height_map", "'wall.height_map' must name a file (a CSV grid of heights) with "
+                                           "wall.surface height_map"});
+      return errors;
+    }
+    try {
+      const HeightMap map = read_height_map(path);
+      const double spacing = std::cbrt(1.0 / prm.real("fluid.density"));
+      const double period = static_cast<double>(map.nx) * prm.real("wall.height_map_spacing") *
+                            prm.real("wall.height_map_unit_h");
+      if (periodic_length_x > 0.0) {
+        // The wall as built (whole lattice spacings) must hold whole periods of the map.
+        const double len = std::ceil(periodic_length_x / spacing) * spacing, k = std::round(len / period);
+        if (k < 1.0 || std::abs(len - k * period) > 0.5 * spacing)
+          errors.push_back({"wall.height_map",
+                            "'wall.height_map' " + path + ": its period along the slope, " + std::to_string(map.nx) +
+                                " values x wall.height_map_spacing x wall.height_map_unit_h = " + format_number(period) +
+                                " h, must divide the wall's period " + format_number(len) +
+                                " h (wall.length_h, in whole lattice spacings) to within half a spacing; set "
+                                "wall.length_h to a whole multiple of it"});
+      }
+    } catch (const HeightMapError& e) {
+      errors.push_back({"wall.height_map", "'wall.height_map': " + std::string(e.what())});
+    }
+  }
   if (prm.choice("wall.surface") == "self_affine") {
     const double spacing = std::cbrt(1.0 / prm.real("fluid.density")), rms = prm.real("wall.roughness_rms_h");
     if (rms < spacing)
@@ -139,8 +196,9 @@ void drop_on_wall_wall_results(const SimulationState& s, RunResult& out) {
   out.scalars["wall_roughness_rms"] = s.scene_state.at("wall.roughness_rms");
   out.scalars["wall_roughness_rms_lattice"] = s.scene_state.at("wall.roughness_rms_lattice");
   out.texts["wall_roughness_method"] =
-      "wall.surface self_affine (solver/rough_surface.hpp): wall_roughness_rms and wall_roughness_ratio (r = true "
-      "area / projected, central differences) of the surface sampled on the wall's columns; "
+      "wall.surface self_affine (solver/rough_surface.hpp) or height_map (solver/height_map.hpp, bilinear, less its "
+      "mean): wall_roughness_rms and wall_roughness_ratio (r = true area / projected, central differences) of the "
+      "surface sampled on the wall's columns; "
       "wall_roughness_rms_lattice of the columns' tops as built (each at the lattice site nearest the surface)";
 }
 

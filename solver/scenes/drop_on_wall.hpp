@@ -85,8 +85,10 @@ double drop_on_wall_gravity_up_time(const Params& prm, const SimulationState& s)
 // settle.window and settle.max_time + ramp.gravity_time): the bound for stop.end_time checks.
 double drop_on_wall_earliest_gravity_up_time(const Params& prm);
 
-// Scene::check of both wall scenes: a self-affine relief of at least one lattice spacing.
-std::vector<ParamError> drop_on_wall_check(const Params& prm);
+// Scene::check of the wall scenes: a self-affine relief of at least one lattice spacing; a height
+// map that reads (wall.height_map, errors naming the file and line) and, on a wall periodic along
+// x with PERIODIC_LENGTH_X (0: not periodic), whose period divides the wall's.
+std::vector<ParamError> drop_on_wall_check(const Params& prm, double periodic_length_x = 0.0);
 // The wall's roughness (wall.surface self_affine): wall_roughness_ratio (Wenzel's r),
 // wall_roughness_rms, wall_roughness_rms_lattice and the method; nothing for a flat wall.
 void drop_on_wall_wall_results(const SimulationState& s, RunResult& out);

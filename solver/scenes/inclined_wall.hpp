@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "solver/diagnostics.hpp"
+#include "solver/height_map.hpp"
 #include "solver/kernel.hpp"
 #include "solver/scene.hpp"
 #include "solver/scenes/drop_on_wall.hpp"
@@ -38,7 +39,8 @@ class InclinedWall : public Scene {
     auto d = drop_on_wall_parameters();
     d.push_back(D::real("inclination_deg", 40.0, 0.0, 90.0, "wall inclination alpha from the horizontal"));
     d.push_back(D::real("wall.length_h", 0.0, 0.0, 1e4,
-                        "period of the wall along the slope; 0 = 4 R + 10 h (the drop never meets itself)"));
+                        "period of the wall along the slope; 0 = 4 R + 10 h (the drop never meets itself), on a "
+                        "height map the least whole number of its periods from there"));
     d.push_back(D::real("stop.end_time", 3000.0, 0.0, 1e8, "simulated time at which the run stops"));
     d.push_back(
         D::real("stop.terminal_velocity_rel_tol", 0.02, 0.0, 1.0,
@@ -58,15 +60,16 @@ class InclinedWall : public Scene {
 
   void build(const Params& prm, SimulationState& s) const override { build_inclined(prm, s, nullptr); }
 
-  std::vector<ParamError> check(const Params& prm) const override { return drop_on_wall_check(prm); }
+  std::vector<ParamError> check(const Params& prm) const override {
+    return drop_on_wall_check(prm, wall_length(prm));
+  }
 
   void update_schedules(const Params& prm, SimulationState& s) const override { schedule(prm, s, {"droplet_height"}); }
 
  protected:
   // The drop on the periodic wall, with a second wall above it if UPPER is given (fracture).
   void build_inclined(const Params& prm, SimulationState& s, const UpperWall* upper) const {
-    const double r = drop_radius_for(prm);
-    const double len = prm.real("wall.length_h") > 0.0 ? prm.real("wall.length_h") : 4.0 * r + 10.0;
+    const double r = drop_radius_for(prm), len = wall_length(prm);
     // The drop must fit in one period with a kernel support to spare: otherwise it starts out
     // overlapping its own periodic image (and particles outside the periodic box).
     if (len < 2.0 * r + kernel_support) {
@@ -77,6 +80,23 @@ class InclinedWall : public Scene {
     }
     require_periodic_length(prm, "wall.length_h", len);
     build_drop_on_wall(prm, s, len, upper);
+  }
+
+  // The wall's period along the slope (before rounding up to lattice spacings): wall.length_h, or
+  // 4 R + 10 h, or on a height map the least whole number of its periods from there (rounded to
+  // the nearest lattice spacing, so that the lattice holds them to within half a spacing).
+  static double wall_length(const Params& prm) {
+    if (prm.real("wall.length_h") > 0.0) return prm.real("wall.length_h");
+    const double base = 4.0 * drop_radius_for(prm) + 10.0;
+    if (prm.choice("wall.surface") != "height_map" || prm.file("wall.height_map").empty()) return base;
+    try {
+      const double period = static_cast<double>(read_height_map(prm.file("wall.height_map")).nx) *
+                            prm.real("wall.height_map_spacing") * prm.real("wall.height_map_unit_h");
+      const double spacing = std::cbrt(1.0 / prm.real("fluid.density"));
+      return (std::round(std::ceil(base / period) * period / spacing) - 0.5) * spacing;
+    } catch (const HeightMapError&) {
+      return base;  // check() reports the file
+    }
   }
 
   // Gravity down the slope once the drop has settled by each of the samples SETTLE_COLUMNS.

@@ -89,24 +89,23 @@ TEST(Fracture, MatchedRoughWallsKeepTheLocalApertureAndShiftedOnesVaryIt) {
                                                    {"wall.surface", std::string("self_affine")},
                                                    {"wall.roughness_rms_h", 0.6},
                                                    {"wall.rolloff_h", 6.0}};
+  // The spread of the local gap (upper wall's lowest site − lower wall's top) over the columns.
+  auto gap_spread = [](const SimulationState& s) {
+    double lo = 1e300, hi = -1e300;
+    for (const auto& [k, c] : columns(s)) {
+      lo = std::min(lo, c.upper_bottom - c.lower_top);
+      hi = std::max(hi, c.upper_bottom - c.lower_top);
+    }
+    return hi - lo;
+  };
   SimulationState matched;
   build(rough, matched);
-  double lo = 1e300, hi = -1e300;
-  for (const auto& [k, c] : columns(matched)) {
-    lo = std::min(lo, c.upper_bottom - c.lower_top);
-    hi = std::max(hi, c.upper_bottom - c.lower_top);
-  }
-  EXPECT_NEAR(hi - lo, 0.0, 1e-9) << "a matched copy keeps the gap";
+  EXPECT_NEAR(gap_spread(matched), 0.0, 1e-9) << "a matched copy keeps the gap";
   auto shifted_values = rough;
   shifted_values["fracture.shift_h"] = 3.0;
   SimulationState shifted;
   build(shifted_values, shifted);
-  lo = 1e300, hi = -1e300;
-  for (const auto& [k, c] : columns(shifted)) {
-    lo = std::min(lo, c.upper_bottom - c.lower_top);
-    hi = std::max(hi, c.upper_bottom - c.lower_top);
-  }
-  EXPECT_GT(hi - lo, 2.0 * kSpacing) << "a shifted copy opens and closes the gap";
+  EXPECT_GT(gap_spread(shifted), 2.0 * kSpacing) << "a shifted copy opens and closes the gap";
   // The mean aperture is the same (a cyclic shift keeps the mean relief).
   EXPECT_NEAR(shifted.scene_state.at("aperture"), matched.scene_state.at("aperture"), 1e-9);
 }

@@ -1,0 +1,56 @@
+#include "solver/height_map.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace fracsph::solver {
+
+HeightMap read_height_map(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw HeightMapError(path + ": cannot be read (" + std::string(std::strerror(errno)) + ")");
+  HeightMap m;
+  std::string line;
+  for (long number = 1; std::getline(in, line); ++number) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::vector<double> row;
+    std::stringstream fields(line);
+    std::string field;
+    for (long k = 1; std::getline(fields, field, ','); ++k) {
+      const auto a = field.find_first_not_of(" \t\r"), b = field.find_last_not_of(" \t\r");
+      const std::string text = a == std::string::npos ? "" : field.substr(a, b - a + 1);
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
+        throw HeightMapError(path + ":" + std::to_string(number) + ": value " + std::to_string(k) + " '" + text +
+                             "' is not a finite number (heights are comma-separated numbers)");
+      row.push_back(v);
+    }
+    if (m.ny == 0) m.nx = static_cast<long>(row.size());
+    if (static_cast<long>(row.size()) != m.nx)
+      throw HeightMapError(path + ":" + std::to_string(number) + ": " + std::to_string(row.size()) +
+                           " values, the first row has " + std::to_string(m.nx) + " (every row must be as long)");
+    m.h.insert(m.h.end(), row.begin(), row.end());
+    ++m.ny;
+  }
+  if (m.nx < 2 || m.ny < 2)
+    throw HeightMapError(path + ": " + std::to_string(m.ny) + " rows of " + std::to_string(m.nx) +
+                         " values; a height map needs at least 2 rows of 2");
+  return m;
+}
+
+double height_at(const HeightMap& m, double x, double y) {
+  const double fx = std::floor(x), fy = std::floor(y), tx = x - fx, ty = y - fy;
+  auto at = [&](double i, double j) {
+    const long a = ((static_cast<long>(i) % m.nx) + m.nx) % m.nx, b = ((static_cast<long>(j) % m.ny) + m.ny) % m.ny;
+    return m.h[static_cast<std::size_t>(b * m.nx + a)];
+  };
+  return (1 - tx) * (1 - ty) * at(fx, fy) + tx * (1 - ty) * at(fx + 1, fy) + (1 - tx) * ty * at(fx, fy + 1) +
+         tx * ty * at(fx + 1, fy + 1);
+}
+
+}  // namespace fracsph::solver
