@@ -9,12 +9,12 @@
 
 using namespace fracsph::solver;
 
-// Disabled: not met. Measured on physics version 4 (2026-12-21, `fracsph simulate`, one thread,
-// 229 s): R = 3 h between flat walls 5.30 h apart (18 spacings), s_fs = 0.03, no gravity,
-// settled at t = 250, averaged over t = 700–900: bridge_pressure 0.0619 ± 0.0047 against
-// Young–Laplace 0.0743 (waist 2.35 h, contact radius 2.79 h, σ = 0.246): −17%. With σ of a
-// zero-gravity drop of the bridge's size (0.229 at R = 3 h) −10.5%. The wetted areas still
-// trade between the walls after settling (19–26 h² each), so the shape wanders by ±5%.
+// Disabled: not met. Measured on physics version 4 (2026-12-21, `fracsph simulate` of
+// studies/scenes/capillary-bridge.yaml, the same keys, one thread, 329 s): R = 3 h between flat
+// walls 5.30 h apart (18 spacings), s_fs = 0.03, no gravity, settled at t = 628, averaged over
+// t = 700–900: bridge_pressure 0.0900 ± 0.0006 against Young–Laplace 0.0802 (waist 2.49 h,
+// contact radius 2.76 h, σ = 0.246): +12%. With σ of a zero-gravity drop of the bridge's size
+// (0.229 at R = 3 h) +20%; the sampling sphere's radius is 1.3 h.
 TEST(CapillaryBridge, DISABLED_StaticBridgePressureWithinTenPercentOfYoungLaplace) {
   const RunResult r = run_scene({"fracture",
                                  {{"droplet_radius_h", 3.0},
