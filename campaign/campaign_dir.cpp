@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "campaign/store.hpp"
+#include "solver/version.hpp"
 
 namespace fs = std::filesystem;
 
@@ -43,6 +44,10 @@ std::string study_refusal(Store &store, const Study &study, const std::string &d
     return "the campaign in " + dir + " is study '" + rec->name + "', not '" + study.name + "'";
   if (const auto sp = store.meta("series_points"); sp && *sp != std::to_string(study.series_points))
     return "series_points changed from " + *sp + " to " + std::to_string(study.series_points);
+  // Job identities hold the physics version: a campaign of another one shares no job with this.
+  if (const auto pv = store.meta("physics_version"); pv && *pv != std::to_string(fracsph::physics_version))
+    return "the campaign in " + dir + " was run on physics version " + *pv + " and this fracsph is version " +
+           std::to_string(fracsph::physics_version) + " (its results differ, so every job would run again)";
   std::set<std::string> now_ids;
   for (const auto &j : study.jobs) now_ids.insert(j.id);
   // The runs only: set-up jobs are the engine's (their ids hash resolved values, which a new

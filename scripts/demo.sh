@@ -8,7 +8,9 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh build
 dir=campaigns/quick-demo
-build/fracsph run studies/quick-demo.yaml -j "$(nproc)" --dir "$dir"
+# --new: the demo always runs afresh (an earlier one, of any physics version, is kept in a
+# previous-* folder beside it).
+build/fracsph run studies/quick-demo.yaml -j "$(nproc)" --dir "$dir" --new
 build/fracsph fit "$dir"
 build/fracsph report "$dir"
 build/fracsph status "$dir"
