@@ -121,9 +121,9 @@ std::string job_canonical_text(const std::string& scene, const std::map<std::str
           std::get<std::string>(it->second).empty())
         continue;
       std::ifstream in(std::get<std::string>(it->second), std::ios::binary);
-      const std::string content = in.is_open() ? std::string((std::istreambuf_iterator<char>(in)),
-                                                             std::istreambuf_iterator<char>())
-                                               : std::string();
+      const std::string content =
+          in.is_open() ? std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>())
+                       : std::string();
       s += d.key + ".content=" + (in.is_open() ? sha256_hex(content) : std::string("unreadable")) + "\n";
     }
   return s;

@@ -154,23 +154,24 @@ std::vector<ParamError> drop_on_wall_check(const Params& prm, double periodic_le
   if (prm.choice("wall.surface") == "height_map") {
     const std::string& path = prm.file("wall.height_map");
     if (path.empty()) {
-      errors.push_back({"wall.height_map", "'wall.height_map' must name a file (a CSV grid of heights) with "
-                                           "wall.surface height_map"});
+      errors.push_back({"wall.height_map",
+                        "'wall.height_map' must name a file (a CSV grid of heights) with "
+                        "wall.surface height_map"});
       return errors;
     }
     try {
       const HeightMap map = read_height_map(path);
       const double spacing = std::cbrt(1.0 / prm.real("fluid.density"));
-      const double period = static_cast<double>(map.nx) * prm.real("wall.height_map_spacing") *
-                            prm.real("wall.height_map_unit_h");
+      const double period =
+          static_cast<double>(map.nx) * prm.real("wall.height_map_spacing") * prm.real("wall.height_map_unit_h");
       if (periodic_length_x > 0.0) {
         // The wall as built (whole lattice spacings) must hold whole periods of the map.
         const double len = std::ceil(periodic_length_x / spacing) * spacing, k = std::round(len / period);
         if (k < 1.0 || std::abs(len - k * period) > 0.5 * spacing)
           errors.push_back({"wall.height_map",
                             "'wall.height_map' " + path + ": its period along the slope, " + std::to_string(map.nx) +
-                                " values x wall.height_map_spacing x wall.height_map_unit_h = " + format_number(period) +
-                                " h, must divide the wall's period " + format_number(len) +
+                                " values x wall.height_map_spacing x wall.height_map_unit_h = " +
+                                format_number(period) + " h, must divide the wall's period " + format_number(len) +
                                 " h (wall.length_h, in whole lattice spacings) to within half a spacing; set "
                                 "wall.length_h to a whole multiple of it"});
       }
@@ -249,8 +250,8 @@ void clip_fluid_below(Particles& p, const FlatWall& w, const std::vector<long>& 
     for (const auto& [a, da] : ax)
       for (const auto& [b, db] : ay)
         if (b >= 0 && b < ny)
-          ceiling = std::min(ceiling, bottom[static_cast<std::size_t>(((a % nx + nx) % nx) * ny + b)] -
-                                          std::min(da, db));
+          ceiling =
+              std::min(ceiling, bottom[static_cast<std::size_t>(((a % nx + nx) % nx) * ny + b)] - std::min(da, db));
     if (p.z[i] <= w.z_top + static_cast<double>(ceiling) * w.spacing + 1e-9 * w.spacing) {
       kx.push_back(p.x[i]);
       ky.push_back(p.y[i]);
@@ -263,8 +264,7 @@ void clip_fluid_below(Particles& p, const FlatWall& w, const std::vector<long>& 
 }
 }  // namespace
 
-DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double periodic_length_x,
-                              const UpperWall* upper) {
+DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double periodic_length_x, const UpperWall* upper) {
   DropOnWall d;
   const double spacing = s.time_step.spacing;
   d.radius = drop_radius_for(prm);

@@ -134,7 +134,8 @@ class Fracture final : public InclinedWall {
     const NeighborList& nl = s.neighbors;
     const std::size_t nf = p.n_fluid();
     const double sp = s.time_step.spacing, lower = s.scene_state.at("wall_surface");
-    const double gap = s.scene_state.at("aperture"), mid = lower + 0.5 * gap, contact2 = std::pow(kContactSpacings * sp, 2);
+    const double gap = s.scene_state.at("aperture"), mid = lower + 0.5 * gap,
+                 contact2 = std::pow(kContactSpacings * sp, 2);
     const auto first_upper = static_cast<std::int64_t>(s.scene_state.at("upper_wall_first_id"));
     std::size_t wet_lower = 0, wet_upper = 0, in_mid = 0;
     double mid_rho = 0.0, cy = 0.0;

@@ -46,8 +46,9 @@ class InclinedWall : public Scene {
         D::real("stop.terminal_velocity_rel_tol", 0.02, 0.0, 1.0,
                 "stop once the fitted terminal velocity is known to this relative tolerance and the drop is steady "
                 "(velocity_last within 0.9 of it) (0 = off)"));
-    d.push_back(D::real("measure.front_quantile", 0.99, 0.5, 1.0,
-                        "front = this quantile of the fluid positions along the slope (one stray particle does not move it)"));
+    d.push_back(
+        D::real("measure.front_quantile", 0.99, 0.5, 1.0,
+                "front = this quantile of the fluid positions along the slope (one stray particle does not move it)"));
     d.push_back(D::real("measure.min_fit_time", 300.0, 10.0, 1e6,
                         "sliding time at full gravity before the terminal velocity is fitted"));
     d.push_back(D::real("measure.convergence_lag", 100.0, 1.0, 1e6,
@@ -60,9 +61,7 @@ class InclinedWall : public Scene {
 
   void build(const Params& prm, SimulationState& s) const override { build_inclined(prm, s, nullptr); }
 
-  std::vector<ParamError> check(const Params& prm) const override {
-    return drop_on_wall_check(prm, wall_length(prm));
-  }
+  std::vector<ParamError> check(const Params& prm) const override { return drop_on_wall_check(prm, wall_length(prm)); }
 
   void update_schedules(const Params& prm, SimulationState& s) const override { schedule(prm, s, {"droplet_height"}); }
 
@@ -107,10 +106,17 @@ class InclinedWall : public Scene {
   }
 
  public:
-
   std::vector<std::string> sample_columns() const override {
-    return {"s_fs",          "gravity",          "front_x",           "centre_x",           "rear_x",
-            "droplet_height", "base_length",      "contact_angle_cap_deg", "contact_angle_fit_deg", "below_wall",
+    return {"s_fs",
+            "gravity",
+            "front_x",
+            "centre_x",
+            "rear_x",
+            "droplet_height",
+            "base_length",
+            "contact_angle_cap_deg",
+            "contact_angle_fit_deg",
+            "below_wall",
             "film_fraction"};
   }
 
@@ -204,10 +210,10 @@ class InclinedWall : public Scene {
     out.scalars["supersonic_fit"] = sv.supersonic_fit ? 1.0 : 0.0;
     out.texts["steady_reason"] = sv.reason;
     out.scalars["centre_of_mass_velocity"] = com.slope;
-    out.scalars["capillary_number"] = mu * v / sigma;                           // Ca = μ v / σ
-    out.scalars["bond_number"] = prm.real("bond");                              // eq. (8)
+    out.scalars["capillary_number"] = mu * v / sigma;  // Ca = μ v / σ
+    out.scalars["bond_number"] = prm.real("bond");     // eq. (8)
     out.scalars["bond_sin_alpha"] = prm.real("bond") * std::sin(alpha);
-    out.scalars["reynolds_number"] = rho * v * std::cbrt(volume) / mu;          // eq. (11)
+    out.scalars["reynolds_number"] = rho * v * std::cbrt(volume) / mu;  // eq. (11)
     if (prm.real("bond") * std::sin(alpha) > 0.0)
       out.scalars["ca_over_bo_sin_alpha"] = mu * v / sigma / (prm.real("bond") * std::sin(alpha));
     out.scalars["gravity"] = drop_on_wall_gravity(prm, s);
@@ -220,7 +226,8 @@ class InclinedWall : public Scene {
     out.scalars["droplet_height"] = window_mean(s.series, "droplet_height", s.time - window, s.time);
     out.scalars["base_length"] = window_mean(s.series, "base_length", s.time - window, s.time);
     out.scalars["film_fraction"] = window_mean(s.series, "film_fraction", s.time - window, s.time);
-    out.scalars["fluid_below_wall"] = s.series.rows.empty() ? 0.0 : s.series.rows.back()[static_cast<std::size_t>(s.series.column("below_wall"))];
+    out.scalars["fluid_below_wall"] =
+        s.series.rows.empty() ? 0.0 : s.series.rows.back()[static_cast<std::size_t>(s.series.column("below_wall"))];
     out.texts["front_velocity_method"] =
         "front = measure.front_quantile of the unwrapped fluid x along the slope; velocity_last (= front_velocity, "
         "what capillary_number and reynolds_number use) = least-squares slope of the front over the last "

@@ -15,11 +15,11 @@ const Scene& couette_flow_scene();
 const Scene& fracture_scene();
 
 const std::vector<const Scene*>& scene_registry() {
-  static const std::vector<const Scene*> scenes = {
-      &zero_gravity_droplet_scene(), &test_fast_scene(),     &test_fault_scene(),
-      &sessile_droplet_scene(),      &inclined_wall_scene(), &poiseuille_channel_scene(),
-      &nusselt_film_scene(),         &shear_wave_scene(),    &couette_flow_scene(),
-      &fracture_scene()};
+  static const std::vector<const Scene*> scenes = {&zero_gravity_droplet_scene(), &test_fast_scene(),
+                                                   &test_fault_scene(),           &sessile_droplet_scene(),
+                                                   &inclined_wall_scene(),        &poiseuille_channel_scene(),
+                                                   &nusselt_film_scene(),         &shear_wave_scene(),
+                                                   &couette_flow_scene(),         &fracture_scene()};
   return scenes;
 }
 

@@ -163,10 +163,14 @@ TEST(Fracture, WallsThatWouldTouchAreRefusedNamingTheAperture) {
 
 TEST(Fracture, AShortRunReportsTheBridgeOnBothWallsAndAFreeDropOnOne) {
   // A short set-up (damped 5, settle window 5): enough for the wetted areas, not for physics.
-  const std::map<std::string, ParamValue> quick = {{"droplet_radius_h", 1.5},   {"relax.time", 5.0},
-                                                   {"ramp.s_fs_time", 5.0},     {"settle.window", 5.0},
-                                                   {"ramp.gravity_time", 5.0},  {"stop.end_time", 30.0},
-                                                   {"bond", 0.5},               {"inclination_deg", 0.0},
+  const std::map<std::string, ParamValue> quick = {{"droplet_radius_h", 1.5},
+                                                   {"relax.time", 5.0},
+                                                   {"ramp.s_fs_time", 5.0},
+                                                   {"settle.window", 5.0},
+                                                   {"ramp.gravity_time", 5.0},
+                                                   {"stop.end_time", 30.0},
+                                                   {"bond", 0.5},
+                                                   {"inclination_deg", 0.0},
                                                    {"measure.last_velocity_window", 10.0}};
   auto bridge = quick;
   bridge["fracture.aperture_h"] = 2.4;
@@ -194,8 +198,8 @@ TEST(Fracture, AnUnwrappedCoordinateManyPeriodsOutWrapsIntoTheBox) {
   // still land in the box (Periodicity::wrap takes off one period only).
   Periodicity box;
   box.set(0, -5.0, 10.0);
-  for (const auto& [v, want] : {std::pair{3.0, 3.0}, std::pair{17.0, -3.0}, std::pair{123.5, 3.5},
-                                std::pair{-26.0, 4.0}, std::pair{5.0, -5.0}})
+  for (const auto& [v, want] :
+       {std::pair{3.0, 3.0}, std::pair{17.0, -3.0}, std::pair{123.5, 3.5}, std::pair{-26.0, 4.0}, std::pair{5.0, -5.0}})
     EXPECT_NEAR(box.wrap_any(0, v), want, 1e-12) << v;
   EXPECT_EQ(box.wrap_any(1, 123.5), 123.5);  // not periodic
 }

@@ -94,13 +94,14 @@ TEST(HeightMap, AWallsColumnTopsFollowTheMapAndAPeriodThatDoesNotFitIsRefused) {
   const double period = 60.0 * kSpacing;
   std::string csv;
   for (int j = 0; j < 2; ++j)
-    for (int i = 0; i < 40; ++i) csv += std::to_string(std::sin(2.0 * std::numbers::pi * i / 40.0)) + (i < 39 ? "," : "\n");
+    for (int i = 0; i < 40; ++i)
+      csv += std::to_string(std::sin(2.0 * std::numbers::pi * i / 40.0)) + (i < 39 ? "," : "\n");
   const std::string map = write(d / "sine.csv", csv);
   const std::map<std::string, ParamValue> values = {{"droplet_radius_h", 1.5},
-                                                   {"wall.surface", std::string("height_map")},
-                                                   {"wall.height_map", map},
-                                                   {"wall.height_map_spacing", period / 40.0},
-                                                   {"wall.length_h", period - 0.5 * kSpacing}};
+                                                    {"wall.surface", std::string("height_map")},
+                                                    {"wall.height_map", map},
+                                                    {"wall.height_map_spacing", period / 40.0},
+                                                    {"wall.length_h", period - 0.5 * kSpacing}};
   Params prm;
   ASSERT_TRUE(resolve_params(scene_parameters("inclined_wall"), values, prm).empty());
   EXPECT_TRUE(check_scene_params("inclined_wall", prm).empty());
@@ -119,7 +120,8 @@ TEST(HeightMap, AWallsColumnTopsFollowTheMapAndAPeriodThatDoesNotFitIsRefused) {
   for (const auto& [k, z] : top) {
     const double u = (0.5 * k * kSpacing - x0) / period;  // of the period, from the wall's corner
     // The nearest site to the (bilinearly interpolated: ≤ 0.003 off) sine.
-    EXPECT_NEAR(z, std::sin(2.0 * std::numbers::pi * u), 0.5 * kSpacing + 0.005) << "column at x = " << 0.5 * k * kSpacing;
+    EXPECT_NEAR(z, std::sin(2.0 * std::numbers::pi * u), 0.5 * kSpacing + 0.005)
+        << "column at x = " << 0.5 * k * kSpacing;
     highest = std::max(highest, z);
     lowest = std::min(lowest, z);
   }

@@ -117,7 +117,8 @@ TEST(Settle, SettleDampingActsFromRelaxTimeUntilTheSettleTimeOnly) {
                     .empty());
     SimulationState s;
     s.scene_state["volume"] = 1.0;
-    for (const auto& [t, want] : {std::pair{0.0, 0.3}, std::pair{9.9, 0.3}, std::pair{10.0, 0.07}, std::pair{50.0, 0.07}}) {
+    for (const auto& [t, want] :
+         {std::pair{0.0, 0.3}, std::pair{9.9, 0.3}, std::pair{10.0, 0.07}, std::pair{50.0, 0.07}}) {
       s.time = t;
       scene->update_schedules(prm, s);
       EXPECT_EQ(s.damping, want) << name << " at t = " << t;
