@@ -101,7 +101,11 @@ int run_campaign(const RunArgs& a) {
       }
     }
     Store store(db_path);
-    if (!t.target_is_dir) write_file_atomically((fs::path(dir) / study_copy_name(study_path)).string(), study.text);
+    if (!t.target_is_dir) {
+      write_file_atomically((fs::path(dir) / study_copy_name(study_path)).string(), study.text);
+      write_file_atomically((fs::path(dir) / kStudySourceName).string(),
+                            fs::absolute(study_path).parent_path().lexically_normal().string() + "\n");
+    }
     store.add_study_version(study);
     const std::size_t added = store.insert_jobs(study);
     store.set_meta("physics_version", std::to_string(physics_version));

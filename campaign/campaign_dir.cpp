@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <stdexcept>
 
@@ -62,6 +63,13 @@ std::string study_refusal(Store &store, const Study &study, const std::string &d
   return {};
 }
 
+std::string study_source_dir(const std::string &dir) {
+  std::ifstream source(fs::path(dir) / kStudySourceName);
+  std::string line;
+  std::getline(source, line);
+  return line;
+}
+
 CampaignTarget resolve_campaign_target(const std::string &target, const std::string &dir, bool allow_large) {
   CampaignTarget t;
   t.dir = dir;
@@ -80,7 +88,8 @@ CampaignTarget resolve_campaign_target(const std::string &target, const std::str
   } else {
     t.study_path = target;
   }
-  t.study = load_study(t.study_path, StudyOptions{allow_large, kDefaultMaxJobs});
+  StudyOptions options{allow_large, kDefaultMaxJobs, t.target_is_dir ? study_source_dir(target) : std::string()};
+  t.study = load_study(t.study_path, options);
   if (t.dir.empty()) t.dir = "campaigns/" + t.study.name;
   return t;
 }

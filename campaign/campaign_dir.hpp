@@ -14,6 +14,11 @@ inline constexpr const char *kCampaignDbName = "campaign.db";
 
 // "study.json" for a JSON study, else "study.yaml".
 std::string study_copy_name(const std::string &study_path);
+// Beside the study copy: the absolute directory of the study file the campaign was started from,
+// against which the copy's relative file paths (height maps) resolve when the campaign resumes.
+inline constexpr const char *kStudySourceName = "study.source";
+// That directory for the campaign in DIR ("" when it has none: started before it was kept).
+std::string study_source_dir(const std::string &dir);
 // DIR/study.yaml or DIR/study.json, whichever exists; empty if neither.
 std::string find_study_copy(const std::string &dir);
 

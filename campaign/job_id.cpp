@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <set>
 
 #include "solver/scene.hpp"
 #include "solver/simulation.hpp"
@@ -111,21 +112,24 @@ std::string canonical_value_text(const solver::ParamValue& v) {
 
 std::string job_canonical_text(const std::string& scene, const std::map<std::string, solver::ParamValue>& values,
                                int physics_version) {
-  std::string s = "scene=" + scene + "\nphysics_version=" + std::to_string(physics_version) + "\n";
-  for (const auto& [k, v] : values) s += k + "=" + canonical_value_text(v) + "\n";
-  // A file key's content is part of the job: another map under the same name is another job.
+  // A file key (solver::ParamType::File) is its file's content, not its path: another map under
+  // the same name is another job, and the same map named from another directory the same job.
+  std::set<std::string> files;
   if (solver::find_scene(scene))
-    for (const auto& d : solver::scene_parameters(scene)) {
-      const auto it = values.find(d.key);
-      if (d.type != solver::ParamType::File || it == values.end() || !std::holds_alternative<std::string>(it->second) ||
-          std::get<std::string>(it->second).empty())
-        continue;
-      std::ifstream in(std::get<std::string>(it->second), std::ios::binary);
-      const std::string content =
-          in.is_open() ? std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>())
-                       : std::string();
-      s += d.key + ".content=" + (in.is_open() ? sha256_hex(content) : std::string("unreadable")) + "\n";
+    for (const auto& d : solver::scene_parameters(scene))
+      if (d.type == solver::ParamType::File) files.insert(d.key);
+  std::string s = "scene=" + scene + "\nphysics_version=" + std::to_string(physics_version) + "\n";
+  for (const auto& [k, v] : values) {
+    if (files.count(k) && std::holds_alternative<std::string>(v) && !std::get<std::string>(v).empty()) {
+      std::ifstream in(std::get<std::string>(v), std::ios::binary);
+      s += k + "=content:" +
+           (in.is_open() ? sha256_hex(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()))
+                         : "unreadable " + canonical_value_text(v)) +
+           "\n";
+      continue;
     }
+    s += k + "=" + canonical_value_text(v) + "\n";
+  }
   return s;
 }
 

@@ -242,7 +242,6 @@ solver::SceneSpec scene_spec_from_document(const Document& doc, const std::vecto
     if (const auto decls = declarations(scene, problems)) validate(*decls, flat, problems);
   }
   if (!problems.empty()) throw InputError(problems.in_file_order());
-  resolve_file_paths(scene, flat.values, doc.path);
   return solver::SceneSpec{scene, flat.values};
 }
 
@@ -255,10 +254,15 @@ void resolve_file_paths(const std::string& scene, std::map<std::string, solver::
     const auto it = values.find(d.key);
     if (it == values.end() || !std::holds_alternative<std::string>(it->second)) continue;
     const std::string& v = std::get<std::string>(it->second);
-    if (!v.empty() && std::filesystem::path(v).is_relative()) it->second = (dir / v).lexically_normal().string();
+    if (!v.empty() && std::filesystem::path(v).is_relative())
+      it->second = std::filesystem::absolute(dir / v).lexically_normal().string();
   }
 }
 
-solver::SceneSpec load_scene_file(const std::string& path) { return scene_spec_from_document(load_document(path)); }
+solver::SceneSpec load_scene_file(const std::string& path) {
+  solver::SceneSpec spec = scene_spec_from_document(load_document(path));
+  resolve_file_paths(spec.scene, spec.values, path);
+  return spec;
+}
 
 }  // namespace fracsph::campaign

@@ -27,11 +27,13 @@ solver::SceneSpec scene_spec_from_document(const Document& doc,
 
 // Values of file keys (solver::ParamType::File) given as relative paths are taken relative to
 // the directory of the document that gives them (DOCUMENT_PATH; "" leaves them to the working
-// directory), so a study finds its height maps wherever it is run from. Idempotent.
+// directory) and made absolute, so a study finds its height maps wherever it is run from, and a
+// second pass changes nothing. (A job's identity holds the file's content, not its path:
+// job_canonical_text.)
 void resolve_file_paths(const std::string& scene, std::map<std::string, solver::ParamValue>& values,
                         const std::string& document_path);
 
-// load_document(path) followed by scene_spec_from_document.
+// load_document(path) followed by scene_spec_from_document, its file keys resolved against PATH.
 solver::SceneSpec load_scene_file(const std::string& path);
 
 // A run whose stop.end_time is not past the end of its scene's set-up (relax.time, and the

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <set>
@@ -344,7 +345,10 @@ void expand(Checker& c, const std::vector<solver::ParamDecl>& decls, Study& stud
         pointer_of[a.key] = a.value_pointers[idx[f]];
         point += (point.empty() ? "" : ", ") + a.key + "=" + value_text(a.values[idx[f]]);
       }
-    resolve_file_paths(job.spec.scene, job.spec.values, c.doc().path);
+    resolve_file_paths(job.spec.scene, job.spec.values,
+                       c.options().files_relative_to.empty()
+                           ? c.doc().path
+                           : (std::filesystem::path(c.options().files_relative_to) / "study").string());
     solver::Params resolved;
     const auto errors = solver::resolve_params(decls, job.spec.values, resolved);
     if (!errors.empty()) {

@@ -43,6 +43,9 @@ inline constexpr std::size_t kMaxAxisValues = 1000000;
 struct StudyOptions {
   bool allow_large = false;
   std::size_t max_jobs = kDefaultMaxJobs;
+  // The directory relative file paths (height maps) are taken from; "" = the study file's. A
+  // campaign's copy of its study takes them from the original's (campaign_dir.hpp: kStudySourceName).
+  std::string files_relative_to;
 };
 
 struct GridAxis {

@@ -63,6 +63,9 @@ int simulate(const SimulateArgs& a) {
       throw InputError(msgs);
     }
     if (auto why = end_time_before_setup(spec.scene, check)) throw InputError({a.scene_file + ": " + *why});
+    // Errors between keys (a height map that does not read, a relief below the lattice spacing).
+    if (const auto between = solver::check_scene_params(spec.scene, check); !between.empty())
+      throw solver::InvalidParameters(between);
   } catch (const InputError& e) {
     std::cerr << "fracsph: error: " << e.what() << "\n";
     return kExitBadInput;

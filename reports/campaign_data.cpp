@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "campaign/campaign_dir.hpp"
 #include "campaign/store.hpp"
 #include "solver/simulation.hpp"
 
@@ -59,7 +60,8 @@ CampaignData load_campaign(const std::string& dir) {
   if (study_path.empty()) throw std::runtime_error(dir + ": no study.yaml or study.json");
   // The stored copy is the one the campaign was started with; a study that no longer parses
   // (an older fracsph wrote it) is an InputError naming the file.
-  c.study = campaign::load_study(study_path, campaign::StudyOptions{true, campaign::kHardMaxJobs});
+  c.study = campaign::load_study(study_path,
+                                 campaign::StudyOptions{true, campaign::kHardMaxJobs, campaign::study_source_dir(dir)});
 
   campaign::Store store(db_path.string(), /*read_only=*/true);
   auto& db = store.db();

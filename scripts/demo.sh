@@ -9,7 +9,7 @@ scripts/install-deps.sh
 scripts/build.sh build
 dir=campaigns/quick-demo
 # --new: the demo always runs afresh (an earlier one, of any physics version, is kept in a
-# previous-* folder beside it).
+# previous-* folder inside it).
 build/fracsph run studies/quick-demo.yaml -j "$(nproc)" --dir "$dir" --new
 build/fracsph fit "$dir"
 build/fracsph report "$dir"

@@ -4,17 +4,27 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace fracsph::solver {
 
 HeightMap read_height_map(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw HeightMapError(path + ": cannot be read (" +
+                         (ec ? ec.message() : std::filesystem::exists(path) ? "not a regular file" : "no such file") +
+                         ")");
+  if (const auto size = std::filesystem::file_size(path, ec); !ec && size > kMaxHeightMapBytes)
+    throw HeightMapError(path + ": " + std::to_string(size) + " bytes, more than a height map may be (" +
+                         std::to_string(kMaxHeightMapBytes) + ")");
   std::ifstream in(path);
   if (!in) throw HeightMapError(path + ": cannot be read (" + std::string(std::strerror(errno)) + ")");
   HeightMap m;
   std::string line;
   for (long number = 1; std::getline(in, line); ++number) {
+    if (number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a UTF-8 byte-order mark
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
     std::vector<double> row;

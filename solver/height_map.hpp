@@ -20,8 +20,11 @@ struct HeightMap {
   std::vector<double> h;  // row-major: h[j * nx + i], in the file's unit
 };
 
-// Reads PATH: comma-separated finite numbers, every row as long as the first, at least 2 × 2;
-// blank lines and lines starting with '#' are skipped. Throws HeightMapError.
+inline constexpr unsigned long long kMaxHeightMapBytes = 64ull * 1024 * 1024;
+
+// Reads PATH, a regular file of at most kMaxHeightMapBytes: comma-separated finite numbers, every
+// row as long as the first, at least 2 × 2; blank lines and lines starting with '#' are skipped.
+// Throws HeightMapError.
 HeightMap read_height_map(const std::string& path);
 
 // The height at (x, y), in the map's unit, with x and y in units of its cell: bilinear between

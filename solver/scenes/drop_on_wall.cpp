@@ -117,8 +117,10 @@ std::vector<double> wall_surface_heights(const Params& prm, const FlatWall& w, l
   double mean = 0.0;
   for (long i = 0; i < nx; ++i)
     for (long j = 0; j < ny; ++j) {
-      // Columns from the wall's corner, so a periodic wall sees the map's period.
-      const double x = (static_cast<double>(i) + 0.5) * w.spacing, y = (static_cast<double>(j) + 0.5) * w.spacing;
+      // At the columns' own positions: the map's origin under the drop's axis whatever the wall's
+      // footprint (a periodic wall holds whole periods, so it stays periodic).
+      const double x = w.x0 + (static_cast<double>(i) + 0.5) * w.spacing;
+      const double y = w.y0 + (static_cast<double>(j) + 0.5) * w.spacing;
       h.push_back(height_at(map, x / cell, y / cell) * prm.real("wall.height_map_unit_h"));
       mean += h.back() / static_cast<double>(nx * ny);
     }
@@ -164,7 +166,12 @@ std::vector<ParamError> drop_on_wall_check(const Params& prm, double periodic_le
       const double spacing = std::cbrt(1.0 / prm.real("fluid.density"));
       const double period =
           static_cast<double>(map.nx) * prm.real("wall.height_map_spacing") * prm.real("wall.height_map_unit_h");
-      if (periodic_length_x > 0.0) {
+      if (periodic_length_x > 1e4)
+        errors.push_back({"wall.height_map", "'wall.height_map' " + path + ": the wall would be " +
+                                                 format_number(periodic_length_x) +
+                                                 " h long to hold whole periods of the map (at most 1e4); lower "
+                                                 "wall.height_map_spacing or wall.height_map_unit_h"});
+      else if (periodic_length_x > 0.0) {
         // The wall as built (whole lattice spacings) must hold whole periods of the map.
         const double len = std::ceil(periodic_length_x / spacing) * spacing, k = std::round(len / period);
         if (k < 1.0 || std::abs(len - k * period) > 0.5 * spacing)

@@ -117,7 +117,8 @@ class Fracture final : public InclinedWall {
         "bridge_pressure: virial pressure of eq. (7) (pair forces and the long-range attraction, fluid pairs) in a "
         "sphere at mid-gap on the drop's axis, radius min(waist, b/2) - measure.virial_depth, NaN where below h/2 or "
         "crossing the periodic end; bridge_laplace_pressure = fluid.surface_tension (1/w - 2 (a - w) / ((b/2)^2 + "
-        "(a - w)^2)): waist radius w from the fluid in the mid-gap layer (area from its count and density), contact "
+        "(a - w)^2)): waist radius w from the fluid in the two lattice layers at mid-gap (area from its count and "
+        "density), contact "
         "radius a from the mean wetted area, b = fracture_aperture";
   }
 

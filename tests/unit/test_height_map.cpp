@@ -13,6 +13,7 @@
 
 #include "campaign/job_id.hpp"
 #include "campaign/scene_file.hpp"
+#include "campaign/study.hpp"
 #include "solver/height_map.hpp"
 #include "solver/rough_surface.hpp"
 #include "solver/scene.hpp"
@@ -115,10 +116,9 @@ TEST(HeightMap, AWallsColumnTopsFollowTheMapAndAPeriodThatDoesNotFitIsRefused) {
     top[k] = top.count(k) ? std::max(top[k], p.z[i]) : p.z[i];
   }
   ASSERT_EQ(top.size(), 60u);
-  const double x0 = -0.5 * 60.0 * kSpacing;
   double highest = -1e9, lowest = 1e9;
   for (const auto& [k, z] : top) {
-    const double u = (0.5 * k * kSpacing - x0) / period;  // of the period, from the wall's corner
+    const double u = 0.5 * k * kSpacing / period;  // of the period: the map's origin is the drop's axis
     // The nearest site to the (bilinearly interpolated: ≤ 0.003 off) sine.
     EXPECT_NEAR(z, std::sin(2.0 * std::numbers::pi * u), 0.5 * kSpacing + 0.005)
         << "column at x = " << 0.5 * k * kSpacing;
@@ -135,12 +135,18 @@ TEST(HeightMap, AWallsColumnTopsFollowTheMapAndAPeriodThatDoesNotFitIsRefused) {
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].key, "wall.height_map");
   EXPECT_NE(errors[0].message.find("must divide the wall's period"), std::string::npos) << errors[0].message;
-  // The default period adopts the map's: whole periods from 4 R + 10 h on.
+  // The default period adopts the map's: whole periods from 4 R + 10 h on (R = 2: 18 h, just over
+  // one period of 17.66 h, so two), to within half a lattice spacing.
   auto automatic = values;
   automatic.erase("wall.length_h");
+  automatic["droplet_radius_h"] = 2.0;
   Params fits;
   ASSERT_TRUE(resolve_params(scene_parameters("inclined_wall"), automatic, fits).empty());
   EXPECT_TRUE(check_scene_params("inclined_wall", fits).empty());
+  SimulationState wide;
+  wide.time_step.spacing = kSpacing;
+  find_scene("inclined_wall")->build(fits, wide);
+  EXPECT_NEAR(wide.neighbors.box.length[0], 2.0 * period, 0.5 * kSpacing);
   fs::remove_all(d);
 }
 
@@ -153,9 +159,44 @@ TEST(HeightMap, TheMapsContentIsPartOfTheJobAndItsPathIsTheStudys) {
   fracsph::campaign::resolve_file_paths("sessile_droplet", values, (d / "study.yaml").string());
   EXPECT_EQ(std::get<std::string>(values.at("wall.height_map")), (d / "maps" / "m.csv").string());
   const std::string before = fracsph::campaign::job_id("sessile_droplet", values);
-  EXPECT_EQ(fracsph::campaign::job_id("sessile_droplet", values), before);
+  // The same content elsewhere is the same job (the identity holds the content, not the path).
+  auto copy = values;
+  copy["wall.height_map"] = write(d / "copy.csv", "0,1\n1,0\n");
+  EXPECT_EQ(fracsph::campaign::job_id("sessile_droplet", copy), before);
   write(d / "maps" / "m.csv", "0,2\n1,0\n");
   EXPECT_NE(fracsph::campaign::job_id("sessile_droplet", values), before) << "another map under the same name";
+  fs::remove_all(d);
+}
+
+TEST(HeightMap, AStudyNamingItsMapRelativelyRunsFromAnywhereAndResumesFromItsCampaign) {
+  // The map in the study's base values, the study given by a relative path: the job must read
+  // the map beside the study, once resolved (not twice), and the campaign resume from its folder.
+  const fs::path d = fracsph::testing::scratch_dir("fracsph_map", "relative");
+  fs::create_directories(d / "sub" / "maps");
+  write(d / "sub" / "maps" / "m.csv", "0,0.6,0\n0.3,0,-0.6\n");
+  write(d / "sub" / "s.yaml",
+        "study: mapped\nscene: sessile_droplet\ndroplet_radius_h: 1.2\n"
+        "wall: {surface: height_map, height_map: maps/m.csv, height_map_spacing: 1.0}\n"
+        "stop: {end_time: 400, max_steps: 2}\ngrid:\n  wall.s_fs: [0.01, 0.03]\n");
+  const std::string relative = fs::relative(d / "sub" / "s.yaml", fs::current_path()).string();
+  const auto study = fracsph::campaign::load_study(relative);
+  ASSERT_EQ(study.jobs.size(), 2u);
+  EXPECT_EQ(std::get<std::string>(study.jobs[0].spec.values.at("wall.height_map")),
+            (d / "sub" / "maps" / "m.csv").string());
+  EXPECT_EQ(fracsph::campaign::load_study((d / "sub" / "s.yaml").string()).jobs[0].id, study.jobs[0].id);
+  const auto first = fracsph::testing::run_fracsph("run " + relative + " -j 1 --quiet --dir " + (d / "c").string());
+  ASSERT_EQ(first.code, 0) << first.output;
+  const auto again = fracsph::testing::run_fracsph("run " + (d / "c").string() + " -j 1 --quiet");
+  EXPECT_EQ(again.code, 0) << again.output;
+  EXPECT_EQ(again.output.find("changed study"), std::string::npos) << again.output;
+  // simulate refuses a bad map with a message, naming the key and file.
+  write(d / "sub" / "maps" / "m.csv", "0,1\n2\n");
+  write(d / "sub" / "one.yaml",
+        "scene: sessile_droplet\nwall: {surface: height_map, height_map: maps/m.csv}\nstop: {end_time: 400}\n");
+  const auto bad = fracsph::testing::run_fracsph("simulate " + (d / "sub" / "one.yaml").string() + " --quiet --out " +
+                                                 (d / "o").string());
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("m.csv:2: 1 values, the first row has 2"), std::string::npos) << bad.output;
   fs::remove_all(d);
 }
 

@@ -109,7 +109,7 @@ TEST(Study, LargeGridNeedsTheFlag) {
                        "study: big\nscene: test_fast\ngrid:\n  value: {from: 0, to: 1, count: 400}\n"
                        "  radius: {from: 0.2, to: 3, count: 300}\n");
   EXPECT_THROW(load_study(p.string()), InputError);
-  EXPECT_EQ(load_study(p.string(), StudyOptions{true}).jobs.size(), 120000u);
+  EXPECT_EQ(load_study(p.string(), StudyOptions{true, kDefaultMaxJobs, {}}).jobs.size(), 120000u);
   fs::remove_all(d);
 }
 
