@@ -335,7 +335,8 @@ std::optional<Section> contact_angle_section(const CampaignData& c, const std::v
       "Inclined-wall jobs give their static angle, measured before gravity acts, so the jobs of one wall and "
       "drop differ only in Bo and α there: the table shows each such set-up once, with the number of jobs. "
       "The column settled says whether the drop had stopped changing shape by then (height drift at most "
-      "1% over the last 30 time units); unsettled angles are plotted but not averaged into the scaling table. "
+      "settle.tolerance over settle.window: by default 1% over 100 time units from physics version 4, over 30 "
+      "before); unsettled angles are plotted but not averaged into the scaling table. "
       "Paper: 25° at s_fs = 0.05, 60° at 0.03, 120–140° at 0.001 (dashed).";
   auto series = grouped(c, "droplet_radius_h", [](const JobRecord& j, double& x, double& y, double& e) {
     auto sfs = j.number("wall.s_fs");

@@ -7,7 +7,7 @@ study: fig5-sliding-drops-reduced
 scene: inclined_wall
 droplet_radius_h: 2.0
 fluid: {s_ff: 0.05, viscosity: 0.03}
-wall: {velocity_model: zero}
+wall: {velocity_model: extrapolated}
 stop: {terminal_velocity_rel_tol: 0.02, end_time: 3000}
 grid:
   bond: [0.28, 0.84, 1.50]
