@@ -272,7 +272,15 @@ TEST(Campaign, KillNineOfTheCoordinatorAtTwentyPointsThenResumeEqualsUninterrupt
       ++kills;
     }
     ::waitpid(pid, &status, 0);
-    if (fs::exists(fs::path(dir) / "campaign.db")) done_at_kills += " " + std::to_string(states_of(dir)["done"]);
+    if (fs::exists(fs::path(dir) / "campaign.db")) {
+      try {
+        done_at_kills += " " + std::to_string(states_of(dir)["done"]);
+      } catch (const std::exception&) {
+        // Killed between creating campaign.db and committing its tables (the next coordinator
+        // completes the schema): nothing to count yet. Seen once under ASan beside a campaign.
+        done_at_kills += " (no tables yet)";
+      }
+    }
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0) break;  // finished before it was killed
     const int interrupted_now = interrupted_so_far();
     if (interrupted_now == interrupted_before) later = std::min(later + 100, 3000);
