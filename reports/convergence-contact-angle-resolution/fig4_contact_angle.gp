@@ -1,31 +1,38 @@
-# Static contact angle against fluid-solid strength (fracsph report; rerun with: gnuplot fig4_contact_angle.gp)
+# Static contact angle against fluid–solid strength (fracsph report; rerun with: gnuplot fig4_contact_angle.gp)
 set terminal svg size 720,480 dynamic enhanced font 'sans,13' background '#ffffff'
+set encoding utf8
 set output 'fig4_contact_angle.svg'
-set title 'Static contact angle against fluid-solid strength' noenhanced
-set xlabel 's_fs' noenhanced
-set ylabel 'contact angle theta (deg)' noenhanced
+set title 'Static contact angle against fluid–solid strength' noenhanced
+set xlabel 'fluid–solid strength s_fs' noenhanced
+set ylabel 'contact angle θ (°)' noenhanced
 set grid
 set key below noenhanced
 set offsets graph 0.04, graph 0.04, graph 0.06, graph 0.06
+set xrange [0<*:*]
+set yrange [0<*:*]
 $d1 << EOD
-0.03 78.88157029908004
+0.03 73.58790516673326 0.06330702429038462
 EOD
 $d2 << EOD
-0.03 75.28379052930171
+0.03 76.7860243670416 0.1294056455824707
 EOD
 $d3 << EOD
-0.03 73.46909955266894
+0.03 78.48565017372557 0.2888226146262362
 EOD
 $d4 << EOD
-0.03 73.9658732954641
+0.03 79.37844065010216 0.22424062699439765
 EOD
 $d5 << EOD
-0.001 130
-0.03 60
-0.05 25
+0.03 77.05950508940064 1.2760012299106072
 EOD
-plot $d1 using 1:2 with points pt 5 ps 1.2 lc 1 title 'R/h = 1.5', \
-     $d2 using 1:2 with points pt 7 ps 1.2 lc 2 title 'R/h = 2', \
-     $d3 using 1:2 with points pt 9 ps 1.2 lc 3 title 'R/h = 2.5', \
-     $d4 using 1:2 with points pt 11 ps 1.2 lc 4 title 'R/h = 3', \
-     $d5 using 1:2 with lines lw 2 lc 5 title 'paper (s_fs = 0.001, 0.03, 0.05)'
+$d6 << EOD
+0.001 130 10
+0.03 60 0
+0.05 25 0
+EOD
+plot $d1 using 1:2:3 with yerrorbars pt 5 ps 1.2 lc rgb '#0072b2' title 'R / h = 1.5', \
+     $d2 using 1:2:3 with yerrorbars pt 7 ps 1.2 lc rgb '#d55e00' title 'R / h = 2', \
+     $d3 using 1:2:3 with yerrorbars pt 9 ps 1.2 lc rgb '#009e73' title 'R / h = 2.5', \
+     $d4 using 1:2:3 with yerrorbars pt 11 ps 1.2 lc rgb '#cc79a7' title 'R / h = 3', \
+     $d5 using 1:2:3 with yerrorbars pt 13 ps 1.2 lc rgb '#000000' title 'mean per system (settled drops)', \
+     $d6 using 1:2:3 with yerrorlines lw 2 dt 2 pt 6 ps 1.2 lc rgb '#444444' title 'paper: 120–140° at s_fs = 0.001, 60° at 0.03, 25° at 0.05'
