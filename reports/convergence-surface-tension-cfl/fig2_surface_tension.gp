@@ -1,21 +1,24 @@
 # Surface tension against drop radius (fracsph report; rerun with: gnuplot fig2_surface_tension.gp)
 set terminal svg size 720,480 dynamic enhanced font 'sans,13' background '#ffffff'
+set encoding utf8
 set output 'fig2_surface_tension.svg'
 set title 'Surface tension against drop radius' noenhanced
 set xlabel 'drop radius R / h' noenhanced
-set ylabel 'surface tension sigma' noenhanced
+set ylabel 'surface tension σ' noenhanced
 set grid
 set key below noenhanced
 set offsets graph 0.04, graph 0.04, graph 0.06, graph 0.06
+set xrange [0<*:*]
+set yrange [0<*:*]
 $d1 << EOD
-3 0.2515060966122539 0.002162927707364085
-3 0.2490978032651258 0.0009154882068302168
-3 0.2539406713018675 0.0028871025830575084
-3 0.25179492800192366 0.0014892194031379802
+3 0.23075938638285087 0.00033006284683907196
+3 0.23066610326409578 0.00038052091772622755
+3 0.23033295636198034 0.0004067014345842751
+3 0.2302804623200209 0.0004444168076363071
 EOD
 $d2 << EOD
 2.5 0.25
 3.5 0.25
 EOD
-plot $d1 using 1:2:3 with yerrorbars pt 5 ps 1.2 lc 1 title 's_ff = 0.05', \
-     $d2 using 1:2 with lines lw 2 lc 2 title 'paper (s_ff = 0.05): 0.25'
+plot $d1 using 1:2:3 with yerrorbars pt 5 ps 1.2 lc rgb '#0072b2' title 's_ff = 0.05', \
+     $d2 using 1:2 with lines lw 2 dt 2 lc rgb '#444444' title 'paper: σ = 0.25 at s_ff = 0.05'
