@@ -8,7 +8,49 @@
 #include <fstream>
 #include <sstream>
 
+#include "solver/io_hdf5.hpp"
+
 namespace fracsph::solver {
+
+namespace {
+// The HDF5 format signature at the start of the file (where every file HDF5 writes has its
+// superblock, unless a user block was reserved before it).
+bool is_hdf5(std::ifstream& in) {
+  static constexpr char kSignature[8] = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
+  char head[8] = {};
+  in.read(head, sizeof head);
+  const bool hdf5 = in.gcount() == sizeof head && std::memcmp(head, kSignature, sizeof head) == 0;
+  in.clear();
+  in.seekg(0);
+  return hdf5;
+}
+
+HeightMap check_values(const std::string& path, const std::string& where, HeightMap m) {
+  for (std::size_t k = 0; k < m.h.size(); ++k)
+    if (!std::isfinite(m.h[k]))
+      throw HeightMapError(path + ": " + where + " row " + std::to_string(k / static_cast<std::size_t>(m.nx) + 1) +
+                           ", value " + std::to_string(k % static_cast<std::size_t>(m.nx) + 1) +
+                           " is not a finite number");
+  if (m.nx < 2 || m.ny < 2)
+    throw HeightMapError(path + ": " + where + " " + std::to_string(m.ny) + " rows of " + std::to_string(m.nx) +
+                         " values; a height map needs at least 2 rows of 2");
+  return m;
+}
+
+HeightMap read_hdf5_map(const std::string& path) {
+  Grid2D g;
+  try {
+    g = read_grid_2d(path, "", kMaxHeightMapBytes / sizeof(double));
+  } catch (const std::runtime_error& e) {
+    throw HeightMapError(e.what());
+  }
+  HeightMap m;
+  m.nx = static_cast<long>(g.cols);
+  m.ny = static_cast<long>(g.rows);
+  m.h = std::move(g.values);
+  return check_values(path, "dataset '" + g.name + "':", std::move(m));
+}
+}  // namespace
 
 HeightMap read_height_map(const std::string& path) {
   std::error_code ec;
@@ -19,8 +61,9 @@ HeightMap read_height_map(const std::string& path) {
   if (const auto size = std::filesystem::file_size(path, ec); !ec && size > kMaxHeightMapBytes)
     throw HeightMapError(path + ": " + std::to_string(size) + " bytes, more than a height map may be (" +
                          std::to_string(kMaxHeightMapBytes) + ")");
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw HeightMapError(path + ": cannot be read (" + std::string(std::strerror(errno)) + ")");
+  if (is_hdf5(in)) return read_hdf5_map(path);
   HeightMap m;
   std::string line;
   for (long number = 1; std::getline(in, line); ++number) {

@@ -1,6 +1,7 @@
 #pragma once
 // A wall surface from a file (wall.surface height_map): a CSV grid of heights, one row per y,
-// the values of a row along x (the slope), in the file's length unit. The map is taken as
+// the values of a row along x (the slope), in the file's length unit; or an HDF5 file (told by
+// its signature) holding the same grid as a 2-D dataset, rows × values per row. The map is taken as
 // periodic on its box (nx × ny cells of `spacing`), so it tiles a wall of any size; along a
 // periodic wall its period must divide the wall's.
 #include <stdexcept>
@@ -24,7 +25,8 @@ inline constexpr unsigned long long kMaxHeightMapBytes = 64ull * 1024 * 1024;
 
 // Reads PATH, a regular file of at most kMaxHeightMapBytes: comma-separated finite numbers, every
 // row as long as the first, at least 2 × 2; blank lines and lines starting with '#' are skipped.
-// Throws HeightMapError.
+// An HDF5 file gives the root group's only 2-D numeric dataset, or the one named "height" among
+// several (at most kMaxHeightMapBytes / 8 values). Throws HeightMapError.
 HeightMap read_height_map(const std::string& path);
 
 // The height at (x, y), in the map's unit, with x and y in units of its cell: bilinear between

@@ -784,4 +784,64 @@ void read_checkpoint(const std::string& path, Particles& p, CheckpointMeta& meta
   meta = std::move(restored);
 }
 
+namespace {
+// Whether the root group's link NAME is a 2-D dataset of integers or floating-point numbers.
+bool is_numeric_grid(hid_t f, const std::string& name, const std::string& file) {
+  H5O_info_t info;
+#if H5_VERSION_GE(1, 12, 0)
+  if (H5Oget_info_by_name3(f, name.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0) return false;
+#else
+  if (H5Oget_info_by_name2(f, name.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0) return false;
+#endif
+  if (info.type != H5O_TYPE_DATASET) return false;
+  Handle ds = make(H5Dopen2(f, name.c_str(), H5P_DEFAULT), H5Dclose, file, "cannot open dataset '" + name + "'");
+  Handle type = make(H5Dget_type(ds.get()), H5Tclose, file, "cannot get type of '" + name + "'");
+  const H5T_class_t c = H5Tget_class(type.get());
+  return (c == H5T_INTEGER || c == H5T_FLOAT) && extent_of(ds.get(), name, file).size() == 2;
+}
+}  // namespace
+
+Grid2D read_grid_2d(const std::string& file, const std::string& name, std::size_t max_values) {
+  const QuietHdf5Errors quiet;
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) fail(file, "no such file");
+  Handle f = open_file(file);
+  std::string chosen = name;
+  if (chosen.empty()) {
+    std::vector<std::string> grids;
+    for (const std::string& link : link_names(f.get(), file))
+      if (is_numeric_grid(f.get(), link, file)) grids.push_back(link);
+    if (grids.size() == 1) {
+      chosen = grids.front();
+    } else if (std::find(grids.begin(), grids.end(), "height") != grids.end()) {
+      chosen = "height";
+    } else {
+      std::string list;
+      for (const std::string& g : grids) list += (list.empty() ? "" : ", ") + g;
+      fail(file, grids.empty() ? "holds no 2-D numeric dataset in its root group"
+                               : "holds several 2-D numeric datasets (" + list + ") and none named 'height'");
+    }
+  }
+  OpenDataset d = open_dataset(f.get(), chosen, file);
+  if (d.dims.size() != 2)
+    fail(file, "dataset '" + chosen + "' has " + std::to_string(d.dims.size()) + " dimensions, not 2");
+  {
+    Handle type = make(H5Dget_type(d.ds.get()), H5Tclose, file, "cannot get type of '" + chosen + "'");
+    const H5T_class_t c = H5Tget_class(type.get());
+    if (c != H5T_INTEGER && c != H5T_FLOAT) fail(file, "dataset '" + chosen + "' does not hold numbers");
+  }
+  if (d.dims[0] != 0 && d.dims[1] > max_values / d.dims[0])
+    fail(file, "dataset '" + chosen + "' is " + std::to_string(d.dims[0]) + " x " + std::to_string(d.dims[1]) +
+                   ", more than " + std::to_string(max_values) + " values");
+  Grid2D g;
+  g.name = chosen;
+  g.rows = d.dims[0];
+  g.cols = d.dims[1];
+  g.values.resize(g.rows * g.cols);
+  if (!g.values.empty())
+    check(H5Dread(d.ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, g.values.data()), file,
+          "cannot read dataset '" + chosen + "'");
+  return g;
+}
+
 }  // namespace fracsph::solver

@@ -3,6 +3,7 @@
 // state of a run. Both iterate the particle field registry (Particles::fields()).
 #include <map>
 #include <string>
+#include <vector>
 
 #include "solver/particles.hpp"
 #include "solver/series.hpp"
@@ -28,5 +29,18 @@ void write_checkpoint(const std::string& path, const Particles& p, const Checkpo
 // Restores what write_checkpoint wrote; fields not in the checkpoint are resized and zeroed.
 // Throws std::runtime_error naming the file and what is missing or inconsistent.
 void read_checkpoint(const std::string& path, Particles& p, CheckpointMeta& meta);
+
+// A 2-D numeric dataset read as doubles (height maps: rows × cols, row-major).
+struct Grid2D {
+  std::string name;  // the dataset's name in the root group
+  std::size_t rows = 0, cols = 0;
+  std::vector<double> values;
+};
+
+// Reads the root group's dataset NAME of FILE, or, with an empty NAME, its only 2-D numeric
+// dataset (integer or floating point; HDF5 converts it to double), or among several the one
+// named "height". Throws std::runtime_error naming the file and the dataset, or listing the
+// candidates when the choice is not clear, or when it holds more than MAX_VALUES numbers.
+Grid2D read_grid_2d(const std::string& file, const std::string& name, std::size_t max_values);
 
 }  // namespace fracsph::solver

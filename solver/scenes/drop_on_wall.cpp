@@ -35,7 +35,8 @@ std::vector<ParamDecl> drop_on_wall_parameters() {
                 "the wall, or a surface from a file (wall.height_map); wall.layers thick under it"),
       D::file("wall.height_map",
               "height_map: a CSV grid of surface heights, one row per y, the values of a row along the slope, in "
-              "the file's length unit ('#' lines are comments); periodic on its box"),
+              "the file's length unit ('#' lines are comments), or an HDF5 file with the same grid as a 2-D "
+              "dataset (its only one, or the one named height); periodic on its box"),
       D::real("wall.height_map_spacing", 0.5, 1e-6, 1e6, "height_map: the grid's cell size in the file's length unit"),
       D::real("wall.height_map_unit_h", 1.0, 1e-6, 1e6,
               "height_map: one length unit of the file (its heights and spacing) in h: 1 for a map in h, h per mm "
@@ -157,7 +158,7 @@ std::vector<ParamError> drop_on_wall_check(const Params& prm, double periodic_le
     const std::string& path = prm.file("wall.height_map");
     if (path.empty()) {
       errors.push_back({"wall.height_map",
-                        "'wall.height_map' must name a file (a CSV grid of heights) with "
+                        "'wall.height_map' must name a file (a CSV or HDF5 grid of heights) with "
                         "wall.surface height_map"});
       return errors;
     }

@@ -3,6 +3,7 @@
 // states, a wall built on a map, the period check on a periodic wall, and the map's content in
 // the job identity (campaign/job_id.hpp), its path resolved against the study.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <cmath>
 #include <filesystem>
@@ -32,6 +33,27 @@ std::string write(const fs::path& p, const std::string& text) {
   return p.string();
 }
 
+// Writes datasets (name, rows, cols, values; rows 0 = 1-D) to an HDF5 file, as a user's tool would.
+struct Dataset {
+  std::string name;
+  hsize_t rows, cols;
+  std::vector<double> values;
+  hid_t file_type = H5T_IEEE_F32LE;
+};
+std::string write_h5(const fs::path& p, const std::vector<Dataset>& sets) {
+  const hid_t f = H5Fcreate(p.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  for (const Dataset& d : sets) {
+    const hsize_t dims[2] = {d.rows == 0 ? d.cols : d.rows, d.cols};
+    const hid_t space = H5Screate_simple(d.rows == 0 ? 1 : 2, dims, nullptr);
+    const hid_t ds = H5Dcreate2(f, d.name.c_str(), d.file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, d.values.data());
+    H5Dclose(ds);
+    H5Sclose(space);
+  }
+  H5Fclose(f);
+  return p.string();
+}
+
 std::string error_of(const std::string& path) {
   try {
     read_height_map(path);
@@ -58,6 +80,38 @@ TEST(HeightMap, ReadsAGridAndNamesTheFileAndLineOfWhatIsWrong) {
   EXPECT_NE(small.find("1 rows of 3 values; a height map needs at least 2 rows of 2"), std::string::npos) << small;
   const std::string missing = error_of((d / "none.csv").string());
   EXPECT_NE(missing.find("none.csv: cannot be read"), std::string::npos) << missing;
+  fs::remove_all(d);
+}
+
+TEST(HeightMap, ReadsAnHdf5GridAndNamesTheFileAndDatasetOfWhatIsWrong) {
+  const fs::path d = fracsph::testing::scratch_dir("fracsph_map", "hdf5");
+  // Rows along y, as in a CSV file: the same grid either way, whatever the stored number type.
+  const std::vector<double> grid = {1, 2, 3, 4, 5, 6};
+  const HeightMap csv = read_height_map(write(d / "grid.csv", "1,2,3\n4,5,6\n"));
+  const HeightMap h5 = read_height_map(write_h5(d / "grid.h5", {{"z", 2, 3, grid}}));
+  EXPECT_EQ(h5.nx, csv.nx);
+  EXPECT_EQ(h5.ny, csv.ny);
+  EXPECT_EQ(h5.h, csv.h);
+  // The signature, not the name, tells the format; integers are read too; among several 2-D
+  // datasets the one named height, whatever else the file holds (a 1-D axis here).
+  const HeightMap picked = read_height_map(write_h5(
+      d / "several.dat", {{"x", 0, 3, {0, 1, 2}}, {"other", 2, 2, {9, 9, 9, 9}}, {"height", 2, 3, grid, H5T_STD_I32LE}}));
+  EXPECT_EQ(picked.h, grid);
+  const std::string unclear = error_of(write_h5(d / "unclear.h5", {{"a", 2, 2, {1, 2, 3, 4}}, {"b", 2, 2, {1, 2, 3, 4}}}));
+  EXPECT_NE(unclear.find("unclear.h5': holds several 2-D numeric datasets (a, b) and none named 'height'"),
+            std::string::npos)
+      << unclear;
+  const std::string flat = error_of(write_h5(d / "flat.h5", {{"x", 0, 4, {1, 2, 3, 4}}}));
+  EXPECT_NE(flat.find("flat.h5': holds no 2-D numeric dataset in its root group"), std::string::npos) << flat;
+  const std::string nan = error_of(write_h5(d / "nan.h5", {{"z", 2, 3, {1, 2, 3, 4, NAN, 6}}}));
+  EXPECT_NE(nan.find("nan.h5: dataset 'z': row 2, value 2 is not a finite number"), std::string::npos) << nan;
+  const std::string small = error_of(write_h5(d / "small.h5", {{"z", 1, 3, {1, 2, 3}}}));
+  EXPECT_NE(small.find("small.h5: dataset 'z': 1 rows of 3 values; a height map needs at least 2 rows of 2"),
+            std::string::npos)
+      << small;
+  // A file that starts like HDF5 but is not one: HDF5's own reason, with the file's name.
+  const std::string broken = error_of(write(d / "broken.h5", std::string("\x89HDF\r\n\x1a\n") + "not a superblock"));
+  EXPECT_NE(broken.find("broken.h5': cannot open file"), std::string::npos) << broken;
   fs::remove_all(d);
 }
 
