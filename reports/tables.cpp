@@ -220,13 +220,16 @@ Table velocities_table(const CampaignData& c, const std::vector<ScalingFit>& fit
                "paper_re_max",
                "re_max_over_paper",
                "median_ca_over_bo_sin_alpha",
-               "median_over_paper_0.0025"};
+               "median_over_paper_0.0025",
+               "median_advancing_deg",
+               "median_receding_deg",
+               "median_hysteresis_deg"};
   auto range = [](std::vector<double>& v, bool hi) -> Cell {
     if (v.empty()) return Cell{};
     return Cell{hi ? *std::max_element(v.begin(), v.end()) : *std::min_element(v.begin(), v.end())};
   };
   for (const auto& f : fits) {
-    std::vector<double> ca, ca_inf, re, ratio;
+    std::vector<double> ca, ca_inf, re, ratio, advancing, receding, hysteresis;
     int done = 0, steady = 0;
     for (const auto& j : c.jobs) {
       if (j.state != "done" || j.value_text(f.group_key) != f.group_value) continue;
@@ -236,6 +239,10 @@ Table velocities_table(const CampaignData& c, const std::vector<ScalingFit>& fit
       if (auto v = j.scalar("capillary_number_terminal"); v && std::isfinite(*v)) ca_inf.push_back(*v);
       if (auto v = j.scalar("reynolds_number"); v && std::isfinite(*v)) re.push_back(*v);
       if (auto v = j.scalar("velocity_last_over_terminal"); v && std::isfinite(*v)) ratio.push_back(*v);
+      // The moving drop's front and rear angles (inclined_wall, from fracsph 2026-12-21 on).
+      if (auto v = j.scalar("contact_angle_advancing_deg"); v && std::isfinite(*v)) advancing.push_back(*v);
+      if (auto v = j.scalar("contact_angle_receding_deg"); v && std::isfinite(*v)) receding.push_back(*v);
+      if (auto v = j.scalar("contact_angle_hysteresis_deg"); v && std::isfinite(*v)) hysteresis.push_back(*v);
     }
     std::vector<double> slope;
     for (const auto& p : f.points)
@@ -248,7 +255,8 @@ Table velocities_table(const CampaignData& c, const std::vector<ScalingFit>& fit
                range(ca, true), range(ca_inf, false), range(ca_inf, true), number_cell(median(ratio)), range(re, false),
                number_cell(re_hi), number_cell(paper),
                number_cell(paper && re_hi ? std::optional(*re_hi / *paper) : std::nullopt), number_cell(med),
-               number_cell(med ? std::optional(*med / 0.0025) : std::nullopt)});
+               number_cell(med ? std::optional(*med / 0.0025) : std::nullopt), number_cell(median(advancing)),
+               number_cell(median(receding)), number_cell(median(hysteresis))});
   }
   return t;
 }

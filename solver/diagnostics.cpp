@@ -100,6 +100,40 @@ double fluid_quantile(const Particles& p, const std::vector<double>& v, double q
   return w[k];
 }
 
+namespace {
+// The circle centred on the vertical axis r = 0 through the points (r, z):
+// r² + z² = 2 z z_c + (R_c² − z_c²), linear least squares in z_c and C = R_c² − z_c².
+struct AxisCircle {
+  bool ok = false;
+  double zc = 0.0, rc = 0.0;
+};
+AxisCircle axis_circle(const std::vector<std::array<double, 2>>& pts) {
+  double s1 = 0, sz = 0, szz = 0, sq = 0, szq = 0;
+  for (const auto& [r, z] : pts) {
+    const double q = r * r + z * z;
+    s1 += 1;
+    sz += z;
+    szz += z * z;
+    sq += q;
+    szq += z * q;
+  }
+  AxisCircle c;
+  const double det = s1 * szz - sz * sz;
+  if (pts.size() < 3 || !(det > 0.0)) return c;
+  const double two_zc = (s1 * szq - sz * sq) / det;
+  const double cc = (szz * sq - sz * szq) / det;
+  c.zc = 0.5 * two_zc;
+  c.rc = std::sqrt(std::max(0.0, cc + c.zc * c.zc));
+  c.ok = c.rc > 0.0;
+  return c;
+}
+
+// The angle inside the circle where it meets the wall z = wall, in degrees.
+double contact_angle_of(const AxisCircle& c, double wall) {
+  return std::acos(std::clamp((wall - c.zc) / c.rc, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+}
+}  // namespace
+
 DropShape sessile_drop_shape(const Particles& p, const std::vector<double>& xs, double wall_surface, double spacing) {
   DropShape d;
   const std::size_t nf = p.n_fluid();
@@ -131,9 +165,10 @@ DropShape sessile_drop_shape(const Particles& p, const std::vector<double>& xs, 
   d.base_radius = r_out[0] + half;
   d.contact_angle_cap = 2.0 * std::atan2(d.height, d.base_radius) * 180.0 / std::numbers::pi;
   // Circle centred on the axis through the hull points (r, z): r² + z² = 2 z z_c + (R_c² − z_c²),
-  // linear least squares in z_c and C = R_c² − z_c². The first slab (in the wall's kernel
-  // range, where the hull is pulled by the wall) and the top slab (a cap of few particles) are
-  // left out; the angle is where the circle meets the wall surface.
+  // linear least squares in z_c and C = R_c² − z_c² (axis_circle above does the same for the
+  // sides of a sliding drop; this one is kept as it was, whose bits the committed reports hold). The first slab (in the
+  // wall's kernel range, where the hull is pulled by the wall) and the top slab (a cap of few particles) are left out;
+  // the angle is where the circle meets the wall surface.
   double s1 = 0, sz = 0, szz = 0, sq = 0, szq = 0;
   int n = 0;
   for (int k = 1; k + 1 < slabs; ++k) {
@@ -170,6 +205,83 @@ DropShape sessile_drop_shape(const Particles& p, const std::vector<double>& xs, 
     }
   }
   return d;
+}
+
+EdgeAngles sliding_drop_edge_angles(const Particles& p, const std::vector<double>& xs, double wall_surface,
+                                    double spacing, double reach) {
+  EdgeAngles e;
+  e.front = e.rear = std::numeric_limits<double>::quiet_NaN();
+  const std::size_t nf = p.n_fluid();
+  if (nf == 0) return e;
+  double cx = 0.0;
+  for (std::size_t i = 0; i < nf; ++i) cx += xs[i] / static_cast<double>(nf);
+  auto in_reach = [&](std::size_t i) { return std::abs(xs[i] - cx) <= reach; };
+  double z_min = 1e300, z_max = -1e300;
+  for (std::size_t i = 0; i < nf; ++i)
+    if (in_reach(i)) {
+      z_min = std::min(z_min, p.z[i]);
+      z_max = std::max(z_max, p.z[i]);
+    }
+  if (z_max < z_min) return e;
+  // The axis through the apex: first the mean x of the fluid in the top 0.75 spacings.
+  double apex = 0.0, n_top = 0.0;
+  for (std::size_t i = 0; i < nf; ++i)
+    if (in_reach(i) && p.z[i] > z_max - 0.75 * spacing) {
+      apex += xs[i];
+      n_top += 1.0;
+    }
+  apex /= n_top;
+  const int slabs = std::max(1, static_cast<int>(std::ceil((z_max - z_min) / spacing + 0.5)));
+  std::vector<double> fore(static_cast<std::size_t>(slabs), -1e300), aft(static_cast<std::size_t>(slabs), 1e300);
+  for (std::size_t i = 0; i < nf; ++i) {
+    if (!in_reach(i)) continue;
+    const auto k = static_cast<std::size_t>(
+        std::clamp(static_cast<int>(std::floor((p.z[i] - z_min) / spacing + 0.5)), 0, slabs - 1));
+    fore[k] = std::max(fore[k], xs[i]);
+    aft[k] = std::min(aft[k], xs[i]);
+  }
+  // Each side's edge points as distances from an axis at x = a (centres lie half a spacing inside
+  // the surface), as the sessile hull's, leaving out the lowest and the top slab.
+  const double half = 0.5 * spacing;
+  auto sides = [&](double a) {
+    std::array<std::vector<std::array<double, 2>>, 2> pts;
+    for (int k = 1; k + 1 < slabs; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      if (fore[kk] < -1e299) continue;
+      const double z = z_min + k * spacing;
+      pts[0].push_back({fore[kk] + half - a, z});
+      pts[1].push_back({a - aft[kk] + half, z});
+    }
+    return pts;
+  };
+  // A smooth top: the axis where both sides' circles reach the same height (z_c + R_c), found by
+  // bisection within a spacing of the top layer's mean x; the top layer's mean x if there is
+  // no such point.
+  auto top_gap = [&](double a) {
+    const auto pts = sides(a);
+    const AxisCircle f = axis_circle(pts[0]), r = axis_circle(pts[1]);
+    return f.ok && r.ok ? (f.zc + f.rc) - (r.zc + r.rc) : std::numeric_limits<double>::quiet_NaN();
+  };
+  double lo = apex - spacing, hi = apex + spacing, g_lo = top_gap(lo), g_hi = top_gap(hi);
+  if (std::isfinite(g_lo) && std::isfinite(g_hi) && g_lo * g_hi < 0.0) {
+    for (int it = 0; it < 40; ++it) {
+      const double mid = 0.5 * (lo + hi), g = top_gap(mid);
+      if (!std::isfinite(g)) break;
+      if ((g < 0.0) == (g_lo < 0.0)) {
+        lo = mid;
+        g_lo = g;
+      } else {
+        hi = mid;
+      }
+    }
+    apex = 0.5 * (lo + hi);
+  }
+  const auto pts = sides(apex);
+  e.front_points = static_cast<int>(pts[0].size());
+  e.rear_points = static_cast<int>(pts[1].size());
+  if (const AxisCircle c = axis_circle(pts[0]); c.ok) e.front = contact_angle_of(c, wall_surface);
+  if (const AxisCircle c = axis_circle(pts[1]); c.ok) e.rear = contact_angle_of(c, wall_surface);
+  return e;
 }
 
 DensityRange fluid_density_range(const Particles& p) {

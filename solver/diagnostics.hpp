@@ -44,6 +44,24 @@ struct DropShape {
 // xs: the x coordinate to use for each particle (p.x, or the unwrapped x on a periodic wall).
 DropShape sessile_drop_shape(const Particles& p, const std::vector<double>& xs, double wall_surface, double spacing);
 
+// The advancing (front, toward +x) and receding (rear) contact angles of a drop moving along x
+// on the plane z = wall_surface, in degrees inside the liquid. The drop's side profile: in the
+// horizontal slabs of sessile_drop_shape, its foremost and rearmost x over all y (where a drop
+// symmetric in y has its widest extent, in its mid-plane), counting only fluid within REACH of
+// the mean x along x (a film left behind is not the drop's rear). Each side is taken as a cap
+// whose centre lies under the apex: a circle centred on that vertical is fitted to the side's
+// edge points as sessile_drop_shape fits its hull (the lowest slab, in the wall's range, and the
+// top one left out), and each angle is where its circle meets the wall. The apex's x is where
+// the two circles reach the same height (a smooth top), by bisection within a spacing of the mean
+// x of the top 0.75 spacings (that mean itself when there is no such point). NaN for a side with
+// fewer than 3 points. Checked on caps of known angles (tests/unit/test_drop_shape.cpp).
+struct EdgeAngles {
+  double front = 0.0, rear = 0.0;  // degrees
+  int front_points = 0, rear_points = 0;
+};
+EdgeAngles sliding_drop_edge_angles(const Particles& p, const std::vector<double>& xs, double wall_surface,
+                                    double spacing, double reach);
+
 // x + image_x · L: continuous positions along a periodic x axis (p.x itself when not periodic).
 std::vector<double> unwrapped_x(const Particles& p, const Periodicity& box);
 

@@ -168,6 +168,11 @@ void restore(const std::string& path, const Scene& scene, const Params& prm, boo
   }
   if (m.texts["physics_version"] != std::to_string(physics_version))
     throw std::runtime_error("checkpoint " + path + " was written by another physics version");
+  // A fracsph that samples other columns (an older one) could not go on with this series.
+  std::vector<std::string> columns = kCommonColumns;
+  for (const auto& c : scene.sample_columns()) columns.push_back(c);
+  if (m.series.columns != columns)
+    throw std::runtime_error("checkpoint " + path + " samples other series columns (written by another fracsph)");
   auto take = [&](const std::string& k) {
     auto it = m.scalars.find(k);
     if (it == m.scalars.end()) throw std::runtime_error("checkpoint " + path + " lacks " + k);

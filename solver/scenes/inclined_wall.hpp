@@ -116,6 +116,8 @@ class InclinedWall : public Scene {
             "base_length",
             "contact_angle_cap_deg",
             "contact_angle_fit_deg",
+            "contact_angle_front_deg",
+            "contact_angle_rear_deg",
             "below_wall",
             "film_fraction"};
   }
@@ -129,13 +131,15 @@ class InclinedWall : public Scene {
     for (double v : xs) centre += v / static_cast<double>(xs.size());
     const double surface = s.scene_state.at("wall_surface");
     const DropShape d = sessile_drop_shape(p, xs, surface, s.time_step.spacing);
+    const EdgeAngles edges =
+        sliding_drop_edge_angles(p, xs, surface, s.time_step.spacing, kEdgeReachRadii * drop_radius_for(prm));
     // Film: fluid left more than one base radius + 2 h behind the centre, on the wall.
     std::size_t film = 0;
     for (std::size_t i = 0; i < xs.size(); ++i)
       if (xs[i] < centre - d.base_radius - 2.0 && p.z[i] < surface + 1.0) ++film;
     const double g = std::sqrt(s.model.gravity[0] * s.model.gravity[0] + s.model.gravity[2] * s.model.gravity[2]);
     row.insert(row.end(), {s.model.s_fs, g, front, centre, rear, d.height, front - rear, d.contact_angle_cap,
-                           d.contact_angle_fit, static_cast<double>(d.below_wall),
+                           d.contact_angle_fit, edges.front, edges.rear, static_cast<double>(d.below_wall),
                            xs.empty() ? 0.0 : static_cast<double>(film) / static_cast<double>(xs.size())});
   }
 
@@ -226,6 +230,10 @@ class InclinedWall : public Scene {
     out.scalars["droplet_height"] = window_mean(s.series, "droplet_height", s.time - window, s.time);
     out.scalars["base_length"] = window_mean(s.series, "base_length", s.time - window, s.time);
     out.scalars["film_fraction"] = window_mean(s.series, "film_fraction", s.time - window, s.time);
+    // Advancing (front) and receding (rear) angles of the moving drop over the velocity's window
+    // (at full gravity), and their difference per sample (the hysteresis), each with the samples'
+    // standard deviation; over the settle window before gravity, the static ones.
+    edge_angle_results(s.series, std::max(sliding_start(prm, s), s.time - window), s.time, "contact_angle_", out);
     out.scalars["fluid_below_wall"] =
         s.series.rows.empty() ? 0.0 : s.series.rows.back()[static_cast<std::size_t>(s.series.column("below_wall"))];
     out.texts["front_velocity_method"] =
@@ -251,7 +259,39 @@ class InclinedWall : public Scene {
       out.scalars["static_contact_angle_fit_deg"] = window_mean(s.series, "contact_angle_fit_deg", t0, *settle);
       out.scalars["static_contact_angle_cap_deg"] = window_mean(s.series, "contact_angle_cap_deg", t0, *settle);
       out.scalars["contact_angle_deg"] = out.scalars["static_contact_angle_fit_deg"];
+      edge_angle_results(s.series, t0, *settle, "static_contact_angle_", out);
     }
+  }
+
+  // Fluid farther than this many drop radii from the axis along the slope is not part of the
+  // drop's side profile (a film left behind, a detached droplet).
+  static constexpr double kEdgeReachRadii = 2.5;
+
+  // PREFIXadvancing_deg, PREFIXreceding_deg and PREFIXhysteresis_deg (front − rear per sample),
+  // each the mean over the samples in [t0, t1] where both angles were found, and its *_std.
+  static void edge_angle_results(const TimeSeries& series, double t0, double t1, const std::string& prefix,
+                                 RunResult& out) {
+    const std::vector<double> time = column(series, "time", t0, t1),
+                              a = column(series, "contact_angle_front_deg", t0, t1),
+                              r = column(series, "contact_angle_rear_deg", t0, t1);
+    std::vector<double> both[3];
+    for (std::size_t k = 0; k < time.size(); ++k)
+      if (std::isfinite(a[k]) && std::isfinite(r[k])) {
+        both[0].push_back(a[k]);
+        both[1].push_back(r[k]);
+        both[2].push_back(a[k] - r[k]);
+      }
+    if (both[0].empty()) return;
+    const char* names[3] = {"advancing_deg", "receding_deg", "hysteresis_deg"};
+    for (int q = 0; q < 3; ++q) {
+      double mean = 0.0, var = 0.0;
+      for (double v : both[q]) mean += v / static_cast<double>(both[q].size());
+      for (double v : both[q]) var += (v - mean) * (v - mean);
+      out.scalars[prefix + names[q]] = mean;
+      out.scalars[prefix + names[q] + "_std"] =
+          both[q].size() > 1 ? std::sqrt(var / static_cast<double>(both[q].size() - 1)) : 0.0;
+    }
+    out.scalars[prefix + "edge_samples"] = static_cast<double>(both[0].size());
   }
 
   static double sliding_start(const Params& prm, const SimulationState& s) {

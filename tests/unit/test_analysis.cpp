@@ -202,6 +202,17 @@ fs::path synthetic_sliding_campaign(const std::string& name, double noise) {
                                                               : sfs < 0.02 ? 120.0
                                                                            : 77.0},
                              {"static_height_drift", k % 4 == 1 ? 0.05 : 0.002},
+                             // front and rear angles 7 (s_fs 0.01) or 12 degrees apart, with
+                             // one drop per system far off (outside the median's reach)
+                             {"contact_angle_advancing_deg", k % 12 == 0  ? 170.0
+                                                             : sfs < 0.02 ? 123.5
+                                                                          : 83.0},
+                             {"contact_angle_receding_deg", k % 12 == 0  ? 10.0
+                                                            : sfs < 0.02 ? 116.5
+                                                                         : 71.0},
+                             {"contact_angle_hysteresis_deg", k % 12 == 0  ? 160.0
+                                                              : sfs < 0.02 ? 7.0
+                                                                           : 12.0},
                              {"dt_limit", "sound_speed"},
                              {"code_version", "synthetic"}};
     nlohmann::json file = {{"token", claim->token}, {"result", result}, {"wall_seconds", 1.0 + static_cast<double>(k)}};
@@ -484,6 +495,10 @@ TEST(Report, VelocitiesTableSetsMeasuredAndTerminalCaAndReBesideThePaper) {
     EXPECT_GT(med, 0.5 * gamma);
     EXPECT_LT(med, gamma);  // Δθ > 0 pulls every Ca/(Bo sin α) below γ
     EXPECT_NEAR(std::stod(row[col("median_over_paper_0.0025")]), med / 0.0025, 1e-9 * med / 0.0025);
+    // Medians over the system's done drops.
+    EXPECT_EQ(std::stod(row[col("median_hysteresis_deg")]), s03 ? 12.0 : 7.0) << row[0];
+    EXPECT_EQ(std::stod(row[col("median_advancing_deg")]), s03 ? 83.0 : 123.5) << row[0];
+    EXPECT_EQ(std::stod(row[col("median_receding_deg")]), s03 ? 71.0 : 116.5) << row[0];
   }
   const auto rep = fracsph::testing::run_fracsph("report " + dir.string());
   ASSERT_EQ(rep.code, 0) << rep.output;

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "solver/io_hdf5.hpp"
 #include "solver/simulation.hpp"
 #include "tests/support/bitwise_runs.hpp"
 
@@ -60,6 +61,28 @@ TEST(Restart, RefusesCheckpointOfOtherParameters) {
   std::filesystem::remove(ckpt);
   EXPECT_EQ(r.status, "failed");
   EXPECT_NE(r.reason.find("other parameters"), std::string::npos) << r.reason;
+}
+
+// A checkpoint whose series has other columns (written by a fracsph that sampled other ones) is
+// refused rather than continued with rows of two widths; a campaign worker then starts afresh.
+TEST(Restart, RefusesCheckpointWithOtherSeriesColumns) {
+  const auto ckpt = std::filesystem::temp_directory_path() / ("fracsph_cols_" + std::to_string(::getpid()) + ".h5");
+  RunOptions stop;
+  stop.checkpoint_path = ckpt.string();
+  stop.interrupt_after_steps = 5;
+  ASSERT_EQ(run_scene(small_drop(1), stop).status, "interrupted");
+  Particles p;
+  CheckpointMeta meta;
+  read_checkpoint(ckpt.string(), p, meta);
+  meta.series.columns.pop_back();  // one column fewer, as an older fracsph wrote
+  for (auto& row : meta.series.rows) row.pop_back();
+  write_checkpoint(ckpt.string(), p, meta);
+  RunOptions resume;
+  resume.restart_from = ckpt.string();
+  const RunResult r = run_scene(small_drop(1), resume);
+  std::filesystem::remove(ckpt);
+  EXPECT_EQ(r.status, "failed");
+  EXPECT_NE(r.reason.find("samples other series columns"), std::string::npos) << r.reason;
 }
 
 TEST(Threads, OneAndTwoThreadsBitwiseEqual) { expect_identical(run_scene(small_drop(1)), run_scene(small_drop(2))); }
