@@ -584,11 +584,25 @@ void parse_fit(Checker& c, const nlohmann::json& fit, const std::vector<solver::
     if (k == "law") {
       choice_of(c, v, p, "key 'fit.law'", {"ca_vs_bo_sin_alpha"}, spec.law);
     } else if (k == "group_by") {
-      if (!v.is_string() || (decls && !solver::find_decl(*decls, v.get<std::string>())))
-        c.add(p, "key 'fit.group_by': expected a key of the scene (the fluid-solid system, e.g. wall.s_fs), got " +
-                     describe(v));
+      // A key, or a list of 1 to 3 distinct keys; "case" is the study's case name.
+      const nlohmann::json keys = v.is_array() ? v : nlohmann::json::array({v});
+      std::vector<std::string> by;
+      for (const auto& key : keys) {
+        const bool known = key.is_string() && (key.get<std::string>() == "case" || !decls ||
+                                               solver::find_decl(*decls, key.get<std::string>()));
+        if (!known || std::find(by.begin(), by.end(), key.get<std::string>()) != by.end()) {
+          by.clear();
+          break;
+        }
+        by.push_back(key.get<std::string>());
+      }
+      if (by.empty() || by.size() > 3)
+        c.add(p,
+              "key 'fit.group_by': expected a key of the scene (the fluid-solid system, e.g. wall.s_fs), `case`, "
+              "or a list of 1 to 3 distinct such keys, got " +
+                  describe(v));
       else
-        spec.group_by = v.get<std::string>();
+        spec.group_by = by;
     } else {
       c.add(p, "key 'fit': unknown key '" + k + "' (allowed: law, group_by)");
     }

@@ -13,6 +13,7 @@
 //        expect: {status: ok, dt_limit: viscous}}  # name itself and state the verdict it must get
 //   series_points: 200                   # optional; time-series samples kept per job
 //   fit: {law: ca_vs_bo_sin_alpha, group_by: wall.s_fs}   # optional: the scaling-law fit
+//        (group_by: one key, or a list of keys, or `case` for the study's case names)
 //   exclude: {min_capillary_number: 1e-6, max_film_fraction: 0.1, require_steady: true,
 //             max_terminal_mach: 0.1, require_settled: true}
 //   convergence: {quantity: surface_tension, axis: droplet_radius_h, finest: max}
@@ -67,7 +68,9 @@ struct Expectation {
 // The scaling-law fit (paper eq. 10) and its exclusion rules, with defaults.
 struct FitSpec {
   std::string law = "ca_vs_bo_sin_alpha";
-  std::string group_by = "wall.s_fs";
+  // One fit per distinct combination of these keys' values (a system: s_fs, or s_fs and the
+  // wall's roughness …); "case" stands for the study's case name.
+  std::vector<std::string> group_by = {"wall.s_fs"};
 };
 struct ExclusionRules {
   double min_capillary_number = 1e-6;  // below: the drop never moved (below onset)

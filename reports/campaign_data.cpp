@@ -32,6 +32,18 @@ std::optional<double> JobRecord::number(const std::string& key) const {
   return std::nullopt;
 }
 
+std::string JobRecord::group_text(const std::vector<std::string>& keys) const {
+  std::string out;
+  for (const auto& k : keys) out += (out.empty() ? "" : ", ") + (k == "case" ? case_name : value_text(k));
+  return out;
+}
+
+std::string group_key_text(const std::vector<std::string>& keys) {
+  std::string out;
+  for (const auto& k : keys) out += (out.empty() ? "" : ", ") + k;
+  return out;
+}
+
 std::string JobRecord::value_text(const std::string& key) const {
   const auto& v = params.values();
   auto it = v.find(key);

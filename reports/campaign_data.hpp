@@ -32,7 +32,12 @@ struct JobRecord {
   [[nodiscard]] std::optional<double> number(const std::string& key) const;
   // A parameter as text, whatever its type ("0.03", "true", "zero").
   [[nodiscard]] std::string value_text(const std::string& key) const;
+  // The values of KEYS (a fit's group_by; "case" = the case name) as text, joined by ", ".
+  [[nodiscard]] std::string group_text(const std::vector<std::string>& keys) const;
 };
+
+// KEYS joined by ", " (a fit's group_key).
+std::string group_key_text(const std::vector<std::string>& keys);
 
 struct CampaignData {
   std::string dir;

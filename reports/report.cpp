@@ -231,6 +231,12 @@ std::string display_key(const std::string& key) {
   return display_column(key);
 }
 
+std::string display_keys(const std::vector<std::string>& keys) {
+  std::string out;
+  for (const auto& k : keys) out += (out.empty() ? "" : ", ") + display_key(k);
+  return out;
+}
+
 // Series of done jobs grouped by the text of one parameter (for one marker series per group).
 template <class F>
 std::vector<Series> grouped(const CampaignData& c, const std::string& key, F&& point) {
@@ -396,6 +402,23 @@ std::optional<Section> sliding_section(const CampaignData& c, const std::vector<
   if (const auto med = median(slopes))
     against_paper = " Here the median Ca/(Bo sin α) of the fitted drops is " + fmt(*med, 3) + ", " +
                     fmt(*med / 0.0025, 3) + "× the paper's middle value 0.0025.";
+  // Pinning (Δθ > 0: drops move only above Bo sin α = Δθ/γ), per system where it is resolved.
+  std::string pinned, unpinned;
+  for (const auto& f : fits) {
+    if (!f.line || !f.line->intercept_stderr || f.line->slope <= 0) continue;
+    const double d = -f.line->intercept, e = *f.line->intercept_stderr;
+    if (d > 2 * e)
+      pinned += std::string(pinned.empty() ? "" : "; ") + f.group_value + ": Δθ = " + fmt(d) + " ± " + fmt(e, 2) +
+                ", onset at Bo sin α = " + fmt(d / f.line->slope, 3);
+    else
+      unpinned += std::string(unpinned.empty() ? "" : ", ") + f.group_value;
+  }
+  if (!pinned.empty())
+    against_paper +=
+        " Pinning (Δθ above twice its standard error) in " + display_keys(fits.front().group_by) + " = " + pinned + ".";
+  if (!unpinned.empty())
+    against_paper += " No pinning resolved (Δθ within twice its standard error of 0 or below) in " +
+                     display_keys(fits.front().group_by) + " = " + unpinned + ".";
   s.text =
       "Ca = μ v / σ with v the measured front velocity at the end of the run (velocity_last: the "
       "least-squares slope of the front over the last window at full gravity), against Bo sin α; "
@@ -419,7 +442,7 @@ std::optional<Section> sliding_section(const CampaignData& c, const std::vector<
   for (std::size_t i = 0; i < fits.size(); ++i) {
     const auto& f = fits[i];
     Series pts;
-    pts.title = display_key(f.group_key) + " = " + f.group_value;
+    pts.title = display_keys(f.group_by) + " = " + f.group_value;
     pts.color = colors[i] = series_color(drawn);
     bool errors = true;
     for (const auto& pt : f.points) {
@@ -456,7 +479,7 @@ std::optional<Section> sliding_section(const CampaignData& c, const std::vector<
     const auto& l = *f.line;
     auto pm = [](double v, const std::optional<double>& e) { return fmt(v) + (e ? " ± " + fmt(*e, 2) : ""); };
     Series line;
-    line.title = "fit " + display_key(f.group_key) + " = " + f.group_value + ": γ = " + pm(l.slope, l.slope_stderr) +
+    line.title = "fit " + display_keys(f.group_by) + " = " + f.group_value + ": γ = " + pm(l.slope, l.slope_stderr) +
                  ", Δθ = " + pm(-l.intercept, l.intercept_stderr);
     line.x = {lo, hi};
     line.y = {l.slope * lo + l.intercept, l.slope * hi + l.intercept};

@@ -149,13 +149,20 @@ std::vector<ScalingFit> fit_scaling_law(const CampaignData& c) {
   const campaign::FitSpec spec = c.study.fit_spec.value_or(campaign::FitSpec{});
   const auto& rules = c.study.exclusion;
   std::map<std::string, ScalingFit> groups;
-  std::map<std::string, double> order;  // numeric order of group values where they are numbers
+  // The order of the groups: by each key's number where it is one, else its text, key by key.
+  std::map<std::string, std::vector<std::pair<double, std::string>>> order;
   for (const auto& j : c.jobs) {
-    const std::string g = j.value_text(spec.group_by);
+    const std::string g = j.group_text(spec.group_by);
     auto& fit = groups[g];
-    fit.group_key = spec.group_by;
+    fit.group_by = spec.group_by;
+    fit.group_key = group_key_text(spec.group_by);
     fit.group_value = g;
-    if (auto v = j.number(spec.group_by)) order[g] = *v;
+    auto& o = order[g];
+    o.clear();
+    for (const auto& k : spec.group_by) {
+      const auto v = k == "case" ? std::nullopt : j.number(k);
+      o.emplace_back(v.value_or(0.0), v ? "" : j.group_text({k}));
+    }
     ScalingPoint p;
     if (auto why = exclusion_reason(j, rules, p)) fit.excluded.push_back({j.id, *why});
     else fit.points.push_back(p);
@@ -179,7 +186,7 @@ std::vector<ScalingFit> fit_scaling_law(const CampaignData& c) {
     double sum = 0, sum2 = 0;
     int n = 0;
     for (const auto& j : c.jobs) {
-      if (j.state != "done" || j.value_text(spec.group_by) != g) continue;
+      if (j.state != "done" || j.group_text(spec.group_by) != g) continue;
       const auto drift = j.scalar("static_height_drift"), settled = j.scalar("settled");
       if ((drift && *drift > kSettledHeightDrift) || (settled && *settled == 0.0)) {
         ++fit.static_contact_angle_unsettled;
@@ -199,9 +206,7 @@ std::vector<ScalingFit> fit_scaling_law(const CampaignData& c) {
     out.push_back(std::move(fit));
   }
   std::stable_sort(out.begin(), out.end(), [&](const ScalingFit& a, const ScalingFit& b) {
-    auto ia = order.find(a.group_value), ib = order.find(b.group_value);
-    if (ia != order.end() && ib != order.end()) return ia->second < ib->second;
-    return a.group_value < b.group_value;
+    return order[a.group_value] < order[b.group_value];
   });
   return out;
 }

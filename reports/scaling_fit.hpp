@@ -40,7 +40,8 @@ struct Exclusion {
 };
 
 struct ScalingFit {
-  std::string group_key, group_value;
+  std::vector<std::string> group_by;   // the keys of the system (the study's fit.group_by)
+  std::string group_key, group_value;  // those keys and their values, joined by ", "
   std::vector<ScalingPoint> points;  // those used
   std::vector<Exclusion> excluded;
   std::optional<LineFit> line;       // slope = gamma, intercept = -delta_theta

@@ -232,7 +232,7 @@ Table velocities_table(const CampaignData& c, const std::vector<ScalingFit>& fit
     std::vector<double> ca, ca_inf, re, ratio, advancing, receding, hysteresis;
     int done = 0, steady = 0;
     for (const auto& j : c.jobs) {
-      if (j.state != "done" || j.value_text(f.group_key) != f.group_value) continue;
+      if (j.state != "done" || j.group_text(f.group_by) != f.group_value) continue;
       ++done;
       if (auto v = j.scalar("steady"); v && *v == 1.0) ++steady;
       if (auto v = j.scalar("capillary_number"); v && std::isfinite(*v)) ca.push_back(*v);

@@ -158,12 +158,17 @@ constexpr double kGamma3 = 0.0210, kDelta3 = 0.0010;  // s_fs = 0.03
 // A sliding-drop campaign whose results are written from known lines with noise: the store,
 // the study copy and one result per job, as a worker would leave them. Two jobs are special:
 // one unstable, one that never moved.
-fs::path synthetic_sliding_campaign(const std::string& name, double noise) {
+// With CASES (study text), a case on a self-affine wall slides at half the speed, less 0.004
+// (kDeltaRough): γ/2 and Δθ + 0.004.
+constexpr double kDeltaRough = 0.004;
+fs::path synthetic_sliding_campaign(const std::string& name, double noise, const std::string& group_by = "wall.s_fs",
+                                    const std::string& cases = "") {
   const fs::path dir = fracsph::testing::scratch_dir("fracsph_analysis", name);
   const std::string text =
       "study: synthetic-fig5\nscene: inclined_wall\ndroplet_radius_h: 1.5\n"
-      "grid:\n  bond: [0.3, 0.6, 0.9, 1.2]\n  inclination_deg: [20, 45, 70]\n  wall.s_fs: [0.01, 0.03]\n"
-      "fit: {law: ca_vs_bo_sin_alpha, group_by: wall.s_fs}\nexclude: {min_capillary_number: 1e-4}\n"
+      "grid:\n  bond: [0.3, 0.6, 0.9, 1.2]\n  inclination_deg: [20, 45, 70]\n  wall.s_fs: [0.01, 0.03]\n" +
+      cases + "fit: {law: ca_vs_bo_sin_alpha, group_by: " + group_by +
+      "}\nexclude: {min_capillary_number: 1e-4}\n"
       "share_setup: false\n";  // results written by hand for the runs alone
   { std::ofstream(dir / "study.yaml") << text; }
   const auto study = campaign::load_study((dir / "study.yaml").string());
@@ -178,7 +183,9 @@ fs::path synthetic_sliding_campaign(const std::string& name, double noise) {
     const double bo = job->params.at("bond").get<double>(), alpha = job->params.at("inclination_deg").get<double>();
     const double sfs = job->params.at("wall.s_fs").get<double>();
     const double x = bo * std::sin(alpha * std::numbers::pi / 180.0);
-    double ca = (sfs < 0.02 ? kGamma1 : kGamma3) * x - (sfs < 0.02 ? kDelta1 : kDelta3) + noise * n01(rng);
+    const bool rough = job->params.contains("wall.surface") && job->params.at("wall.surface") == "self_affine";
+    double ca = (rough ? 0.5 : 1.0) * (sfs < 0.02 ? kGamma1 : kGamma3) * x - (sfs < 0.02 ? kDelta1 : kDelta3) -
+                (rough ? kDeltaRough : 0.0) + noise * n01(rng);
     std::string status = "ok", reason;
     if (k == 3) status = "unstable", reason = "density diverged at step 10, t = 0.5: synthetic";
     if (k == 5) ca = 1e-6;  // never moved
@@ -261,6 +268,45 @@ TEST(LeastSquares, RecoversAKnownLineWithinTwoStandardErrors) {
   EXPECT_FALSE(least_squares_line({1, 2}, {1, 3}).slope_stderr);
   EXPECT_THROW(least_squares_line({1, 1, 1}, {1, 2, 3}), std::invalid_argument);
   EXPECT_THROW(least_squares_line({1}, {1}), std::invalid_argument);
+}
+
+// fit.group_by as a list, with the case name: one fit per (case, s_fs), in the order of the
+// cases' names and the numbers; γ halves and Δθ grows by 0.004 on the rough case.
+TEST(ScalingFit, FitsPerCombinationOfTheGroupKeysAndTheCase) {
+  const auto dir = synthetic_sliding_campaign(
+      "fit-cases", 2e-5, "[case, wall.s_fs]",
+      "cases:\n  - {name: flat}\n  - {name: rough, wall.surface: self_affine, wall.roughness_rms_h: 0.6}\n");
+  const auto c = load_campaign(dir.string());
+  ASSERT_EQ(c.jobs.size(), 48u);
+  const auto fits = fit_scaling_law(c);
+  ASSERT_EQ(fits.size(), 4u);
+  const char* names[] = {"flat, 0.01", "flat, 0.03", "rough, 0.01", "rough, 0.03"};
+  for (std::size_t g = 0; g < 4; ++g) {
+    const auto& f = fits[g];
+    EXPECT_EQ(f.group_key, "case, wall.s_fs");
+    EXPECT_EQ(f.group_value, names[g]);
+    ASSERT_TRUE(f.line && f.line->slope_stderr) << f.group_value << ": " << f.status;
+    const bool rough = g >= 2, s03 = g % 2 == 1;
+    const double gamma = (rough ? 0.5 : 1.0) * (s03 ? kGamma3 : kGamma1);
+    const double delta = (s03 ? kDelta3 : kDelta1) + (rough ? kDeltaRough : 0.0);
+    EXPECT_LT(std::abs(*f.gamma() - gamma), 3 * *f.line->slope_stderr + 1e-9) << f.group_value;
+    EXPECT_LT(std::abs(*f.delta_theta() - delta), 3 * *f.line->intercept_stderr + 1e-9) << f.group_value;
+  }
+  const auto r = fracsph::testing::run_fracsph("export " + dir.string() + " --what fits --format csv");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("\"rough, 0.03\""), std::string::npos) << r.output;
+  // The report says which systems pin and where their drops start to move (Δθ/γ).
+  ASSERT_EQ(fracsph::testing::run_fracsph("report " + dir.string()).code, 0);
+  const auto md = slurp(dir / "report" / "report.md");
+  EXPECT_NE(md.find("Pinning (Δθ above twice its standard error) in case, "), std::string::npos) << md;
+  const std::string tag = "rough, 0.03: Δθ = ", onset = "onset at Bo sin α = ";
+  const auto at = md.find(tag);
+  ASSERT_NE(at, std::string::npos) << md;
+  EXPECT_NEAR(std::stod(md.substr(at + tag.size())), kDelta3 + kDeltaRough, 1e-4);
+  const auto on = md.find(onset, at);
+  ASSERT_NE(on, std::string::npos) << md.substr(at, 200);
+  EXPECT_NEAR(std::stod(md.substr(on + onset.size())), (kDelta3 + kDeltaRough) / (0.5 * kGamma3), 0.01);
+  fs::remove_all(dir);
 }
 
 TEST(ScalingFit, RecoversGammaAndDeltaThetaPerSystemAndListsExclusions) {

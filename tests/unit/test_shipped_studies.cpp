@@ -14,7 +14,9 @@ TEST(ShippedStudies, AllValidWithTheirJobCounts) {
                                                        {"fig2-surface-tension.yaml", 7},
                                                        {"fig4-contact-angles.yaml", 21},
                                                        {"fig5-sliding-drops.yaml", 405},
-                                                       {"fig5-sliding-drops-by-radius.yaml", 12}};
+                                                       {"fig5-sliding-drops-by-radius.yaml", 12},
+                                                       {"roughness.yaml", 36},
+                                                       {"convergence-sliding-resolution.yaml", 5}};
   std::size_t seen = 0;
   for (const auto& e : fs::directory_iterator(fs::path(FRACSPH_SOURCE_DIR) / "studies")) {
     if (e.path().extension() != ".yaml") continue;
