@@ -384,6 +384,25 @@ std::optional<Section> contact_angle_section(const CampaignData& c, const std::v
   return s;
 }
 
+std::optional<Section> wenzel_section(const CampaignData& c) {
+  Table t = wenzel_table(c);
+  if (t.rows.empty()) return std::nullopt;
+  int within = 0;
+  for (const auto& row : t.rows) within += std::get<std::string>(row.back()) == "yes" ? 1 : 0;
+  Section s;
+  s.title = "Wenzel's law on rough walls";
+  s.text =
+      "For each drop on a rough wall: its static angle θ* (the mean of the front and rear angles of the "
+      "settled drop, before gravity), the wall's roughness ratio r (true over projected area of the surface "
+      "asked for) and Wenzel's prediction arccos(r cos θ_flat) from the flat-wall drops of the same s_fs and "
+      "radius. The tolerance is twice the flat-wall spread (the standard deviation of the flat drops' angles, "
+      "or of one flat drop's front and rear samples), at least 1°: a difference within it is what the flat "
+      "wall itself does not resolve. " +
+      std::to_string(within) + " of " + std::to_string(t.rows.size()) + " rough-wall drops agree within it.";
+  s.tables.push_back(std::move(t));
+  return s;
+}
+
 std::optional<Section> sliding_section(const CampaignData& c, const std::vector<ScalingFit>& fits,
                                        std::vector<Plot>& plots) {
   bool any = false;
@@ -752,6 +771,7 @@ ReportOutput write_report(const CampaignData& c, const std::vector<ScalingFit>& 
   std::vector<Section> sections;
   if (auto s = surface_tension_section(c, plots)) sections.push_back(std::move(*s));
   if (auto s = contact_angle_section(c, fits, plots)) sections.push_back(std::move(*s));
+  if (auto s = wenzel_section(c)) sections.push_back(std::move(*s));
   if (auto s = sliding_section(c, fits, plots)) sections.push_back(std::move(*s));
   if (auto s = convergence_section(c, plots)) sections.push_back(std::move(*s));
   if (auto s = stages_section(c)) sections.push_back(std::move(*s));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <set>
 #include <stdexcept>
 
@@ -327,6 +328,63 @@ Table contact_angles_table(const CampaignData& c) {
     t.add_row({j.id, j.state, number_cell(j.number("wall.s_fs")), number_cell(j.number("droplet_radius_h")),
                number_cell(j.number("bond")), number_cell(theta), number_cell(fit), number_cell(cap),
                number_cell(spread), settled_cell(j)});
+  }
+  return t;
+}
+
+namespace {
+// The drop's static angle for Wenzel's check, and the spread of its samples where known.
+std::optional<double> wenzel_angle(const JobRecord& j) {
+  const auto a = j.scalar("static_contact_angle_advancing_deg"), r = j.scalar("static_contact_angle_receding_deg");
+  if (a && r && std::isfinite(*a) && std::isfinite(*r)) return 0.5 * (*a + *r);
+  for (const char* k : {"static_contact_angle_fit_deg", "contact_angle_deg"})
+    if (auto v = j.scalar(k); v && std::isfinite(*v)) return v;
+  return std::nullopt;
+}
+std::optional<double> wenzel_sample_spread(const JobRecord& j) {
+  const auto a = j.scalar("static_contact_angle_advancing_deg_std"),
+             r = j.scalar("static_contact_angle_receding_deg_std");
+  if (a && r) return 0.5 * std::sqrt(*a * *a + *r * *r);  // of the mean of the two
+  return std::nullopt;
+}
+}  // namespace
+
+Table wenzel_table(const CampaignData& c) {
+  Table t;
+  t.title = "Wenzel's law on rough walls: cos θ* = r cos θ_flat";
+  t.columns = {
+      "job",        "wall.s_fs",       "droplet_radius_h", "roughness_ratio", "theta_deg",     "theta_flat_deg",
+      "flat_drops", "flat_spread_deg", "theta_wenzel_deg", "difference_deg",  "tolerance_deg", "within"};
+  auto same_drop = [](const JobRecord& a, const JobRecord& b) {
+    return a.value_text("wall.s_fs") == b.value_text("wall.s_fs") &&
+           a.value_text("droplet_radius_h") == b.value_text("droplet_radius_h");
+  };
+  for (const auto& j : c.jobs) {
+    const auto r = j.scalar("wall_roughness_ratio");
+    const auto theta = wenzel_angle(j);
+    if (j.state != "done" || !r || !theta) continue;
+    std::vector<double> flat;
+    std::optional<double> one_spread;
+    for (const auto& f : c.jobs)
+      if (f.state == "done" && !f.scalar("wall_roughness_ratio") && f.value_text("wall.surface") == "flat" &&
+          same_drop(f, j))
+        if (auto th = wenzel_angle(f)) {
+          flat.push_back(*th);
+          one_spread = wenzel_sample_spread(f);
+        }
+    if (flat.empty()) continue;
+    double mean = 0.0, var = 0.0;
+    for (double v : flat) mean += v / static_cast<double>(flat.size());
+    for (double v : flat) var += (v - mean) * (v - mean);
+    const std::optional<double> spread =
+        flat.size() > 1 ? std::optional(std::sqrt(var / static_cast<double>(flat.size() - 1))) : one_spread;
+    const double tol = std::max(1.0, 2.0 * spread.value_or(0.0));
+    const double deg = std::numbers::pi / 180.0;
+    const double wenzel = std::acos(std::clamp(*r * std::cos(mean * deg), -1.0, 1.0)) / deg;
+    const double diff = *theta - wenzel;
+    t.add_row({j.id, number_cell(j.number("wall.s_fs")), number_cell(j.number("droplet_radius_h")), Cell{*r},
+               Cell{*theta}, Cell{mean}, Cell{static_cast<double>(flat.size())}, number_cell(spread), Cell{wenzel},
+               Cell{diff}, Cell{tol}, Cell{std::string(std::abs(diff) <= tol ? "yes" : "no")}});
   }
   return t;
 }

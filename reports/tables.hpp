@@ -44,6 +44,13 @@ Table velocities_table(const CampaignData& c, const std::vector<ScalingFit>& fit
 std::optional<double> paper_reynolds_max(const std::string& group_key, const std::string& group_value);
 Table results_table(const CampaignData& c);          // one row per job, every scalar and text
 Table contact_angles_table(const CampaignData& c);   // wall scenes
+// Wenzel's law cos θ* = r cos θ_flat (issue 16): one row per done drop on a rough wall (one
+// with wall_roughness_ratio r) that has flat-wall drops of the same s_fs and radius. θ is the
+// mean of the static front and rear angles (static_contact_angle_advancing/receding_deg, before
+// gravity), else the static (or sessile) fit. θ_flat is the mean over the flat drops and its
+// spread their standard deviation, or with one flat drop the standard deviation of its front and
+// rear samples; the tolerance is twice that spread, at least 1°. Empty without rough drops.
+Table wenzel_table(const CampaignData& c);
 Table surface_tension_table(const CampaignData& c);  // zero-gravity droplets
 
 // Formats: "csv" | "json" | "md"; throws std::invalid_argument for anything else.

@@ -686,6 +686,72 @@ TEST(Report, BuildsFromARealCampaignWithOneMarkerPerDoneJob) {
   fs::remove_all(dir);
 }
 
+// Wenzel's check (issue 16) on known angles: two flat drops per s_fs at 74.6 and 75.4 deg (mean 75,
+// spread 0.566, tolerance 1.13 deg) and two rough ones on r = 1.26: one at Wenzel's angle + 0.5 deg
+// (within), one 3 deg off (not); the hydrophobic wall the same about 110 deg. The flat cases
+// differ only in a key a flat wall does not use, so that there are two flat drops.
+TEST(Report, WenzelTableSetsRoughWallAnglesBesideArccosRCosThetaFlat) {
+  const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "wenzel");
+  {
+    std::ofstream(dir / "study.yaml")
+        << "study: wenzel-check\nscene: inclined_wall\nbond: 0\nshare_setup: false\n"
+           "grid:\n  wall.s_fs: [0.019, 0.032]\n"
+           "cases:\n  - {name: flat-1, wall.roughness_seed: 1}\n  - {name: flat-2, wall.roughness_seed: 2}\n"
+           "  - {name: rough-1, wall.surface: self_affine, wall.roughness_seed: 1}\n"
+           "  - {name: rough-2, wall.surface: self_affine, wall.roughness_seed: 2}\n";
+  }
+  const auto study = campaign::load_study((dir / "study.yaml").string());
+  campaign::Store store((dir / "campaign.db").string());
+  store.add_study_version(study);
+  store.insert_jobs(study);
+  const double deg = std::numbers::pi / 180.0, r = 1.26;
+  auto wenzel = [&](double flat) { return std::acos(r * std::cos(flat * deg)) / deg; };
+  while (auto claim = store.claim_next(60)) {
+    const auto job = store.job(claim->id);
+    const double flat = job->params.at("wall.s_fs").get<double>() < 0.02 ? 110.0 : 75.0;
+    const bool rough = job->params.contains("wall.surface") && job->params.at("wall.surface") == "self_affine";
+    const int seed = job->params.at("wall.roughness_seed").get<int>();
+    nlohmann::json result = {{"status", "ok"}, {"code_version", "synthetic"}, {"dt_limit", "sound_speed"}};
+    if (rough) {
+      const double theta = wenzel(flat) + (seed == 1 ? 0.5 : 3.0);
+      result["wall_roughness_ratio"] = r;
+      result["static_contact_angle_advancing_deg"] = theta + 2.0;  // the mean of the two is theta
+      result["static_contact_angle_receding_deg"] = theta - 2.0;
+    } else {
+      result["static_contact_angle_advancing_deg"] = flat + (seed == 1 ? -0.4 : 0.4);
+      result["static_contact_angle_receding_deg"] = flat + (seed == 1 ? -0.4 : 0.4);
+    }
+    EXPECT_TRUE(store.ingest(claim->id, {{"token", claim->token}, {"result", result}, {"wall_seconds", 1.0}}, 1));
+  }
+  const auto out = fracsph::testing::run_fracsph("export " + dir.string() + " --what wenzel --format csv");
+  ASSERT_EQ(out.code, 0) << out.output;
+  const auto rows = parse_csv(out.output);
+  ASSERT_EQ(rows.size(), 5u) << out.output;  // header + the four rough drops
+  const auto& h = rows[0];
+  auto col = [&h](const std::string& name) {
+    return static_cast<std::size_t>(std::find(h.begin(), h.end(), name) - h.begin());
+  };
+  int within = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto& row = rows[i];
+    const double flat = std::stod(row[col("wall.s_fs")]) < 0.02 ? 110.0 : 75.0;
+    EXPECT_NEAR(std::stod(row[col("theta_flat_deg")]), flat, 1e-9);
+    EXPECT_EQ(row[col("flat_drops")], "2");
+    EXPECT_NEAR(std::stod(row[col("flat_spread_deg")]), 0.8 / std::sqrt(2.0), 1e-9);
+    EXPECT_NEAR(std::stod(row[col("tolerance_deg")]), 1.6 / std::sqrt(2.0), 1e-9);
+    EXPECT_NEAR(std::stod(row[col("theta_wenzel_deg")]), wenzel(flat), 1e-9);
+    const double diff = std::stod(row[col("difference_deg")]);
+    EXPECT_TRUE(std::abs(diff - 0.5) < 1e-9 || std::abs(diff - 3.0) < 1e-9) << diff;
+    EXPECT_EQ(row[col("within")], std::abs(diff - 0.5) < 1e-9 ? "yes" : "no");
+    within += row[col("within")] == "yes";
+  }
+  EXPECT_EQ(within, 2);
+  ASSERT_EQ(fracsph::testing::run_fracsph("report " + dir.string()).code, 0);
+  const auto md = slurp(dir / "report" / "report.md");
+  EXPECT_NE(md.find("2 of 4 rough-wall drops agree within it."), std::string::npos) << md;
+  fs::remove_all(dir);
+}
+
 TEST(Convergence, RichardsonRecoversOrderAndLimitOfAKnownSeries) {
   // q(R) = 0.25 - 0.4 (1/R)^2 on R = 2, 3, 4.5 (unequal ratios): order 2 and the limit 0.25.
   const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "conv");
