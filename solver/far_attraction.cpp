@@ -40,13 +40,45 @@ bool far_list_ready(const Particles& p, const NeighborList& far) { return far.of
 namespace {
 // The sum over i's far list [b, e) of −w_ij K ψ_H′(r) e_ij, in the lane scheme of forces.cpp
 // (entry k feeds lane (k − b) mod 8, lanes added in order; past e and beyond H masked by a
-// select), so 1 thread, 2 threads and a restart add the same numbers in the same order.
-template <unsigned kAxes>
+// select), so 1 thread, 2 threads and a restart add the same numbers in the same order. With
+// kManyBody, fluid pairs carry the factor 1 − g_i − g_j of the many-body repulsion (g in the
+// packed records' vx slot).
+template <unsigned kAxes, bool kManyBody>
 void far_sum(const PackedParticle* __restrict q, const std::uint32_t* __restrict idx, std::uint64_t b, std::uint64_t e,
              const Periodicity& box, std::size_t i, std::uint32_t nf, double inv_h2, double c, double w_wall,
              double f[3]) {
-  const double xi = q[i].x, yi = q[i].y, zi = q[i].z;
+  const double xi = q[i].x, yi = q[i].y, zi = q[i].z, gi = q[i].vx;
   double lx[kPairLanes] = {}, ly[kPairLanes] = {}, lz[kPairLanes] = {};
+  for (std::uint64_t k0 = b; k0 < e; k0 += kPairLanes) {
+    NeighbourLanes nb;
+    load_neighbours<kManyBody ? 4 : 3>(q, idx + k0, nb);
+#pragma omp simd
+    for (int l = 0; l < kPairLanes; ++l) {
+      const std::uint64_t k = k0 + static_cast<std::uint64_t>(l);
+      double dx = xi - nb.f[0][l], dy = yi - nb.f[1][l], dz = zi - nb.f[2][l];
+      box.nearest_image_on<kAxes>(dx, dy, dz);
+      const double t = 1.0 - (dx * dx + dy * dy + dz * dz) * inv_h2;
+      double w;
+      if constexpr (kManyBody)
+        w = idx[k] < nf ? c * (1.0 - gi - nb.f[3][l]) : c * w_wall;
+      else
+        w = idx[k] < nf ? c : c * w_wall;
+      const bool in = (k < e) & (t > 0.0);
+      const double fr = in ? -w * t * t : 0.0;  // F/r = −w c t², attractive
+      lx[l] += fr * dx;
+      ly[l] += fr * dy;
+      lz[l] += fr * dz;
+    }
+  }
+  add_lanes(lx, ly, lz, f);
+}
+
+// Σ over i's far list [b, e) of the fluid neighbours' (1 − r²/H²)³, in the same lane scheme.
+template <unsigned kAxes>
+double far_density_sum(const PackedParticle* __restrict q, const std::uint32_t* __restrict idx, std::uint64_t b,
+                       std::uint64_t e, const Periodicity& box, std::size_t i, std::uint32_t nf, double inv_h2) {
+  const double xi = q[i].x, yi = q[i].y, zi = q[i].z;
+  double lanes[kPairLanes] = {};
   for (std::uint64_t k0 = b; k0 < e; k0 += kPairLanes) {
     NeighbourLanes nb;
     load_neighbours<3>(q, idx + k0, nb);
@@ -56,15 +88,30 @@ void far_sum(const PackedParticle* __restrict q, const std::uint32_t* __restrict
       double dx = xi - nb.f[0][l], dy = yi - nb.f[1][l], dz = zi - nb.f[2][l];
       box.nearest_image_on<kAxes>(dx, dy, dz);
       const double t = 1.0 - (dx * dx + dy * dy + dz * dz) * inv_h2;
-      const double w = idx[k] < nf ? c : c * w_wall;
-      const bool in = (k < e) & (t > 0.0);
-      const double fr = in ? -w * t * t : 0.0;  // F/r = −w c t², attractive
-      lx[l] += fr * dx;
-      ly[l] += fr * dy;
-      lz[l] += fr * dz;
+      const bool in = (k < e) & (t > 0.0) & (idx[k] < nf);
+      lanes[l] += in ? t * t * t : 0.0;
     }
   }
-  add_lanes(lx, ly, lz, f);
+  double sum = 0.0;
+  for (int l = 0; l < kPairLanes; ++l) sum += lanes[l];
+  return sum;
+}
+
+// ñ_i = ψ_H(0) + Σ_fluid j ψ_H(r_ij) of every fluid particle (far list walked as above).
+void smoothed_density(const Particles& p, const NeighborList& far, const FarAttraction& a, int threads,
+                      std::vector<double>& out) {
+  const std::size_t nf = p.n_fluid();
+  out.resize(nf);
+  const double inv_h2 = 1.0 / (a.range * a.range), norm = poly6_norm(a.range);
+  const PackedParticle* __restrict q = far.packed.data();
+  const Periodicity box = far.box;
+  const auto nf32 = static_cast<std::uint32_t>(nf);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t i = 0; i < nf; ++i)
+    with_image_axes(far.image_axes[i], [&](auto axes) {
+      out[i] = norm * (1.0 + far_density_sum<axes()>(q, far.index.data(), far.offsets[i], far.offsets[i + 1], box, i,
+                                                     nf32, inv_h2));
+    });
 }
 }  // namespace
 
@@ -82,11 +129,21 @@ void add_far_attraction(Particles& p, NeighborList& far, const FarAttraction& a,
   const Periodicity box = far.box;
   const auto nf32 = static_cast<std::uint32_t>(nf);
   const double w_wall = a.wall_weight;
+  const bool many = a.many_body();
+  if (many) {  // g_i into the records' vx slot (walls: 0, never read)
+    smoothed_density(p, far, a, threads, far.smoothed);
+    PackedParticle* __restrict w = far.packed.data();
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::size_t i = 0; i < p.size(); ++i) w[i].vx = i < nf ? a.repulsion_weight(far.smoothed[i]) : 0.0;
+  }
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = 0; i < nf; ++i) {
     double f[3];
     with_image_axes(image_axes[i], [&](auto axes) {
-      far_sum<axes()>(q, idx, off[i], off[i + 1], box, i, nf32, inv_h2, c, w_wall, f);
+      if (many)
+        far_sum<axes(), true>(q, idx, off[i], off[i + 1], box, i, nf32, inv_h2, c, w_wall, f);
+      else
+        far_sum<axes(), false>(q, idx, off[i], off[i + 1], box, i, nf32, inv_h2, c, w_wall, f);
     });
     p.ax[i] += f[0];
     p.ay[i] += f[1];
@@ -94,12 +151,34 @@ void add_far_attraction(Particles& p, NeighborList& far, const FarAttraction& a,
   }
 }
 
+namespace {
+// g_i = e′(ñ_i)/K of every fluid particle for the diagnostics (ñ summed in list order, so not the
+// force pass's bits); empty without the many-body repulsion.
+std::vector<double> repulsion_weights(const Particles& p, const NeighborList& far, const FarAttraction& a) {
+  std::vector<double> g;
+  if (!a.many_body()) return g;
+  const std::size_t nf = p.n_fluid();
+  const double h2 = a.range * a.range, norm = poly6_norm(a.range);
+  g.resize(nf);
+  for (std::size_t i = 0; i < nf; ++i) {
+    double sum = 1.0;
+    for_each_far_pair(p, far, h2, i, [&](std::uint32_t j, double, double, double, double r2) {
+      const double t = 1.0 - r2 / h2;
+      if (j < nf) sum += t * t * t;
+    });
+    g[i] = a.repulsion_weight(norm * sum);
+  }
+  return g;
+}
+}  // namespace
+
 double far_attraction_virial(const Particles& p, const NeighborList& far, const FarAttraction& a, const double c[3],
                              double r_virial) {
   if (!a.on() || r_virial <= 0.0 || !far_list_ready(p, far)) return 0.0;
   const std::size_t nf = p.n_fluid();
   const double h2 = a.range * a.range, rv2 = r_virial * r_virial;
   const double k = a.strength * poly6_norm(a.range) * 6.0 / h2;
+  const std::vector<double> g = repulsion_weights(p, far, a);
   double sum = 0.0;
   for (std::size_t i = 0; i < nf; ++i)
     for_each_far_pair(p, far, h2, i, [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
@@ -107,7 +186,8 @@ double far_attraction_virial(const Particles& p, const NeighborList& far, const 
       const double mx = p.x[i] - 0.5 * dx - c[0], my = p.y[i] - 0.5 * dy - c[1], mz = p.z[i] - 0.5 * dz - c[2];
       if (mx * mx + my * my + mz * mz >= rv2) return;
       const double t = 1.0 - r2 / h2;
-      sum += -k * t * t * r2;  // r · f with f = −k r t² (attractive)
+      // r · f with f = −k r t² (attractive), times 1 − g_i − g_j with the many-body repulsion
+      sum += -k * t * t * r2 * (g.empty() ? 1.0 : 1.0 - g[i] - g[j]);
     });
   return sum / (3.0 * 4.0 / 3.0 * std::numbers::pi * rv2 * r_virial);
 }
@@ -122,6 +202,11 @@ double far_attraction_energy(const Particles& p, const NeighborList& far, const 
       const double t = 1.0 - r2 / h2;
       e -= (j < nf ? 0.5 : a.wall_weight) * a.strength * norm * t * t * t;  // fluid pairs are listed twice
     });
+  // The many-body repulsion Σ e(ñ_i), e = (K/2) n_ref/(γ+1) (ñ/n_ref)^(γ+1) = K g ñ/(γ+1).
+  const std::vector<double> g = repulsion_weights(p, far, a);
+  for (std::size_t i = 0; i < g.size(); ++i)
+    e += a.strength * g[i] * a.repulsion_density * std::pow(2.0 * g[i], 1.0 / a.repulsion_exponent) /
+         (a.repulsion_exponent + 1.0);
   return e;
 }
 

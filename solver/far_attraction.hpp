@@ -4,13 +4,25 @@
 // ψ_H = 315/(64π H³) (1 − r²/H²)³ of support H (up to 3 h), on a neighbour list of its own (built
 // from the same reference positions as the main one, so valid as long as it is). w_ij = 1
 // between fluid particles, s_fs/s_fs_ref towards walls. Off (K = 0) under the other cohesion models.
+#include <cmath>
+
 #include "solver/neighbors.hpp"
 #include "solver/particles.hpp"
 
 namespace fracsph::solver {
 
+// With repulsion_exponent γ > 0 (candidate key `fluid.far_repulsion`, docs/liquid-model.md): a
+// many-body repulsion on the same kernel carries the attraction's bulk pressure instead of the
+// SPH pressure, whose background pressure makes the particle packing elastic. E_rep =
+// Σ_fluid e(ñ_i), ñ_i = ψ_H(0) + Σ_fluid j ψ_H(r_ij) (the fluid's number density smoothed over H),
+// e′(ñ) = (K/2)(ñ/n_ref)^γ: fluid pairs then interact by −K (1 − g_i − g_j) ψ_H, g = e′/K, which
+// vanishes in a uniform bulk at n_ref (where the cut EOS is pressure-free too), attracts where ñ
+// falls (at a surface) and repels above n_ref; the mean-field bulk pressure is
+// (K n²/2)((n/n_ref)^γ − 1). Walls attract as before and take no part in the repulsion.
 struct FarAttraction {
-  double strength = 0.0;     // K
+  double strength = 0.0;            // K
+  double repulsion_exponent = 0.0;  // γ; 0 = no many-body repulsion (physics versions 3–4)
+  double repulsion_density = 0.0;   // n_ref
   double range = 2.0;        // H
   double wall_weight = 0.0;  // w towards walls (s_fs/s_fs_ref, or fixed_wall_weight when ≥ 0)
   double fixed_wall_weight = -1.0;
@@ -20,6 +32,11 @@ struct FarAttraction {
     return fixed_wall_weight >= 0.0 ? fixed_wall_weight : s_fs_ref > 0.0 ? s_fs / s_fs_ref : 0.0;
   }
   [[nodiscard]] bool on() const { return strength > 0.0; }
+  [[nodiscard]] bool many_body() const { return on() && repulsion_exponent > 0.0; }
+  // g = e′(ñ)/K of a fluid particle whose smoothed density is ñ.
+  [[nodiscard]] double repulsion_weight(double n_smoothed) const {
+    return 0.5 * std::pow(n_smoothed / repulsion_density, repulsion_exponent);
+  }
 };
 
 // Rebuilds far's lists from x_ref when the main list was rebuilt since (far.builds follows

@@ -101,6 +101,8 @@ struct NeighborList {
   // Scratch of the pair loops, kept here so a step allocates nothing (resized only when the
   // particle count changes). Not state: recomputed by every pass.
   std::vector<PackedParticle> packed;
+  // The far list's: ñ of the fluid for the many-body repulsion (far_attraction.hpp).
+  std::vector<double> smoothed;
   // The neighbours within h at the current positions, written by the density pass for the
   // force pass at the same positions (so the force pass skips the ~40% of candidates in the
   // skin): particle i's are within[offsets[i], offsets[i] + within_count[i]), in list order.

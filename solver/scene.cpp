@@ -18,18 +18,27 @@ std::vector<ParamDecl> common_parameters() {
       D::real("time_step.floor", 1e-5, 1e-12, 1.0, "a time step below this is a collapse: unstable"),
       D::real("fluid.s_ff", 0.05, 0.0, 1.0,
               "fluid-fluid strength s_ff of the pairwise force, eq. (3) (not used by the long_range cohesion)"),
-      D::choice("fluid.cohesion", "long_range",
-                {"long_range", "pairwise_spline", "vdw_pair", "kernel_difference", "density_difference"},
-                "cohesion model (solver/cohesion.hpp, docs/liquid-model.md): long_range = a smooth attraction of range "
-                "fluid.far_range (a liquid; the default from physics version 3); pairwise_spline = the two-spline force "
-                "of eq. (3) (physics versions 1-2: a soft solid); vdw_pair, kernel_difference and density_difference "
-                "are measured candidates (none flows)"),
-      D::real("fluid.cohesion_strength", 0.01, 0.0, 10.0, "kernel_difference: K of phi = -(s/s_ref) K (psi - W); density_difference: kappa"),
+      D::choice(
+          "fluid.cohesion", "long_range",
+          {"long_range", "pairwise_spline", "vdw_pair", "kernel_difference", "density_difference"},
+          "cohesion model (solver/cohesion.hpp, docs/liquid-model.md): long_range = a smooth attraction of range "
+          "fluid.far_range (a liquid; the default from physics version 3); pairwise_spline = the two-spline force "
+          "of eq. (3) (physics versions 1-2: a soft solid); vdw_pair, kernel_difference and density_difference "
+          "are measured candidates (none flows)"),
+      D::real("fluid.cohesion_strength", 0.01, 0.0, 10.0,
+              "kernel_difference: K of phi = -(s/s_ref) K (psi - W); density_difference: kappa"),
       D::real("fluid.far_attraction", 0.0011, 0.0, 10.0,
               "long_range: K of the attraction phi = -w K psi_H (poly6 kernel of support fluid.far_range); sets the "
               "surface tension (sigma proportional to K)"),
       D::real("fluid.far_range", 2.0, 0.5, 3.0,
               "long_range: support H of the attraction (h); periodic axes must be at least 3 (H + skin)"),
+      D::real("fluid.far_repulsion", 0.0, 0.0, 50.0,
+              "long_range: exponent gamma of a many-body repulsion on the attraction's kernel, e'(n~) = (K/2) "
+              "(n~/n_ref)^gamma, that carries the attraction's bulk pressure instead of the SPH pressure (a "
+              "candidate, docs/liquid-model.md; 0 = off, physics versions 3-4); walls take no part in it"),
+      D::real("fluid.far_repulsion_density", 0.0, 0.0, 60.0,
+              "long_range: n_ref of fluid.far_repulsion, the smoothed density at which the bulk is pressure-free; "
+              "0 = the equation of state's zero-pressure density"),
       D::real("fluid.far_wall_weight", -1.0, -1.0, 10.0,
               "long_range: weight w of wall particles in the attraction; -1 = s_fs / fluid.far_wall_s_ref (follows "
               "the s_fs ramp)"),

@@ -201,3 +201,53 @@ TEST(FarAttraction, ForceIsMinusTheGradientOfItsEnergy) {
     EXPECT_NEAR(p.ax[0], -p.ax[1], 1e-15) << "momentum";
   }
 }
+
+TEST(FarAttraction, ManyBodyRepulsionForceIsMinusTheGradientOfTheTotalEnergy) {
+  // A small disordered cluster (5 particles within H of each other, so that ñ differs from
+  // particle to particle) with the many-body repulsion on: each particle's acceleration equals
+  // −∂E/∂x by central differences of far_attraction_energy (pair attraction plus Σ e(ñ)), which
+  // checks the g_i + g_j of the pair force; momentum is conserved. A repulsion exponent and
+  // n_ref such that g ≈ 0.5 here, where attraction and repulsion nearly cancel, and 2.5 (net
+  // repulsive) are both checked.
+  const double pos[5][3] = {{0.0, 0.0, 0.0}, {0.7, 0.1, -0.2}, {-0.4, 0.6, 0.3}, {0.2, -0.5, 0.8}, {1.1, 0.9, 0.4}};
+  for (const double n_ref : {0.45, 0.3}) {
+    FarAttraction a;
+    a.strength = 0.002;
+    a.range = 2.0;
+    a.repulsion_exponent = 4.0;
+    a.repulsion_density = n_ref;
+    auto build = [&](Particles& p, NeighborList& main, NeighborList& far, int moved, int axis, double d) {
+      for (int i = 0; i < 5; ++i) {
+        double x[3] = {pos[i][0], pos[i][1], pos[i][2]};
+        if (i == moved) x[axis] += d;
+        p.add(ParticleKind::Fluid, x[0], x[1], x[2]);
+      }
+      p.ax.assign(5, 0.0), p.ay.assign(5, 0.0), p.az.assign(5, 0.0);
+      rebuild_neighbor_list(p, main, 1, false);
+      update_far_list(p, main, far, a, 1);
+    };
+    Particles p;
+    NeighborList main, far;
+    build(p, main, far, -1, 0, 0.0);
+    add_far_attraction(p, far, a, 1);
+    double total[3] = {0.0, 0.0, 0.0};
+    for (int i = 0; i < 5; ++i) {
+      const double acc[3] = {p.ax[static_cast<std::size_t>(i)], p.ay[static_cast<std::size_t>(i)],
+                             p.az[static_cast<std::size_t>(i)]};
+      for (int axis = 0; axis < 3; ++axis) {
+        const double d = 1e-6;
+        auto energy = [&](double shift) {
+          Particles q;
+          NeighborList m, f;
+          build(q, m, f, i, axis, shift);
+          return far_attraction_energy(q, f, a);
+        };
+        const double fd = -(energy(d) - energy(-d)) / (2 * d);
+        EXPECT_NEAR(acc[axis], fd, 1e-9 + 1e-5 * std::abs(fd))
+            << "particle " << i << " axis " << axis << " n_ref " << n_ref;
+        total[axis] += acc[axis];
+      }
+    }
+    for (double t : total) EXPECT_NEAR(t, 0.0, 1e-14);
+  }
+}

@@ -164,15 +164,18 @@ TEST(Restart, DropRestartedWhileSettlingEqualsContinuousRun) {
 }
 
 // The candidate cohesion terms with lists or passes of their own (docs/liquid-model.md): the
-// long-range attraction (a second neighbour list from the same reference positions) and the
+// long-range attraction (a second neighbour list from the same reference positions), the same with
+// its many-body repulsion (a smoothed-density pass before the force pass) and the
 // density_difference pass keep the determinism of the rest: 1 and 2 threads, and a restart.
 namespace {
-SceneSpec candidate_drop(int threads, bool far) {
+enum class Candidate { Far, FarManyBody, DensityDifference };
+SceneSpec candidate_drop(int threads, Candidate kind) {
   SceneSpec s = small_drop(threads);
   s.values["fluid.s_ff"] = 0.0;
-  if (far) {
+  if (kind != Candidate::DensityDifference) {
     s.values["fluid.far_attraction"] = 0.0012;
     s.values["fluid.far_range"] = 2.0;
+    if (kind == Candidate::FarManyBody) s.values["fluid.far_repulsion"] = 10.0;
   } else {
     s.values["fluid.cohesion"] = std::string("density_difference");
     s.values["fluid.cohesion_strength"] = 0.001;
@@ -180,28 +183,30 @@ SceneSpec candidate_drop(int threads, bool far) {
   s.values["stop.max_steps"] = 60.0;
   return s;
 }
+constexpr Candidate kCandidates[] = {Candidate::Far, Candidate::FarManyBody, Candidate::DensityDifference};
 }  // namespace
 
 TEST(Threads, CandidateCohesionTermsOneAndTwoThreadsBitwiseEqual) {
-  for (bool far : {true, false}) expect_identical(run_scene(candidate_drop(1, far)), run_scene(candidate_drop(2, far)));
+  for (Candidate c : kCandidates) expect_identical(run_scene(candidate_drop(1, c)), run_scene(candidate_drop(2, c)));
 }
 
 TEST(Restart, CandidateCohesionTermsEqualContinuousRunBitwise) {
-  for (bool far : {true, false}) {
-    const RunResult straight = run_scene(candidate_drop(1, far));
-    ASSERT_GT(straight.scalars.at("neighbor_builds"), 1.0) << far;
+  for (Candidate c : kCandidates) {
+    const int which = static_cast<int>(c);
+    const RunResult straight = run_scene(candidate_drop(1, c));
+    ASSERT_GT(straight.scalars.at("neighbor_builds"), 1.0) << which;
     const auto ckpt =
         std::filesystem::temp_directory_path() / ("fracsph_candidate_" + std::to_string(::getpid()) + ".h5");
     RunOptions stop;
     stop.checkpoint_path = ckpt.string();
     stop.interrupt_after_steps = 23;
-    const RunResult first = run_scene(candidate_drop(1, far), stop);
+    const RunResult first = run_scene(candidate_drop(1, c), stop);
     ASSERT_EQ(first.status, "interrupted");
     // The lists (the far one with them) are rebuilt after the restart point too.
-    ASSERT_GT(straight.scalars.at("neighbor_builds"), first.scalars.at("neighbor_builds")) << far;
+    ASSERT_GT(straight.scalars.at("neighbor_builds"), first.scalars.at("neighbor_builds")) << which;
     RunOptions resume;
     resume.restart_from = ckpt.string();
-    const RunResult second = run_scene(candidate_drop(1, far), resume);
+    const RunResult second = run_scene(candidate_drop(1, c), resume);
     std::filesystem::remove(ckpt);
     expect_identical(straight, second);
   }
