@@ -1,6 +1,7 @@
 # Paper Fig. 4: static contact angle against the fluid-solid strength s_fs, Bo = 1, for several
 # drop radii (resolution independence). physics.md bands: 10-40 deg at 0.05, 50-90 at 0.03,
-# 105-145 at 0.01, > 120 at 0.001. 21 jobs; the R = 3.5 h ones dominate (about an hour on 2 cores).
+# 105-145 at 0.01, > 120 at 0.001. 21 jobs; the R = 3.5 h ones dominate (3296 s of job time,
+# 30 min on 2 cores beside other work). The committed report is reports/fig4-contact-angles/.
 study: fig4-contact-angles
 scene: sessile_droplet
 bond: 1.0
