@@ -587,20 +587,24 @@ void parse_fit(Checker& c, const nlohmann::json& fit, const std::vector<solver::
       // A key, or a list of 1 to 3 distinct keys; "case" is the study's case name.
       const nlohmann::json keys = v.is_array() ? v : nlohmann::json::array({v});
       std::vector<std::string> by;
+      std::string wrong;  // the first entry refused, and why
       for (const auto& key : keys) {
-        const bool known = key.is_string() && (key.get<std::string>() == "case" || !decls ||
-                                               solver::find_decl(*decls, key.get<std::string>()));
-        if (!known || std::find(by.begin(), by.end(), key.get<std::string>()) != by.end()) {
-          by.clear();
+        if (!key.is_string() ||
+            (key.get<std::string>() != "case" && decls && !solver::find_decl(*decls, key.get<std::string>()))) {
+          wrong = describe(key) + " is not a key of the scene";
+          break;
+        }
+        if (std::find(by.begin(), by.end(), key.get<std::string>()) != by.end()) {
+          wrong = describe(key) + " is listed twice";
           break;
         }
         by.push_back(key.get<std::string>());
       }
-      if (by.empty() || by.size() > 3)
+      if (!wrong.empty() || by.empty() || by.size() > 3)
         c.add(p,
               "key 'fit.group_by': expected a key of the scene (the fluid-solid system, e.g. wall.s_fs), `case`, "
               "or a list of 1 to 3 distinct such keys, got " +
-                  describe(v));
+                  describe(v) + (wrong.empty() ? "" : " (" + wrong + ")"));
       else
         spec.group_by = by;
     } else {

@@ -394,10 +394,11 @@ std::optional<Section> wenzel_section(const CampaignData& c) {
   s.text =
       "For each drop on a rough wall: its static angle θ* (the mean of the front and rear angles of the "
       "settled drop, before gravity), the wall's roughness ratio r (true over projected area of the surface "
-      "asked for) and Wenzel's prediction arccos(r cos θ_flat) from the flat-wall drops of the same s_fs and "
-      "radius. The tolerance is twice the flat-wall spread (the standard deviation of the flat drops' angles, "
-      "or of one flat drop's front and rear samples), at least 1°: a difference within it is what the flat "
-      "wall itself does not resolve. " +
+      "asked for) and Wenzel's prediction arccos(r cos θ_flat) from the flat-wall drops of the same liquid and "
+      "radius (drops that differ from it only in the wall's surface). The tolerance is twice the difference "
+      "one drop may show against the flat mean by chance: with n ≥ 2 flat drops of spread s (standard "
+      "deviation), s √(1 + 1/n); with one flat drop, only the standard errors of both window means (a lower "
+      "bound); at least 1°. " +
       std::to_string(within) + " of " + std::to_string(t.rows.size()) + " rough-wall drops agree within it.";
   s.tables.push_back(std::move(t));
   return s;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <numbers>
 #include <set>
 #include <stdexcept>
@@ -341,11 +342,29 @@ std::optional<double> wenzel_angle(const JobRecord& j) {
     if (auto v = j.scalar(k); v && std::isfinite(*v)) return v;
   return std::nullopt;
 }
-std::optional<double> wenzel_sample_spread(const JobRecord& j) {
+// The standard error of the drop's window mean of θ (from its samples; consecutive samples are
+// correlated, so a lower bound).
+std::optional<double> wenzel_sample_stderr(const JobRecord& j) {
   const auto a = j.scalar("static_contact_angle_advancing_deg_std"),
-             r = j.scalar("static_contact_angle_receding_deg_std");
-  if (a && r) return 0.5 * std::sqrt(*a * *a + *r * *r);  // of the mean of the two
+             r = j.scalar("static_contact_angle_receding_deg_std"), n = j.scalar("static_contact_angle_edge_samples");
+  if (a && r && n && *n > 0) return 0.5 * std::sqrt((*a * *a + *r * *r) / *n);
   return std::nullopt;
+}
+
+// Whether two drops differ only in their wall's surface (the keys of a rough or mapped wall).
+bool same_but_the_surface(const JobRecord& a, const JobRecord& b) {
+  auto surface = [](const std::string& k) {
+    for (const char* prefix : {"wall.surface", "wall.roughness", "wall.hurst", "wall.rolloff", "wall.height_map"})
+      if (k.rfind(prefix, 0) == 0) return true;
+    return false;
+  };
+  auto rest = [&](const JobRecord& j) {
+    std::map<std::string, std::string> out;
+    for (const auto& [k, v] : j.given)
+      if (!surface(k)) out[k] = j.value_text(k);
+    return out;
+  };
+  return rest(a) == rest(b);
 }
 }  // namespace
 
@@ -355,30 +374,36 @@ Table wenzel_table(const CampaignData& c) {
   t.columns = {
       "job",        "wall.s_fs",       "droplet_radius_h", "roughness_ratio", "theta_deg",     "theta_flat_deg",
       "flat_drops", "flat_spread_deg", "theta_wenzel_deg", "difference_deg",  "tolerance_deg", "within"};
-  auto same_drop = [](const JobRecord& a, const JobRecord& b) {
-    return a.value_text("wall.s_fs") == b.value_text("wall.s_fs") &&
-           a.value_text("droplet_radius_h") == b.value_text("droplet_radius_h");
-  };
   for (const auto& j : c.jobs) {
     const auto r = j.scalar("wall_roughness_ratio");
     const auto theta = wenzel_angle(j);
     if (j.state != "done" || !r || !theta) continue;
     std::vector<double> flat;
-    std::optional<double> one_spread;
+    std::optional<double> one_stderr;
     for (const auto& f : c.jobs)
       if (f.state == "done" && !f.scalar("wall_roughness_ratio") && f.value_text("wall.surface") == "flat" &&
-          same_drop(f, j))
+          same_but_the_surface(f, j))
         if (auto th = wenzel_angle(f)) {
           flat.push_back(*th);
-          one_spread = wenzel_sample_spread(f);
+          one_stderr = wenzel_sample_stderr(f);
         }
     if (flat.empty()) continue;
     double mean = 0.0, var = 0.0;
     for (double v : flat) mean += v / static_cast<double>(flat.size());
     for (double v : flat) var += (v - mean) * (v - mean);
-    const std::optional<double> spread =
-        flat.size() > 1 ? std::optional(std::sqrt(var / static_cast<double>(flat.size() - 1))) : one_spread;
-    const double tol = std::max(1.0, 2.0 * spread.value_or(0.0));
+    // Several flat drops: their spread s is what one drop's angle scatters by, so a rough drop
+    // against the flat mean of n may differ by s √(1 + 1/n) by chance. One flat drop: only the
+    // standard errors of both window means (a lower bound). Twice that, at least 1°.
+    std::optional<double> spread;
+    double scatter = 0.0;
+    if (flat.size() > 1) {
+      spread = std::sqrt(var / static_cast<double>(flat.size() - 1));
+      scatter = *spread * std::sqrt(1.0 + 1.0 / static_cast<double>(flat.size()));
+    } else {
+      const double a = one_stderr.value_or(0.0), b = wenzel_sample_stderr(j).value_or(0.0);
+      scatter = std::sqrt(a * a + b * b);
+    }
+    const double tol = std::max(1.0, 2.0 * scatter);
     const double deg = std::numbers::pi / 180.0;
     const double wenzel = std::acos(std::clamp(*r * std::cos(mean * deg), -1.0, 1.0)) / deg;
     const double diff = *theta - wenzel;

@@ -45,11 +45,12 @@ std::optional<double> paper_reynolds_max(const std::string& group_key, const std
 Table results_table(const CampaignData& c);          // one row per job, every scalar and text
 Table contact_angles_table(const CampaignData& c);   // wall scenes
 // Wenzel's law cos θ* = r cos θ_flat (issue 16): one row per done drop on a rough wall (one
-// with wall_roughness_ratio r) that has flat-wall drops of the same s_fs and radius. θ is the
-// mean of the static front and rear angles (static_contact_angle_advancing/receding_deg, before
-// gravity), else the static (or sessile) fit. θ_flat is the mean over the flat drops and its
-// spread their standard deviation, or with one flat drop the standard deviation of its front and
-// rear samples; the tolerance is twice that spread, at least 1°. Empty without rough drops.
+// with wall_roughness_ratio r) that has flat-wall drops differing from it only in the wall's
+// surface keys. θ is the mean of the static front and rear angles (static_contact_angle_
+// advancing/receding_deg, before gravity), else the static (or sessile) fit; θ_flat the mean over
+// the flat drops. The tolerance is twice the chance difference of one drop against that mean:
+// with n ≥ 2 flat drops of spread s (their standard deviation) s √(1 + 1/n); with one, the
+// standard errors of both drops' window means combined; at least 1°. Empty without rough drops.
 Table wenzel_table(const CampaignData& c);
 Table surface_tension_table(const CampaignData& c);  // zero-gravity droplets
 

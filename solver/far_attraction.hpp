@@ -32,7 +32,7 @@ struct FarAttraction {
     return fixed_wall_weight >= 0.0 ? fixed_wall_weight : s_fs_ref > 0.0 ? s_fs / s_fs_ref : 0.0;
   }
   [[nodiscard]] bool on() const { return strength > 0.0; }
-  [[nodiscard]] bool many_body() const { return on() && repulsion_exponent > 0.0; }
+  [[nodiscard]] bool many_body() const { return on() && repulsion_exponent > 0.0 && repulsion_density > 0.0; }
   // g = e′(ñ)/K of a fluid particle whose smoothed density is ñ.
   [[nodiscard]] double repulsion_weight(double n_smoothed) const {
     return 0.5 * std::pow(n_smoothed / repulsion_density, repulsion_exponent);

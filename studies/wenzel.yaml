@@ -2,10 +2,14 @@
 # R = 5 h settle (no gravity: bond 0) on a flat wall and on three self-affine walls of one
 # statistics and three seeds (Hurst 0.8, RMS 0.6 h, roll-off 8 h: roughness ratio r = 1.26 for
 # seed 1 on this wall; each run records its own wall_roughness_ratio), for a hydrophilic
-# (s_fs = 0.032, about 75 deg on the flat wall) and a hydrophobic (s_fs = 0.019, about 110 deg)
-# wall. Wenzel predicts 71 and 115.5 deg at r = 1.26. theta* is the mean of the settled drop's
-# front and rear angles; the report's Wenzel table compares it with arccos(r cos theta_flat) to
-# within twice the flat wall's own spread (at least 1 deg). The settle window is longer than
+# (s_fs = 0.032, about 75 deg on the flat wall) and a hydrophobic (s_fs = 0.01, about 112 deg on
+# the Fig. 4 drops of version 4) wall. Wenzel predicts 71 and 118 deg at r = 1.26. theta* is the
+# mean of the settled drop's front and rear angles; the report's Wenzel table compares it with
+# arccos(r cos theta_flat). With one flat drop per s_fs (drops have no seed of their own: flat
+# drops differing only in a surface key are the same bits) its tolerance is a lower bound, the
+# standard errors of the window means, at least 1 deg; flat drops of different R scatter by 1-3
+# deg (reports/fig4-contact-angles, reports/convergence-contact-angle-resolution). The settle
+# window is longer than
 # at R = 2 h: a drop's oscillation period grows as R^1.5 (about 160 at R = 2 h, 630 at 5 h).
 # 8 drops of ~20 000 fluid particles: about 2 core-hours each on physics version 4 (a Slurm
 # job array, or several sessions: a campaign resumes).
@@ -19,7 +23,7 @@ wall: {velocity_model: extrapolated, hurst: 0.8, roughness_rms_h: 0.6, rolloff_h
 settle: {window: 700, max_time: 2500}
 stop: {end_time: 2700}
 grid:
-  wall.s_fs: [0.019, 0.032]
+  wall.s_fs: [0.01, 0.032]
 cases:
   - {name: flat}
   - {name: seed-1, wall.surface: self_affine, wall.roughness_seed: 1}

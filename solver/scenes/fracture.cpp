@@ -96,6 +96,19 @@ class Fracture final : public InclinedWall {
     // Bridged: in every sample of the window (a bridge that broke, or a drop on each wall, is not).
     const bool bridged = window_mean(s.series, "bridged", t0, s.time) == 1.0 && waist > 0.0;
     out.scalars["bridged"] = bridged ? 1.0 : 0.0;
+    // The front and rear angles of a side profile mean nothing for a drop that touches the upper
+    // wall (its top slab is that contact): left out then.
+    if (lower > 0.0 && upper > 0.0) {
+      for (auto it = out.scalars.begin(); it != out.scalars.end();) {
+        const std::string& k = it->first;
+        const bool edge = k.find("contact_angle_advancing") != std::string::npos ||
+                          k.find("contact_angle_receding") != std::string::npos ||
+                          k.find("contact_angle_hysteresis") != std::string::npos ||
+                          k.find("contact_angle_edge_samples") != std::string::npos;
+        it = edge ? out.scalars.erase(it) : std::next(it);
+      }
+      out.texts["contact_angle_edges"] = "not measured: the drop touches both walls";
+    }
     out.texts["wetted_area_method"] =
         "fluid particles with a particle of that wall within 1.5 lattice spacings, times spacing^2, mean over the "
         "last measure.last_velocity_window; bridged = in every sample of that window both areas >= 1 h^2 and fluid "

@@ -67,9 +67,16 @@ TEST(ShearWave, DISABLED_LiquidDecaysAtNuKSquaredWithoutOscillating) {
   EXPECT_EQ(r.scalars.at("amplitude_sign_changes"), 0.0);
 }
 
+// Known deviation at the paper's viscosity, measured on physics version 4 (2026-12-21, `fracsph
+// simulate`, one thread, 19 min): the wave oscillates (5 sign changes, zero crossings at
+// t = 862, 1264, 1610, 2036, 2355) and the fit gives 0.00322 against ν k² = 0.00135 (+139%).
+// Plain SPH at the same interior density 40.13 (SPH pressure ≈ 0.8, no cohesion at all) crosses
+// zero at the same times (867, 1265, 1604, 2005, 2361): the elasticity is the SPH background
+// pressure's. Plain SPH at its zero-pressure density decays without a sign change at +16.6%
+// (the control's own error at this viscosity, outside 5% too). docs/liquid-model.md.
 TEST(ShearWave, DISABLED_LiquidDecaysAtNuKSquaredAtThePapersViscosity) {
-  // μ = 0.03 (the paper's): ν k² = 1.28e-3 in the 4.8 h box, three decay times ≈ 2340 time units,
-  // too long for the test suite (~1 h on one core); the study liquid-model-shear-wave runs it.
+  // μ = 0.03 (the paper's): ν k² = 1.35e-3 in the 4.8 h box, three decay times ≈ 2340 time units,
+  // too long for the test suite (~20 min on one core); the study liquid-model-shear-wave runs it.
   const RunResult r = wave(true, 0.03, 0.01, 2450.0);
   ASSERT_EQ(r.status, "ok") << r.reason;
   EXPECT_NEAR(r.scalars.at("decay_rate_rel_error"), 0.0, 0.05);

@@ -687,9 +687,10 @@ TEST(Report, BuildsFromARealCampaignWithOneMarkerPerDoneJob) {
 }
 
 // Wenzel's check (issue 16) on known angles: two flat drops per s_fs at 74.6 and 75.4 deg (mean 75,
-// spread 0.566, tolerance 1.13 deg) and two rough ones on r = 1.26: one at Wenzel's angle + 0.5 deg
-// (within), one 3 deg off (not); the hydrophobic wall the same about 110 deg. The flat cases
-// differ only in a key a flat wall does not use, so that there are two flat drops.
+// spread s = 0.566, tolerance 2 s sqrt(1 + 1/2) = 1.39 deg) and two rough ones on r = 1.26: one at
+// Wenzel's angle + 0.5 deg (within), one 3 deg off (not); the hydrophobic wall the same about
+// 110 deg. The flat cases differ only in a surface key (synthetic results: real flat drops
+// differing so would be the same bits).
 TEST(Report, WenzelTableSetsRoughWallAnglesBesideArccosRCosThetaFlat) {
   const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "wenzel");
   {
@@ -738,7 +739,7 @@ TEST(Report, WenzelTableSetsRoughWallAnglesBesideArccosRCosThetaFlat) {
     EXPECT_NEAR(std::stod(row[col("theta_flat_deg")]), flat, 1e-9);
     EXPECT_EQ(row[col("flat_drops")], "2");
     EXPECT_NEAR(std::stod(row[col("flat_spread_deg")]), 0.8 / std::sqrt(2.0), 1e-9);
-    EXPECT_NEAR(std::stod(row[col("tolerance_deg")]), 1.6 / std::sqrt(2.0), 1e-9);
+    EXPECT_NEAR(std::stod(row[col("tolerance_deg")]), 1.6 / std::sqrt(2.0) * std::sqrt(1.5), 1e-9);
     EXPECT_NEAR(std::stod(row[col("theta_wenzel_deg")]), wenzel(flat), 1e-9);
     const double diff = std::stod(row[col("difference_deg")]);
     EXPECT_TRUE(std::abs(diff - 0.5) < 1e-9 || std::abs(diff - 3.0) < 1e-9) << diff;

@@ -206,9 +206,9 @@ TEST(FarAttraction, ManyBodyRepulsionForceIsMinusTheGradientOfTheTotalEnergy) {
   // A small disordered cluster (5 particles within H of each other, so that ñ differs from
   // particle to particle) with the many-body repulsion on: each particle's acceleration equals
   // −∂E/∂x by central differences of far_attraction_energy (pair attraction plus Σ e(ñ)), which
-  // checks the g_i + g_j of the pair force; momentum is conserved. A repulsion exponent and
-  // n_ref such that g ≈ 0.5 here, where attraction and repulsion nearly cancel, and 2.5 (net
-  // repulsive) are both checked.
+  // checks the g_i + g_j of the pair force; momentum is conserved. Two n_ref: g of about 0.2-1.1
+  // over the five particles (attraction and repulsion of the same order) and a larger g (net
+  // repulsive).
   const double pos[5][3] = {{0.0, 0.0, 0.0}, {0.7, 0.1, -0.2}, {-0.4, 0.6, 0.3}, {0.2, -0.5, 0.8}, {1.1, 0.9, 0.4}};
   for (const double n_ref : {0.45, 0.3}) {
     FarAttraction a;

@@ -134,10 +134,18 @@ TEST(Study, ExclusionKeysOfSlidingVelocitiesAndSettling) {
   EXPECT_EQ(s.exclusion.max_terminal_mach, 0.2);
   EXPECT_FALSE(s.exclusion.require_settled);
   EXPECT_TRUE(s.exclusion.require_steady);
+  // fit.group_by: one key, a list of keys, case (the case name); wrong entries named.
+  const Study grouped = load_study(write(d / "g.yaml", head + "fit: {group_by: [case, wall.s_fs]}\n").string());
+  ASSERT_TRUE(grouped.fit_spec);
+  EXPECT_EQ(grouped.fit_spec->group_by, (std::vector<std::string>{"case", "wall.s_fs"}));
   const std::pair<const char*, const char*> bad[] = {
       {"exclude: {max_terminal_mach: 1.5}\n", "key 'exclude.max_terminal_mach': expected a number in [0, 1], got 1.5"},
       {"exclude: {require_settled: 1}\n", "key 'exclude.require_settled': expected true or false"},
       {"exclude: {require_setled: true}\n", "require_steady, max_terminal_mach, require_settled)"},
+      {"fit: {group_by: [wall.s_fs, wall.s_fs]}\n", "got a list (the text 'wall.s_fs' is listed twice)"},
+      {"fit: {group_by: [case, wall.roughness]}\n", "got a list (the text 'wall.roughness' is not a key of the scene)"},
+      {"fit: {group_by: [case, wall.s_fs, bond, inclination_deg]}\n",
+       "a list of 1 to 3 distinct such keys, got a list"},
   };
   for (const auto& [text, expected] : bad) {
     try {
