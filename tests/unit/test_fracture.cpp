@@ -183,6 +183,9 @@ TEST(Fracture, AShortRunReportsTheBridgeOnBothWallsAndAFreeDropOnOne) {
   EXPECT_TRUE(std::isfinite(b.scalars.at("bridge_laplace_pressure")));
   EXPECT_GT(b.scalars.at("bridge_waist_radius"), 0.5);
   EXPECT_NEAR(b.scalars.at("fracture_aperture"), std::round(2.4 / kSpacing) * kSpacing, 1e-12);
+  // A side profile's front and rear angles mean nothing for a bridge: left out, saying why.
+  for (const auto& [k, v] : b.scalars) EXPECT_EQ(k.find("contact_angle_advancing"), std::string::npos) << k;
+  EXPECT_EQ(b.texts.at("contact_angle_edges"), "not measured: the drop touches both walls");
   auto apart = quick;
   apart["fracture.aperture_h"] = 6.0;
   const RunResult f = run_scene(SceneSpec{"fracture", apart});
@@ -191,6 +194,7 @@ TEST(Fracture, AShortRunReportsTheBridgeOnBothWallsAndAFreeDropOnOne) {
   EXPECT_GT(f.scalars.at("wetted_area_lower"), 1.0);
   EXPECT_EQ(f.scalars.at("wetted_area_upper"), 0.0);
   EXPECT_EQ(f.scalars.count("bridge_pressure"), 0u);
+  EXPECT_EQ(f.texts.count("contact_angle_edges"), 0u);  // a drop on one wall keeps its edge angles
 }
 
 TEST(Fracture, AnUnwrappedCoordinateManyPeriodsOutWrapsIntoTheBox) {
