@@ -3,7 +3,9 @@
 # decays at nu k^2 without a sign change (decay_rate_rel_error ~ 0, amplitude_sign_changes 0);
 # a solid oscillates. The default of physics version 3 (long_range) is filled at its drop's
 # interior density (40.13), where the SPH pressure balances the attraction's bulk pressure; its
-# last case is at the paper's viscosity (mu = 0.03, three decay times: ~1 h on one core).
+# cases at the paper's viscosity (mu = 0.03, three decay times: 6-30 min each on one core) show
+# what mu = 1 hides: the liquid of physics version 4 oscillates there, as plain SPH at the same
+# background pressure does; the candidate fluid.far_repulsion does not (docs/liquid-model.md).
 #   fracsph run studies/liquid-model-shear-wave.yaml -j 2
 #   fracsph export campaigns/liquid-model-shear-wave --what results --format md
 study: liquid-model-shear-wave
@@ -24,4 +26,11 @@ cases:
   - {name: long-range, fluid.cohesion: long_range, fluid.density: 40.13}
   - {name: long-range-small-amplitude, fluid.cohesion: long_range, fluid.density: 40.13, amplitude: 0.001}
   - {name: long-range-paper-viscosity, fluid.cohesion: long_range, fluid.density: 40.13, fluid.viscosity: 0.03,
+     stop.end_time: 2450}
+  - {name: plain-sph-paper-viscosity, fluid.cohesion: pairwise_spline, fluid.s_ff: 0.0, fluid.viscosity: 0.03,
+     stop.end_time: 2450}
+  - {name: plain-sph-pressure-0.8-paper-viscosity, fluid.cohesion: pairwise_spline, fluid.s_ff: 0.0,
+     fluid.density: 40.13, fluid.viscosity: 0.03, stop.end_time: 2450}
+  - {name: far-repulsion, fluid.cohesion: long_range, fluid.far_repulsion: 10}
+  - {name: far-repulsion-paper-viscosity, fluid.cohesion: long_range, fluid.far_repulsion: 10, fluid.viscosity: 0.03,
      stop.end_time: 2450}
