@@ -94,10 +94,12 @@ TEST(HeightMap, ReadsAnHdf5GridAndNamesTheFileAndDatasetOfWhatIsWrong) {
   EXPECT_EQ(h5.h, csv.h);
   // The signature, not the name, tells the format; integers are read too; among several 2-D
   // datasets the one named height, whatever else the file holds (a 1-D axis here).
-  const HeightMap picked = read_height_map(write_h5(
-      d / "several.dat", {{"x", 0, 3, {0, 1, 2}}, {"other", 2, 2, {9, 9, 9, 9}}, {"height", 2, 3, grid, H5T_STD_I32LE}}));
+  const HeightMap picked = read_height_map(
+      write_h5(d / "several.dat",
+               {{"x", 0, 3, {0, 1, 2}}, {"other", 2, 2, {9, 9, 9, 9}}, {"height", 2, 3, grid, H5T_STD_I32LE}}));
   EXPECT_EQ(picked.h, grid);
-  const std::string unclear = error_of(write_h5(d / "unclear.h5", {{"a", 2, 2, {1, 2, 3, 4}}, {"b", 2, 2, {1, 2, 3, 4}}}));
+  const std::string unclear =
+      error_of(write_h5(d / "unclear.h5", {{"a", 2, 2, {1, 2, 3, 4}}, {"b", 2, 2, {1, 2, 3, 4}}}));
   EXPECT_NE(unclear.find("unclear.h5': holds several 2-D numeric datasets (a, b) and none named 'height'"),
             std::string::npos)
       << unclear;
