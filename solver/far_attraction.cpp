@@ -46,7 +46,7 @@ namespace {
 template <unsigned kAxes, bool kManyBody>
 void far_sum(const PackedParticle* __restrict q, const std::uint32_t* __restrict idx, std::uint64_t b, std::uint64_t e,
              const Periodicity& box, std::size_t i, std::uint32_t nf, double inv_h2, double c, double w_wall,
-             double f[3]) {
+             double w_rep, double f[3]) {
   const double xi = q[i].x, yi = q[i].y, zi = q[i].z, gi = q[i].vx;
   double lx[kPairLanes] = {}, ly[kPairLanes] = {}, lz[kPairLanes] = {};
   for (std::uint64_t k0 = b; k0 < e; k0 += kPairLanes) {
@@ -60,7 +60,7 @@ void far_sum(const PackedParticle* __restrict q, const std::uint32_t* __restrict
       const double t = 1.0 - (dx * dx + dy * dy + dz * dz) * inv_h2;
       double w;
       if constexpr (kManyBody)
-        w = idx[k] < nf ? c * (1.0 - gi - nb.f[3][l]) : c * w_wall;
+        w = idx[k] < nf ? c * (1.0 - gi - nb.f[3][l]) : c * (w_wall - w_rep * gi);
       else
         w = idx[k] < nf ? c : c * w_wall;
       const bool in = (k < e) & (t > 0.0);
@@ -73,10 +73,12 @@ void far_sum(const PackedParticle* __restrict q, const std::uint32_t* __restrict
   add_lanes(lx, ly, lz, f);
 }
 
-// Σ over i's far list [b, e) of the fluid neighbours' (1 − r²/H²)³, in the same lane scheme.
+// Σ over i's far list [b, e) of (1 − r²/H²)³, fluid neighbours weighted 1 and walls w_rep, in the
+// same lane scheme.
 template <unsigned kAxes>
 double far_density_sum(const PackedParticle* __restrict q, const std::uint32_t* __restrict idx, std::uint64_t b,
-                       std::uint64_t e, const Periodicity& box, std::size_t i, std::uint32_t nf, double inv_h2) {
+                       std::uint64_t e, const Periodicity& box, std::size_t i, std::uint32_t nf, double inv_h2,
+                       double w_rep) {
   const double xi = q[i].x, yi = q[i].y, zi = q[i].z;
   double lanes[kPairLanes] = {};
   for (std::uint64_t k0 = b; k0 < e; k0 += kPairLanes) {
@@ -88,8 +90,8 @@ double far_density_sum(const PackedParticle* __restrict q, const std::uint32_t* 
       double dx = xi - nb.f[0][l], dy = yi - nb.f[1][l], dz = zi - nb.f[2][l];
       box.nearest_image_on<kAxes>(dx, dy, dz);
       const double t = 1.0 - (dx * dx + dy * dy + dz * dz) * inv_h2;
-      const bool in = (k < e) & (t > 0.0) & (idx[k] < nf);
-      lanes[l] += in ? t * t * t : 0.0;
+      const bool in = (k < e) & (t > 0.0);
+      lanes[l] += in ? (idx[k] < nf ? 1.0 : w_rep) * t * t * t : 0.0;
     }
   }
   double sum = 0.0;
@@ -97,7 +99,7 @@ double far_density_sum(const PackedParticle* __restrict q, const std::uint32_t* 
   return sum;
 }
 
-// ñ_i = ψ_H(0) + Σ_fluid j ψ_H(r_ij) of every fluid particle (far list walked as above).
+// ñ_i = ψ_H(0) + Σ_fluid j ψ_H(r_ij) + w_r Σ_wall j ψ_H(r_ij) of every fluid particle.
 void smoothed_density(const Particles& p, const NeighborList& far, const FarAttraction& a, int threads,
                       std::vector<double>& out) {
   const std::size_t nf = p.n_fluid();
@@ -110,7 +112,7 @@ void smoothed_density(const Particles& p, const NeighborList& far, const FarAttr
   for (std::size_t i = 0; i < nf; ++i)
     with_image_axes(far.image_axes[i], [&](auto axes) {
       out[i] = norm * (1.0 + far_density_sum<axes()>(q, far.index.data(), far.offsets[i], far.offsets[i + 1], box, i,
-                                                     nf32, inv_h2));
+                                                     nf32, inv_h2, a.repulsion_wall_weight));
     });
 }
 }  // namespace
@@ -128,7 +130,7 @@ void add_far_attraction(Particles& p, NeighborList& far, const FarAttraction& a,
   const std::uint8_t* __restrict image_axes = far.image_axes.data();
   const Periodicity box = far.box;
   const auto nf32 = static_cast<std::uint32_t>(nf);
-  const double w_wall = a.wall_weight;
+  const double w_wall = a.wall_weight, w_rep = a.repulsion_wall_weight;
   const bool many = a.many_body();
   if (many) {  // g_i into the records' vx slot (walls: 0, never read)
     smoothed_density(p, far, a, threads, far.smoothed);
@@ -141,9 +143,9 @@ void add_far_attraction(Particles& p, NeighborList& far, const FarAttraction& a,
     double f[3];
     with_image_axes(image_axes[i], [&](auto axes) {
       if (many)
-        far_sum<axes(), true>(q, idx, off[i], off[i + 1], box, i, nf32, inv_h2, c, w_wall, f);
+        far_sum<axes(), true>(q, idx, off[i], off[i + 1], box, i, nf32, inv_h2, c, w_wall, w_rep, f);
       else
-        far_sum<axes(), false>(q, idx, off[i], off[i + 1], box, i, nf32, inv_h2, c, w_wall, f);
+        far_sum<axes(), false>(q, idx, off[i], off[i + 1], box, i, nf32, inv_h2, c, w_wall, 0.0, f);
     });
     p.ax[i] += f[0];
     p.ay[i] += f[1];
@@ -164,7 +166,7 @@ std::vector<double> repulsion_weights(const Particles& p, const NeighborList& fa
     double sum = 1.0;
     for_each_far_pair(p, far, h2, i, [&](std::uint32_t j, double, double, double, double r2) {
       const double t = 1.0 - r2 / h2;
-      if (j < nf) sum += t * t * t;
+      sum += (j < nf ? 1.0 : a.repulsion_wall_weight) * t * t * t;
     });
     g[i] = a.repulsion_weight(norm * sum);
   }

@@ -18,11 +18,14 @@ namespace fracsph::solver {
 // e′(ñ) = (K/2)(ñ/n_ref)^γ: fluid pairs then interact by −K (1 − g_i − g_j) ψ_H, g = e′/K, which
 // vanishes in a uniform bulk at n_ref (where the cut EOS is pressure-free too), attracts where ñ
 // falls (at a surface) and repels above n_ref; the mean-field bulk pressure is
-// (K n²/2)((n/n_ref)^γ − 1). Walls attract as before and take no part in the repulsion.
+// (K n²/2)((n/n_ref)^γ − 1). Walls attract as before; with repulsion_wall_weight w_r > 0 they also
+// count in the fluid's ñ (weight w_r), so that a fluid particle next to a wall is not at a free
+// surface: E_rep is still Σ_fluid e(ñ_i), and a fluid–wall pair carries K (w − w_r g_i).
 struct FarAttraction {
   double strength = 0.0;            // K
   double repulsion_exponent = 0.0;  // γ; 0 = no many-body repulsion (physics versions 3–4)
   double repulsion_density = 0.0;   // n_ref
+  double repulsion_wall_weight = 0.0;  // w_r of wall particles in ñ (0: walls not counted)
   double range = 2.0;        // H
   double wall_weight = 0.0;  // w towards walls (s_fs/s_fs_ref, or fixed_wall_weight when ≥ 0)
   double fixed_wall_weight = -1.0;

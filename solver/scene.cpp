@@ -35,7 +35,10 @@ std::vector<ParamDecl> common_parameters() {
       D::real("fluid.far_repulsion", 0.0, 0.0, 50.0,
               "long_range: exponent gamma of a many-body repulsion on the attraction's kernel, e'(n~) = (K/2) "
               "(n~/n_ref)^gamma, that carries the attraction's bulk pressure instead of the SPH pressure (a "
-              "candidate, docs/liquid-model.md; 0 = off, physics versions 3-4); walls take no part in it"),
+              "candidate, docs/liquid-model.md; 0 = off, physics versions 3-4)"),
+      D::real("fluid.far_repulsion_wall_weight", 0.0, 0.0, 10.0,
+              "long_range: weight of wall particles in the smoothed density of fluid.far_repulsion (0 = walls not "
+              "counted: fluid next to a wall is as at a free surface)"),
       D::real("fluid.far_repulsion_density", 0.0, 0.0, 60.0,
               "long_range: n_ref of fluid.far_repulsion, the smoothed density at which the bulk is pressure-free; "
               "0 = the equation of state's zero-pressure density"),

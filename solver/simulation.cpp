@@ -76,6 +76,7 @@ void configure(const Params& prm, SimulationState& s) {
   s.far_attraction.fixed_wall_weight = prm.real("fluid.far_wall_weight");
   s.far_attraction.s_fs_ref = prm.real("fluid.far_wall_s_ref");
   s.far_attraction.repulsion_exponent = prm.real("fluid.far_repulsion");
+  s.far_attraction.repulsion_wall_weight = prm.real("fluid.far_repulsion_wall_weight");
   s.far_attraction.repulsion_density =
       prm.real("fluid.far_repulsion_density") > 0.0 ? prm.real("fluid.far_repulsion_density") : s.model.eos.rho0;
 }

@@ -36,6 +36,9 @@ WallForces forces_on_walls(const Particles& p, const NeighborList& nl, const For
   if (far.on() && far_nl.offsets.size() == p.size() + 1) {
     const double h2 = far.range * far.range;
     const double c = far.strength * poly6_norm(far.range) * 6.0 / h2;
+    // With walls in the many-body repulsion's ñ, a fluid–wall pair carries w − w_r g_i (g from
+    // the force pass's ñ at these positions).
+    const bool many = far.many_body() && far.repulsion_wall_weight > 0.0 && far_nl.smoothed.size() == nf;
     for (std::size_t i = 0; i < nf; ++i)
       for (auto k = far_nl.begin(i); k < far_nl.end(i); ++k) {
         const std::uint32_t j = far_nl.index[k];
@@ -44,7 +47,9 @@ WallForces forces_on_walls(const Particles& p, const NeighborList& nl, const For
         far_nl.box.nearest_image(dx, dy, dz);
         const double r2 = dx * dx + dy * dy + dz * dz;
         if (r2 >= h2) continue;
-        const double t = 1.0 - r2 / h2, fr = -far.wall_weight * c * t * t;  // far_attraction.cpp's pair force
+        const double weight = many ? far.wall_weight - far.repulsion_wall_weight * far.repulsion_weight(far_nl.smoothed[i])
+                                   : far.wall_weight;
+        const double t = 1.0 - r2 / h2, fr = -weight * c * t * t;  // far_attraction.cpp's pair force
         double* f = p.z[j] < split ? out.below : out.above;
         f[0] -= fr * dx;
         f[1] -= fr * dy;

@@ -209,20 +209,29 @@ TEST(FarAttraction, ManyBodyRepulsionForceIsMinusTheGradientOfTheTotalEnergy) {
   // checks the g_i + g_j of the pair force; momentum is conserved. Two n_ref: g of about 0.2-1.1
   // over the five particles (attraction and repulsion of the same order) and a larger g (net
   // repulsive).
+  // A third case adds two fixed wall particles that attract (weight 0.4) and count in ñ (w_r = 1):
+  // the fluid's forces are still −∇E (walls do not move, so momentum is not conserved there).
   const double pos[5][3] = {{0.0, 0.0, 0.0}, {0.7, 0.1, -0.2}, {-0.4, 0.6, 0.3}, {0.2, -0.5, 0.8}, {1.1, 0.9, 0.4}};
-  for (const double n_ref : {0.45, 0.3}) {
+  const double wall[2][3] = {{0.5, -0.6, -0.9}, {-0.3, 0.2, -1.0}};
+  for (const double n_ref : {0.45, 0.3, 0.5}) {
+    const bool walls = n_ref == 0.5;
     FarAttraction a;
     a.strength = 0.002;
     a.range = 2.0;
     a.repulsion_exponent = 4.0;
     a.repulsion_density = n_ref;
+    a.wall_weight = walls ? 0.4 : 0.0;
+    a.repulsion_wall_weight = walls ? 1.0 : 0.0;
     auto build = [&](Particles& p, NeighborList& main, NeighborList& far, int moved, int axis, double d) {
       for (int i = 0; i < 5; ++i) {
         double x[3] = {pos[i][0], pos[i][1], pos[i][2]};
         if (i == moved) x[axis] += d;
         p.add(ParticleKind::Fluid, x[0], x[1], x[2]);
       }
-      p.ax.assign(5, 0.0), p.ay.assign(5, 0.0), p.az.assign(5, 0.0);
+      if (walls) {
+        for (const auto& w : wall) p.add(ParticleKind::Wall, w[0], w[1], w[2]);
+      }
+      p.ax.assign(p.size(), 0.0), p.ay.assign(p.size(), 0.0), p.az.assign(p.size(), 0.0);
       rebuild_neighbor_list(p, main, 1, false);
       update_far_list(p, main, far, a, 1);
     };
@@ -248,6 +257,8 @@ TEST(FarAttraction, ManyBodyRepulsionForceIsMinusTheGradientOfTheTotalEnergy) {
         total[axis] += acc[axis];
       }
     }
-    for (double t : total) EXPECT_NEAR(t, 0.0, 1e-14);
+    if (!walls) {
+      for (double t : total) EXPECT_NEAR(t, 0.0, 1e-14);
+    }
   }
 }
