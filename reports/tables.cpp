@@ -360,8 +360,8 @@ bool same_but_the_surface(const JobRecord& a, const JobRecord& b) {
   };
   auto rest = [&](const JobRecord& j) {
     std::map<std::string, std::string> out;
-    for (const auto& [k, v] : j.given)
-      if (!surface(k)) out[k] = j.value_text(k);
+    for (const auto& [k, v] : j.params.values())  // resolved: a default stated or not is the same
+      if (!surface(k) && k != "threads") out[k] = j.value_text(k);
     return out;
   };
   return rest(a) == rest(b);

@@ -7,8 +7,8 @@
 # mean of the settled drop's front and rear angles; the report's Wenzel table compares it with
 # arccos(r cos theta_flat). With one flat drop per s_fs (drops have no seed of their own: flat
 # drops differing only in a surface key are the same bits) its tolerance is a lower bound, the
-# standard errors of the window means, at least 1 deg; flat drops of different R scatter by 1-3
-# deg (reports/fig4-contact-angles, reports/convergence-contact-angle-resolution). The settle
+# standard errors of the window means, at least 1 deg; flat drops of different R scatter by up to
+# 4.5 deg at s_fs = 0.01 and 4 deg at 0.03 (reports/fig4-contact-angles). The settle
 # window is longer than
 # at R = 2 h: a drop's oscillation period grows as R^1.5 (about 160 at R = 2 h, 630 at 5 h).
 # 8 drops of ~20 000 fluid particles: about 2 core-hours each on physics version 4 (a Slurm

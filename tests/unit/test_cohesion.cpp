@@ -206,7 +206,7 @@ TEST(FarAttraction, ManyBodyRepulsionForceIsMinusTheGradientOfTheTotalEnergy) {
   // A small disordered cluster (5 particles within H of each other, so that ñ differs from
   // particle to particle) with the many-body repulsion on: each particle's acceleration equals
   // −∂E/∂x by central differences of far_attraction_energy (pair attraction plus Σ e(ñ)), which
-  // checks the g_i + g_j of the pair force; momentum is conserved. Two n_ref: g of about 0.2-1.1
+  // checks the g_i + g_j of the pair force; momentum is conserved. Two n_ref: g of about 0.1-1.1
   // over the five particles (attraction and repulsion of the same order) and a larger g (net
   // repulsive).
   // A third case adds two fixed wall particles that attract (weight 0.4) and count in ñ (w_r = 1):

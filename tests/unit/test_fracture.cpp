@@ -184,7 +184,10 @@ TEST(Fracture, AShortRunReportsTheBridgeOnBothWallsAndAFreeDropOnOne) {
   EXPECT_GT(b.scalars.at("bridge_waist_radius"), 0.5);
   EXPECT_NEAR(b.scalars.at("fracture_aperture"), std::round(2.4 / kSpacing) * kSpacing, 1e-12);
   // A side profile's front and rear angles mean nothing for a bridge: left out, saying why.
-  for (const auto& [k, v] : b.scalars) EXPECT_EQ(k.find("contact_angle_advancing"), std::string::npos) << k;
+  for (const auto& [k, v] : b.scalars)
+    for (const char* edge : {"contact_angle_advancing", "contact_angle_receding", "contact_angle_hysteresis",
+                             "contact_angle_edge_samples"})
+      EXPECT_EQ(k.find(edge), std::string::npos) << k;
   EXPECT_EQ(b.texts.at("contact_angle_edges"), "not measured: the drop touches both walls");
   auto apart = quick;
   apart["fracture.aperture_h"] = 6.0;
@@ -194,7 +197,9 @@ TEST(Fracture, AShortRunReportsTheBridgeOnBothWallsAndAFreeDropOnOne) {
   EXPECT_GT(f.scalars.at("wetted_area_lower"), 1.0);
   EXPECT_EQ(f.scalars.at("wetted_area_upper"), 0.0);
   EXPECT_EQ(f.scalars.count("bridge_pressure"), 0u);
-  EXPECT_EQ(f.texts.count("contact_angle_edges"), 0u);  // a drop on one wall keeps its edge angles
+  // A drop on one wall is not told it touches both (this short run ends before its drop has
+  // settled, so it has no edge-angle results to keep).
+  EXPECT_EQ(f.texts.count("contact_angle_edges"), 0u);
 }
 
 TEST(Fracture, AnUnwrappedCoordinateManyPeriodsOutWrapsIntoTheBox) {
