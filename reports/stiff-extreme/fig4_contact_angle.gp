@@ -11,18 +11,16 @@ set offsets graph 0.04, graph 0.04, graph 0.06, graph 0.06
 set xrange [0<*:*]
 set yrange [0<*:*]
 $d1 << EOD
-0.03 73.23375228460377
-0.03 73.23375228460377
+0.03 104.53647696159273
+0.03 124.19615579316282
+0.03 73.46037946938829
+0.03 73.46037946938829
 0.001 180
 EOD
 $d2 << EOD
-0.03 73.23375228460377 0
-EOD
-$d3 << EOD
 0.001 130 10
 0.03 60 0
 0.05 25 0
 EOD
 plot $d1 using 1:2 with points pt 5 ps 1.2 lc rgb '#0072b2' title 'R / h = 1.5', \
-     $d2 using 1:2:3 with yerrorbars pt 7 ps 1.2 lc rgb '#000000' title 'mean per system (settled drops)', \
-     $d3 using 1:2:3 with yerrorlines lw 2 dt 2 pt 6 ps 1.2 lc rgb '#444444' title 'paper: 120–140° at s_fs = 0.001, 60° at 0.03, 25° at 0.05'
+     $d2 using 1:2:3 with yerrorlines lw 2 dt 2 pt 6 ps 1.2 lc rgb '#444444' title 'paper: 120–140° at s_fs = 0.001, 60° at 0.03, 25° at 0.05'

@@ -2,7 +2,10 @@
 # StiffExtreme.EveryCaseGetsItsVerdict and shown in the report's Stability table):
 #   fracsph run studies/stiff-extreme.yaml -j 2 && fracsph report campaigns/stiff-extreme
 # Small drops (R = 1.5 h) and a short set-up keep it to minutes; every case is an inclined wall
-# so that walls, gravity and the contact line are all exercised.
+# so that walls, gravity and the contact line are all exercised: gravity comes on at the latest
+# settle.max_time = 150 after the set-up (settled or not) and is full from t = 250, so each drop
+# slides for at least 150 time units (on physics version 4 with settle.max_time 600 and
+# end_time 300 no drop got there).
 study: stiff-extreme
 scene: inclined_wall
 droplet_radius_h: 1.5
@@ -12,7 +15,8 @@ fluid: {s_ff: 0.05, viscosity: 0.03}
 wall: {s_fs: 0.03}
 relax: {time: 60}
 ramp: {s_fs_time: 40, gravity_time: 40}
-stop: {end_time: 300, terminal_velocity_rel_tol: 0.02}
+settle: {max_time: 150}
+stop: {end_time: 400, terminal_velocity_rel_tol: 0.02}
 exclude: {require_steady: false}
 cases:
   # Viscosity x300 and x1000: the viscous limit 0.5 rho dx^2 / mu governs dt above mu ~ 8.
