@@ -180,16 +180,29 @@ double far_attraction_virial(const Particles& p, const NeighborList& far, const 
   const std::size_t nf = p.n_fluid();
   const double h2 = a.range * a.range, rv2 = r_virial * r_virial;
   const double k = a.strength * poly6_norm(a.range) * 6.0 / h2;
+  // The many-body repulsion's factor 1 − g_i − g_j in a loop of its own: the default one is left
+  // exactly as it was, since any change to it changes how the compiler contracts its arithmetic
+  // into fused multiply-adds, and so the last bits of the default model's virial pressure.
   const std::vector<double> g = repulsion_weights(p, far, a);
   double sum = 0.0;
+  if (!g.empty()) {
+    for (std::size_t i = 0; i < nf; ++i)
+      for_each_far_pair(p, far, h2, i, [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
+        if (j <= i || j >= nf) return;
+        const double mx = p.x[i] - 0.5 * dx - c[0], my = p.y[i] - 0.5 * dy - c[1], mz = p.z[i] - 0.5 * dz - c[2];
+        if (mx * mx + my * my + mz * mz >= rv2) return;
+        const double t = 1.0 - r2 / h2;
+        sum += -k * t * t * r2 * (1.0 - g[i] - g[j]);
+      });
+    return sum / (3.0 * 4.0 / 3.0 * std::numbers::pi * rv2 * r_virial);
+  }
   for (std::size_t i = 0; i < nf; ++i)
     for_each_far_pair(p, far, h2, i, [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
       if (j <= i || j >= nf) return;  // each fluid pair once
       const double mx = p.x[i] - 0.5 * dx - c[0], my = p.y[i] - 0.5 * dy - c[1], mz = p.z[i] - 0.5 * dz - c[2];
       if (mx * mx + my * my + mz * mz >= rv2) return;
       const double t = 1.0 - r2 / h2;
-      // r · f with f = −k r t² (attractive), times 1 − g_i − g_j with the many-body repulsion
-      sum += -k * t * t * r2 * (g.empty() ? 1.0 : 1.0 - g[i] - g[j]);
+      sum += -k * t * t * r2;  // r · f with f = −k r t² (attractive)
     });
   return sum / (3.0 * 4.0 / 3.0 * std::numbers::pi * rv2 * r_virial);
 }
