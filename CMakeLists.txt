@@ -68,7 +68,11 @@ find_package(Threads REQUIRED)
 #    oscillated by 10% in height at settle.max_time 300 and none settled; the drop scenes' walls
 #    default to wall.velocity_model extrapolated (no slip at the surface; zero slips by 0.17 h),
 #    and the Fig. 5 studies use it; new scene fracture.
-set(FRACSPH_PHYSICS_VERSION 4)
+# 5: the liquid's bulk is held by a many-body repulsion on the attraction's kernel instead of the
+#    SPH background pressure (fluid.far_repulsion 10, walls counted with
+#    fluid.far_repulsion_wall_weight 1; docs/liquid-model.md): at mu = 0.03 the version-4 liquid
+#    oscillated in the shear wave; K = fluid.far_attraction 0.00097 and sigma 0.258 turns Bo into g.
+set(FRACSPH_PHYSICS_VERSION 5)
 configure_file(solver/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/version.hpp @ONLY)
 # The commit is read at every build, not at configure time (cmake/code_version.cmake).
 set(FRACSPH_CODE_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/code_version.cpp)

@@ -27,16 +27,16 @@ std::vector<ParamDecl> common_parameters() {
           "are measured candidates (none flows)"),
       D::real("fluid.cohesion_strength", 0.01, 0.0, 10.0,
               "kernel_difference: K of phi = -(s/s_ref) K (psi - W); density_difference: kappa"),
-      D::real("fluid.far_attraction", 0.0011, 0.0, 10.0,
+      D::real("fluid.far_attraction", 0.00097, 0.0, 10.0,
               "long_range: K of the attraction phi = -w K psi_H (poly6 kernel of support fluid.far_range); sets the "
-              "surface tension (sigma proportional to K)"),
+              "surface tension (sigma proportional to K; 0.00097 from physics version 5, 0.0011 in versions 3-4)"),
       D::real("fluid.far_range", 2.0, 0.5, 3.0,
               "long_range: support H of the attraction (h); periodic axes must be at least 3 (H + skin)"),
-      D::real("fluid.far_repulsion", 0.0, 0.0, 50.0,
+      D::real("fluid.far_repulsion", 10.0, 0.0, 50.0,
               "long_range: exponent gamma of a many-body repulsion on the attraction's kernel, e'(n~) = (K/2) "
-              "(n~/n_ref)^gamma, that carries the attraction's bulk pressure instead of the SPH pressure (a "
-              "candidate, docs/liquid-model.md; 0 = off, physics versions 3-4)"),
-      D::real("fluid.far_repulsion_wall_weight", 0.0, 0.0, 10.0,
+              "(n~/n_ref)^gamma, that carries the attraction's bulk pressure instead of the SPH pressure "
+              "(docs/liquid-model.md; the default from physics version 5; 0 = off, the liquid of versions 3-4)"),
+      D::real("fluid.far_repulsion_wall_weight", 1.0, 0.0, 10.0,
               "long_range: weight of wall particles in the smoothed density of fluid.far_repulsion (0 = walls not "
               "counted: fluid next to a wall is as at a free surface)"),
       D::real("fluid.far_repulsion_density", 0.0, 0.0, 60.0,

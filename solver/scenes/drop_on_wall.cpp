@@ -22,10 +22,10 @@ std::vector<ParamDecl> drop_on_wall_parameters() {
       D::choice("gravity_mode", "by_g", {"by_g", "by_radius"},
                 "by_g: g from Bo at the given radius; by_radius: radius from Bo at the given g (paper Sec. IV)"),
       D::real("gravity", 1.139e-4, 1e-8, 1.0, "|g| for gravity_mode by_radius (the paper's 0.0001139)"),
-      D::real("fluid.surface_tension", 0.246, 0.01, 10.0,
-              "measured sigma used to turn Bo into g (zero-gravity drops of the long_range liquid: 0.229 at R = 3 h, "
-              "0.263 at "
-              "R = 4 h; the pairwise force of eq. 3 at s_ff = 0.05: 0.21)"),
+      D::real("fluid.surface_tension", 0.258, 0.01, 10.0,
+              "measured sigma used to turn Bo into g (zero-gravity drops of the long_range liquid of physics version "
+              "5: 0.2564 at R = 3 h, 0.2606 at R = 4 h; of versions 3-4: 0.229 and 0.263, set to 0.246; the pairwise "
+              "force of eq. 3 at s_ff = 0.05: 0.21)"),
       D::real("wall.s_fs", 0.03, 0.0, 1.0,
               "fluid-solid strength s_fs: of the pairwise force, eq. (3), or (long_range) the wall weight "
               "s_fs / fluid.far_wall_s_ref"),
