@@ -11,16 +11,18 @@
 
 namespace fracsph::solver {
 
-// With repulsion_exponent γ > 0 (candidate key `fluid.far_repulsion`, docs/liquid-model.md): a
-// many-body repulsion on the same kernel carries the attraction's bulk pressure instead of the
-// SPH pressure, whose background pressure makes the particle packing elastic. E_rep =
+// With repulsion_exponent γ > 0 (`fluid.far_repulsion`, 10 by default from physics version 5,
+// docs/liquid-model.md): a many-body repulsion on the same kernel carries the attraction's bulk
+// pressure instead of the SPH pressure, whose background pressure makes the particle packing
+// elastic (versions 3–4: the shear wave oscillates at μ = 0.03). E_rep =
 // Σ_fluid e(ñ_i), ñ_i = ψ_H(0) + Σ_fluid j ψ_H(r_ij) (the fluid's number density smoothed over H),
 // e′(ñ) = (K/2)(ñ/n_ref)^γ: fluid pairs then interact by −K (1 − g_i − g_j) ψ_H, g = e′/K, which
 // vanishes in a uniform bulk at n_ref (where the cut EOS is pressure-free too), attracts where ñ
 // falls (at a surface) and repels above n_ref; the mean-field bulk pressure is
 // (K n²/2)((n/n_ref)^γ − 1). Walls attract as before; with repulsion_wall_weight w_r > 0 they also
 // count in the fluid's ñ (weight w_r), so that a fluid particle next to a wall is not at a free
-// surface: E_rep is still Σ_fluid e(ñ_i), and a fluid–wall pair carries K (w − w_r g_i).
+// surface (w_r = 1 by default from version 5): E_rep is still Σ_fluid e(ñ_i), and a fluid–wall
+// pair carries K (w − w_r g_i).
 struct FarAttraction {
   double strength = 0.0;            // K
   double repulsion_exponent = 0.0;  // γ; 0 = no many-body repulsion (physics versions 3–4)

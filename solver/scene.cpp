@@ -22,7 +22,8 @@ std::vector<ParamDecl> common_parameters() {
           "fluid.cohesion", "long_range",
           {"long_range", "pairwise_spline", "vdw_pair", "kernel_difference", "density_difference"},
           "cohesion model (solver/cohesion.hpp, docs/liquid-model.md): long_range = a smooth attraction of range "
-          "fluid.far_range (a liquid; the default from physics version 3); pairwise_spline = the two-spline force "
+          "fluid.far_range (a liquid; the default from physics version 3), its bulk held by the many-body "
+          "repulsion fluid.far_repulsion from version 5; pairwise_spline = the two-spline force "
           "of eq. (3) (physics versions 1-2: a soft solid); vdw_pair, kernel_difference and density_difference "
           "are measured candidates (none flows)"),
       D::real("fluid.cohesion_strength", 0.01, 0.0, 10.0,

@@ -200,7 +200,20 @@ std::vector<ParamError> drop_on_wall_check(const Params& prm, double periodic_le
 
 void drop_on_wall_wall_results(const SimulationState& s, RunResult& out) {
   const auto it = s.scene_state.find("wall.roughness_ratio");
-  if (it == s.scene_state.end()) return;  // a flat wall
+  if (it == s.scene_state.end()) {
+    // A flat wall: fluid_below_wall counts fluid below its surface plane (half a spacing above the
+    // top layer), which on wetting walls are mostly particles sitting in the hollows of the top
+    // layer itself (z within a few hundredths of h of it); fluid_in_wall those deeper than a
+    // quarter spacing below the top layer, inside the wall's body or beyond it.
+    const double deep = s.scene_state.at("wall_surface") - 0.75 * s.time_step.spacing;
+    std::size_t in_wall = 0;
+    for (std::size_t i = 0; i < s.particles.n_fluid(); ++i) in_wall += s.particles.z[i] < deep ? 1 : 0;
+    out.scalars["fluid_in_wall"] = static_cast<double>(in_wall);
+    out.texts["fluid_in_wall_method"] =
+        "fluid particles at the end more than a quarter spacing below the wall's top layer (fluid_below_wall: below "
+        "its surface, half a spacing above that layer, which includes those in the top layer's hollows)";
+    return;
+  }
   out.scalars["wall_roughness_ratio"] = it->second;
   out.scalars["wall_roughness_rms"] = s.scene_state.at("wall.roughness_rms");
   out.scalars["wall_roughness_rms_lattice"] = s.scene_state.at("wall.roughness_rms_lattice");

@@ -13,7 +13,7 @@
 namespace fracsph::solver {
 namespace {
 
-std::vector<ParamDecl> flow_parameters(double default_g) {
+std::vector<ParamDecl> flow_parameters(double default_g, double default_end_time) {
   using D = ParamDecl;
   return {
       D::real("gap_h", 4.0, 1.5, 50.0, "channel: distance between the wall surfaces; film: film thickness (h)"),
@@ -26,7 +26,9 @@ std::vector<ParamDecl> flow_parameters(double default_g) {
       D::integer("wall.layers", 5, 1, 40, "wall thickness in lattice layers"),
       D::choice("wall.velocity_model", "zero", {"zero", "extrapolated"}, "wall velocity in the viscous term"),
       D::real("relax.time", 0.0, 0.0, 1e8, "set-up damping (none needed: the lattice fills the gap)"),
-      D::real("stop.end_time", 400.0, 0.0, 1e8, "simulated time: several viscous times H^2/(pi^2 nu)"),
+      D::real("stop.end_time", default_end_time, 0.0, 1e8,
+              "simulated time: several viscous times, H^2/(pi^2 nu) for the channel, 4 H^2/(pi^2 nu) for the film "
+              "(its slowest mode is a quarter wave: ~270 at mu = 1 and the default gap)"),
       D::real("measure.window", 0.25, 0.01, 1.0, "fraction of the run at its end over which the profile is averaged"),
       D::integer("measure.bins", 12, 3, 200, "velocity-profile bins across the gap"),
   };
@@ -41,7 +43,7 @@ class WallFlow : public Scene {
                     : "liquid film on an inclined wall: mean speed against Nusselt's rho g sin(alpha) H^2 / (3 mu)";
   }
   std::vector<ParamDecl> parameters() const override {
-    auto d = flow_parameters(channel_ ? 2e-4 : 2e-4);
+    auto d = flow_parameters(2e-4, channel_ ? 400.0 : 1400.0);
     if (!channel_)
       d.push_back(ParamDecl::real("inclination_deg", 30.0, 0.0, 90.0, "wall inclination alpha from the horizontal"));
     return d;

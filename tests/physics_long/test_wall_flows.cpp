@@ -1,12 +1,17 @@
 // Wall validation against analytic flows (issue: "Walls and wetting"; Morris 1997):
-// body-force Poiseuille flow between two walls and a Nusselt film on an inclined wall.
+// body-force Poiseuille flow between two walls and a Nusselt film on an inclined wall. The
+// Poiseuille flow at g = 1e-4 runs in CI (tests/physics/test_poiseuille.cpp).
 //
-// Measured on physics version 3 (the long_range liquid, extrapolated walls, gap 4 h, μ = 1,
-// t = 300, `fracsph simulate`, one thread; 4078 steps, 4046 fluid particles): g = 1e-4, where the
-// pairwise-force liquid did not flow at all, mean speed −0.07% against the analytic one, profile
-// within 0.8%, slip 0.006 h (the mean still rising by 0.1% over the last 20 time units);
-// g = 1.6e-3: mean −0.21%, profile within 0.7%, slip 0.004 h, Mach 0.13. The Nusselt film: not
-// run on version 3.
+// Measured on physics version 5 (extrapolated walls, gap 4 h, μ = 1, t = 300, one thread):
+// Poiseuille at g = 1e-4 mean −0.4%, profile within 1.1%, slip 0.011 h; at g = 1.6e-3 mean −0.3%,
+// profile 1.1%, slip 0.013 h. Version 3 (4078 steps, 4046 fluid particles): g = 1e-4 −0.07%,
+// profile 0.8%, slip 0.006 h; g = 1.6e-3 −0.21%, profile 0.7%, Mach 0.13.
+//
+// The Nusselt film (film 4.1 h thick, α = 30°) is slower to develop than the channel: its slowest
+// mode is a quarter wave, time constant 4 H²/(π² ν) ≈ 270 at μ = 1. Run to t = 300 (as this test
+// did until 2026-12-21) it is at ~70% of its steady speed over the last quarter, whatever the
+// liquid: mean −36% for plain SPH (s_ff = s_fs = 0), −33% for version 4, −36% for version 5. At
+// μ = 3 (time constant 89) to t = 500 plain SPH comes within +0.8% (profile 1.0%, slip 0.005 h).
 //
 // Version 2 (the pairwise-force liquid; gap 4.12 h, μ = 1, g = 2e-4, t = 400 ≈ 6 viscous times,
 // zero-velocity wall), for the record:
@@ -22,44 +27,20 @@
 //    the last quarter), the first layer nearly at rest (0.0006) and the rest a slowly sliding block.
 #include <gtest/gtest.h>
 
-#include <cstdio>
+#include "tests/support/wall_flows.hpp"
 
-#include "solver/simulation.hpp"
-
-using namespace fracsph::solver;
-
-namespace {
-// The default liquid (long_range cohesion; walls of weight s_fs/s_ff = 1) with Adami's
-// extrapolated wall velocity, μ = 1, gap 4 h: one viscous time H²/(π² ν) ≈ 64.
-RunResult flow(const std::string& scene, double g, double end_time) {
-  SceneSpec spec{scene,
-                 {{"body_force", g},
-                  {"wall.velocity_model", std::string("extrapolated")},
-                  {"stop.end_time", end_time},
-                  {"threads", 1.0}}};
-  const RunResult r = run_scene(spec);
-  if (r.status == "ok")
-    std::printf("%s (g = %g): mean %.6f vs analytic %.6f (%+.1f%%), profile error %.1f%%, slip length %.3f h\n",
-                scene.c_str(), g, r.scalars.at("mean_velocity"), r.scalars.at("analytic_mean_velocity"),
-                100 * r.scalars.at("mean_velocity_rel_error"), 100 * r.scalars.at("profile_max_rel_error"),
-                r.scalars.count("slip_length") ? r.scalars.at("slip_length") : -1.0);
-  return r;
-}
-}  // namespace
-
-// g = 1e-4: a wall stress ρ g H/2 = 0.008, where the pairwise-force liquid did not flow at all
-// (−103%); g = 1.6e-3: sixteen times more.
+// g = 1.6e-3: sixteen times the force at which the pairwise-force liquid did not flow.
 TEST(WallFlows, PoiseuilleProfileWithinFivePercent) {
-  for (double g : {1e-4, 1.6e-3}) {
-    const RunResult r = flow("poiseuille_channel", g, 300.0);
-    ASSERT_EQ(r.status, "ok") << r.reason;
-    EXPECT_LT(r.scalars.at("profile_max_rel_error"), 0.05) << "g = " << g;
-    EXPECT_NEAR(r.scalars.at("mean_velocity_rel_error"), 0.0, 0.05) << "g = " << g;
-  }
+  const auto r = fracsph::testing::wall_flow("poiseuille_channel", 1.6e-3, 1.0, 300.0);
+  ASSERT_EQ(r.status, "ok") << r.reason;
+  EXPECT_LT(r.scalars.at("profile_max_rel_error"), 0.05);
+  EXPECT_NEAR(r.scalars.at("mean_velocity_rel_error"), 0.0, 0.05);
 }
 
+// μ = 3 to t = 500: 5.6 time constants of the film's slowest mode.
 TEST(WallFlows, NusseltFilmMeanSpeedWithinFivePercent) {
-  const RunResult r = flow("nusselt_film", 2e-4, 300.0);
+  const auto r = fracsph::testing::wall_flow("nusselt_film", 2e-4, 3.0, 500.0);
   ASSERT_EQ(r.status, "ok") << r.reason;
   EXPECT_NEAR(r.scalars.at("mean_velocity_rel_error"), 0.0, 0.05);
+  EXPECT_LT(r.scalars.at("profile_max_rel_error"), 0.05);
 }

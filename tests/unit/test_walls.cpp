@@ -46,6 +46,7 @@ TEST(Walls, SessileSceneBuildsFootprintAndNoFluidBelowTheWall) {
   ASSERT_EQ(r.status, "ok") << r.reason;
   EXPECT_GT(r.scalars.at("n_wall_particles"), 5.0 * 100);
   EXPECT_EQ(r.scalars.at("fluid_below_wall"), 0.0);
+  EXPECT_EQ(r.scalars.at("fluid_in_wall"), 0.0);
   EXPECT_GT(r.scalars.at("gravity"), 0.0);
   // Eq. (8): Bo = ρ g V^(2/3) / σ with V = N/ρ.
   const double n = r.scalars.at("n_particles"), v = n / 39.2;
