@@ -327,6 +327,58 @@ std::optional<Section> surface_tension_section(const CampaignData& c, std::vecto
   return s;
 }
 
+// The Couette flow curve (issue 13): stress against shear rate per case, up and down; a Newtonian
+// liquid lies on τ = μ γ̇ both ways, a yield stress shows as an intercept.
+std::optional<Section> flow_curve_section(const CampaignData& c, std::vector<Plot>& plots) {
+  Table levels = flow_curve_table(c);
+  if (levels.rows.empty()) return std::nullopt;
+  Section s;
+  s.title = "Flow curve: plane Couette flow, the wall speed ramped up and down";
+  s.text =
+      "Wall stress τ (the fluid's force on a wall per area) against the measured shear rate γ̇ (the profile's "
+      "slope) at each level, averaged over the level's last ramp.window, the wall speed going up in steps and "
+      "back down. A Newtonian liquid lies on τ = μ γ̇ at every level both ways (viscosity / μ = 1, dashed); a "
+      "yield stress shows as levels that barely shear at a finite stress and as the intercepts of the Bingham "
+      "lines τ = τ_y + η γ̇, static on the way up and dynamic on the way down.";
+  std::vector<Series> curves;
+  std::map<std::string, std::size_t> colour;
+  double mu = std::nan("");
+  for (const auto& j : c.jobs) {
+    if (j.state != "done" || j.scene != "couette_flow" || !j.scalar("flow_curve_levels")) continue;
+    const std::string label = j.case_name.empty() ? j.id.substr(0, 12) : j.case_name;
+    const std::size_t k = colour.emplace(label, colour.size()).first->second;
+    Series up, down;
+    up.title = label + " (up)";
+    down.title = label + " (down)";
+    up.color = down.color = series_color(k);
+    up.line = true;  // the way up joined, the way down as points only
+    const int n = static_cast<int>(*j.scalar("flow_curve_levels"));
+    for (int l = 0; l < n; ++l) {
+      const std::string key = "level_" + std::to_string(l) + "_";
+      const auto tau = j.scalar(key + "wall_stress"), rate = j.scalar(key + "shear_rate");
+      if (!tau || !rate) continue;
+      const double branch = j.scalar(key + "branch").value_or(0.0);
+      Series& into = branch < 0 ? down : up;
+      into.x.push_back(*rate);
+      into.y.push_back(*tau);
+    }
+    if (auto v = j.number("fluid.viscosity")) mu = *v;
+    for (auto* ser : {&up, &down})
+      if (!ser->x.empty()) curves.push_back(std::move(*ser));
+  }
+  if (!curves.empty()) {
+    const double hi = x_range(curves).second;
+    if (std::isfinite(mu))
+      curves.push_back(reference_line("tau = mu shear rate (mu = " + fmt(mu) + ")", 0.0, hi, 0.0, mu * hi));
+    plots.push_back({"flow_curve", "Couette flow curve", "shear rate (profile slope)", "wall stress", false, false,
+                     0.0, 0.0, curves});
+    s.plots.push_back("flow_curve");
+  }
+  s.tables.push_back(flow_curve_summary_table(c));
+  s.tables.push_back(std::move(levels));
+  return s;
+}
+
 std::optional<Section> contact_angle_section(const CampaignData& c, const std::vector<ScalingFit>& fits,
                                              std::vector<Plot>& plots) {
   Table t = contact_angles_table(c);
@@ -771,6 +823,7 @@ ReportOutput write_report(const CampaignData& c, const std::vector<ScalingFit>& 
   std::vector<Plot> plots;
   std::vector<Section> sections;
   if (auto s = surface_tension_section(c, plots)) sections.push_back(std::move(*s));
+  if (auto s = flow_curve_section(c, plots)) sections.push_back(std::move(*s));
   if (auto s = contact_angle_section(c, fits, plots)) sections.push_back(std::move(*s));
   if (auto s = wenzel_section(c)) sections.push_back(std::move(*s));
   if (auto s = sliding_section(c, fits, plots)) sections.push_back(std::move(*s));

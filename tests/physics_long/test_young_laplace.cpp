@@ -54,19 +54,13 @@ void expect_in_band_and_agreeing(const std::vector<Drop>& drops) {
 }
 }  // namespace
 
-// The R = 4 h drop (10.4 k particles) is the costly one: a shorter run, still well past the
-// set-up relaxation (its σ moves by < 2% after t = 100).
+// R = 2, 3 and 4 h. The R = 4 h drop (10.4 k particles) is the costly one: a shorter run, still
+// well past the set-up relaxation (its σ moves by < 2% after t = 100). Measured on physics
+// version 5: σ = 0.2571 (R = 3 h), 0.2588 (4 h) in this test's runs; the Fig. 2 campaign (t = 400)
+// 0.264 at R = 2 h, 0.255 at 3 h, 0.260 at 4 h. The small drop (R = 2 h, the attraction's range)
+// failed before: σ = 0.13 on versions 3–4 (the bulk, held by the SPH pressure, never reached
+// inside so small a drop), 0.113 on versions 1–2 with the estimator unsettled (the virial sphere
+// R − 1.25 h gave 0.094, R − 1.5 h 0.449); the test was kept disabled then.
 TEST(YoungLaplace, SurfaceTensionInBandAndIndependentOfRadius) {
-  expect_in_band_and_agreeing({{3.0, 100.0, 200.0}, {4.0, 80.0, 160.0}});
-}
-
-// Known deviation, kept as it is rather than loosened (README, "Known deviations"): at R = 2 h
-// this model measures σ = 0.113 (P0 = 0.113; R = 2.00, interior ρ = 40.42; 600 time units)
-// against 0.208 at R = 3 h and 0.216 at R = 4 h. At this size the estimator itself is unsettled:
-// with the virial sphere R − 1.25 h σ is 0.094 and with R − 1.5 h it is 0.449 (at R = 3 h the
-// same change moves σ by 10%), so the sphere of eq. (7) holds too few pairs. The interior
-// densities (40.42, 40.35, 40.32 for R = 2, 3, 4) do rise as Young–Laplace with one σ ≈ 0.21
-// requires. Run it with --gtest_also_run_disabled_tests.
-TEST(YoungLaplace, DISABLED_SmallDropR2InBandAndAgreeingWithLargerDrops) {
   expect_in_band_and_agreeing({{2.0, 100.0, 200.0}, {3.0, 100.0, 200.0}, {4.0, 80.0, 160.0}});
 }

@@ -753,6 +753,66 @@ TEST(Report, WenzelTableSetsRoughWallAnglesBesideArccosRCosThetaFlat) {
   fs::remove_all(dir);
 }
 
+// The flow-curve section and export (issue 13) on known levels: a Newtonian case (τ = μ γ̇ at
+// every level) and a Bingham one (τ = 0.004 + μ γ̇ on the way up, 0.002 + μ γ̇ down); three
+// levels up, the top, two down. The Bingham lines of the stored results come back as given.
+TEST(Report, FlowCurveListsEveryLevelWithItsViscosityAndEachCaseItsBinghamLines) {
+  const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "flow_curve");
+  {
+    std::ofstream(dir / "study.yaml") << "study: flow-curve-check\nscene: couette_flow\nfluid: {viscosity: 2.0}\n"
+                                         "ramp: {levels: 3}\n"
+                                         "cases:\n  - {name: newtonian, fluid.cohesion: pairwise_spline}\n"
+                                         "  - {name: bingham, fluid.cohesion: long_range}\n";
+  }
+  const auto study = campaign::load_study((dir / "study.yaml").string());
+  campaign::Store store((dir / "campaign.db").string());
+  store.add_study_version(study);
+  store.insert_jobs(study);
+  const double mu = 2.0, rates[5] = {0.001, 0.002, 0.004, 0.002, 0.001}, branch[5] = {1, 1, 0, -1, -1};
+  while (auto claim = store.claim_next(60)) {
+    const auto job = store.job(claim->id);
+    const bool bingham = job->params.at("fluid.cohesion") == "long_range";
+    nlohmann::json result = {{"status", "ok"}, {"code_version", "synthetic"}, {"dt_limit", "sound_speed"},
+                             {"flow_curve_levels", 5},  {"flow_curve_levels_done", 5}};
+    for (int l = 0; l < 5; ++l) {
+      const std::string k = "level_" + std::to_string(l) + "_";
+      const double tau = (bingham ? (branch[l] > 0 ? 0.004 : 0.002) : 0.0) + mu * rates[l];
+      result[k + "shear_rate"] = rates[l];
+      result[k + "wall_stress"] = tau;
+      result[k + "viscosity"] = tau / rates[l];
+      result[k + "branch"] = branch[l];
+      result[k + "wall_speed"] = 3.0 * rates[l];
+    }
+    result["yield_stress_up"] = bingham ? 0.004 : 0.0;
+    result["yield_stress_down"] = bingham ? 0.002 : 0.0;
+    EXPECT_TRUE(store.ingest(claim->id, {{"token", claim->token}, {"result", result}, {"wall_seconds", 1.0}}, 1));
+  }
+  const auto out = fracsph::testing::run_fracsph("export " + dir.string() + " --what flow-curve --format csv");
+  ASSERT_EQ(out.code, 0) << out.output;
+  const auto rows = parse_csv(out.output);
+  ASSERT_EQ(rows.size(), 11u) << out.output;  // header + 5 levels of 2 cases
+  const auto& h = rows[0];
+  auto col = [&h](const std::string& name) {
+    return static_cast<std::size_t>(std::find(h.begin(), h.end(), name) - h.begin());
+  };
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto& row = rows[i];
+    const int l = std::stoi(row[col("level")]);
+    EXPECT_EQ(row[col("branch")], l < 2 ? "up" : l == 2 ? "top" : "down");
+    const double ratio = std::stod(row[col("viscosity_over_mu")]);
+    if (row[col("case")] == "newtonian")
+      EXPECT_NEAR(ratio, 1.0, 1e-12);
+    else
+      EXPECT_NEAR(ratio, 1.0 + (l < 2 ? 0.004 : 0.002) / (mu * rates[l]), 1e-12) << "level " << l;
+  }
+  ASSERT_EQ(fracsph::testing::run_fracsph("report " + dir.string()).code, 0);
+  const auto md = slurp(dir / "report" / "report.md");
+  EXPECT_NE(md.find("## Flow curve: plane Couette flow"), std::string::npos) << md;
+  EXPECT_NE(md.find("| bingham | long_range | 2 | 5 |"), std::string::npos) << md;
+  EXPECT_TRUE(fs::exists(dir / "report" / "flow_curve.svg"));
+  fs::remove_all(dir);
+}
+
 TEST(Convergence, RichardsonRecoversOrderAndLimitOfAKnownSeries) {
   // q(R) = 0.25 - 0.4 (1/R)^2 on R = 2, 3, 4.5 (unequal ratios): order 2 and the limit 0.25.
   const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "conv");
