@@ -14,7 +14,12 @@ using namespace fracsph::solver;
 // walls 5.30 h apart (18 spacings), s_fs = 0.03, no gravity, settled at t = 628, averaged over
 // t = 700–900: bridge_pressure 0.0900 ± 0.0006 against Young–Laplace 0.0802 (waist 2.49 h,
 // contact radius 2.76 h, σ = 0.246): +12%. With σ of a zero-gravity drop of the bridge's size
-// (0.229 at R = 3 h) +20%; the sampling sphere's radius is 1.3 h.
+// (0.229 at R = 3 h) +20%; the sampling sphere's radius is 1.3 h. On physics version 5
+// (2026-12-21, the same keys, 341 s): settled at t = 682, bridge_pressure 0.1123 ± 0.0003 against
+// Young–Laplace 0.0698 (waist 2.44 h, contact radius 2.95 h, σ = 0.258): +61%. The pressure is
+// about σ / waist (0.106), as if the meridian were straight, while the shape's contact radius
+// makes it concave (radius 7.3 h); the first layer on the walls reaching further than the
+// meniscus would do that. Not measured further yet.
 TEST(CapillaryBridge, DISABLED_StaticBridgePressureWithinTenPercentOfYoungLaplace) {
   const RunResult r = run_scene({"fracture",
                                  {{"droplet_radius_h", 3.0},
