@@ -71,10 +71,10 @@ std::shared_ptr<AnalysisCommands> add_analysis_commands(CLI::App& app) {
   c->exp->add_option("--format", c->format, "csv, json or md")->check(CLI::IsMember({"csv", "json", "md"}));
   c->exp
       ->add_option("--what", c->what,
-                   "fits, results, series, contact-angles, wenzel, surface-tension, flow-curve, exclusions or "
-                   "velocities")
+                   "fits, results, series, contact-angles, wenzel, surface-tension, flow-curve, flow-curve-fits, "
+                   "exclusions or velocities")
       ->check(CLI::IsMember({"fits", "results", "series", "contact-angles", "wenzel", "surface-tension", "flow-curve",
-                             "exclusions", "velocities"}));
+                             "flow-curve-fits", "exclusions", "velocities"}));
   c->exp->add_option("--out", c->out, "output file (default: standard output)");
   c->rep = app.add_subcommand("report", "write DIR/report/: report.md, report.html and the plots (SVG, PNG)");
   c->rep->add_option("dir", c->dir, "campaign directory")->required();
@@ -120,7 +120,8 @@ std::optional<int> run_analysis_command(const AnalysisCommands& a) {
                 : a.what == "series"         ? series_table(c)
                 : a.what == "contact-angles" ? contact_angles_table(c)
                 : a.what == "wenzel"         ? wenzel_table(c)
-                : a.what == "flow-curve"     ? flow_curve_table(c)
+                : a.what == "flow-curve"      ? flow_curve_table(c)
+                : a.what == "flow-curve-fits" ? flow_curve_summary_table(c)
                                              : surface_tension_table(c);
       const std::string text = render(t, a.format);
       if (a.out.empty())

@@ -342,7 +342,7 @@ std::optional<Section> flow_curve_section(const CampaignData& c, std::vector<Plo
       "lines τ = τ_y + η γ̇, static on the way up and dynamic on the way down.";
   std::vector<Series> curves;
   std::map<std::string, std::size_t> colour;
-  double mu = std::nan("");
+  std::set<double> mus;  // one line τ = μ γ̇ per viscosity of the cases
   for (const auto& j : c.jobs) {
     if (j.state != "done" || j.scene != "couette_flow" || !j.scalar("flow_curve_levels")) continue;
     const std::string label = j.case_name.empty() ? j.id.substr(0, 12) : j.case_name;
@@ -362,14 +362,14 @@ std::optional<Section> flow_curve_section(const CampaignData& c, std::vector<Plo
       into.x.push_back(*rate);
       into.y.push_back(*tau);
     }
-    if (auto v = j.number("fluid.viscosity")) mu = *v;
+    if (auto v = j.number("fluid.viscosity")) mus.insert(*v);
     for (auto* ser : {&up, &down})
       if (!ser->x.empty()) curves.push_back(std::move(*ser));
   }
   if (!curves.empty()) {
     const double hi = x_range(curves).second;
-    if (std::isfinite(mu))
-      curves.push_back(reference_line("tau = mu shear rate (mu = " + fmt(mu) + ")", 0.0, hi, 0.0, mu * hi));
+    for (double mu : mus)
+      curves.push_back(reference_line("τ = μ γ̇ (μ = " + fmt(mu) + ")", 0.0, hi, 0.0, mu * hi));
     plots.push_back({"flow_curve", "Couette flow curve", "shear rate (profile slope)", "wall stress", false, false,
                      0.0, 0.0, curves});
     s.plots.push_back("flow_curve");

@@ -439,17 +439,14 @@ Table surface_tension_table(const CampaignData& c) {
 }
 
 namespace {
-// The job's label in flow-curve tables: its case name, else its id.
-std::string job_label(const JobRecord& j) { return j.case_name.empty() ? j.id : j.case_name; }
-
 bool is_flow_curve(const JobRecord& j) { return j.scene == "couette_flow" && j.scalar("flow_curve_levels"); }
 }  // namespace
 
 Table flow_curve_table(const CampaignData& c) {
   Table t;
   t.title = "Flow curve: wall stress against shear rate per level (plane Couette flow)";
-  t.columns = {"case",        "level",     "branch", "wall_speed", "nominal_shear_rate", "shear_rate",
-               "wall_stress", "viscosity", "viscosity_over_mu"};
+  t.columns = {"job",        "case",        "level",     "branch",           "wall_speed", "nominal_shear_rate",
+               "shear_rate", "wall_stress", "viscosity", "viscosity_over_mu"};
   for (const auto& j : c.jobs) {
     if (j.state != "done" || !is_flow_curve(j)) continue;
     const double mu = j.number("fluid.viscosity").value_or(std::nan(""));
@@ -460,7 +457,8 @@ Table flow_curve_table(const CampaignData& c) {
       if (!tau) continue;  // not reached
       const double branch = j.scalar(k + "branch").value_or(0.0);
       const auto eta = j.scalar(k + "viscosity");
-      t.add_row({job_label(j), static_cast<double>(l), std::string(branch > 0 ? "up" : branch < 0 ? "down" : "top"),
+      t.add_row({j.id, j.case_name, static_cast<double>(l),
+                 std::string(branch > 0 ? "up" : branch < 0 ? "down" : "top"),
                  number_cell(j.scalar(k + "wall_speed")), number_cell(j.scalar(k + "nominal_shear_rate")),
                  number_cell(j.scalar(k + "shear_rate")), number_cell(tau), number_cell(eta),
                  number_cell(eta ? std::optional(*eta / mu) : std::nullopt)});
@@ -472,7 +470,8 @@ Table flow_curve_table(const CampaignData& c) {
 Table flow_curve_summary_table(const CampaignData& c) {
   Table t;
   t.title = "Flow curve per case: Bingham fits wall_stress = yield_stress + plastic_viscosity * shear_rate";
-  t.columns = {"case",
+  t.columns = {"job",
+               "case",
                "fluid.cohesion",
                "fluid.viscosity",
                "levels_done",
@@ -484,7 +483,7 @@ Table flow_curve_summary_table(const CampaignData& c) {
                "plastic_viscosity_down"};
   for (const auto& j : c.jobs) {
     if (j.state != "done" || !is_flow_curve(j)) continue;
-    t.add_row({job_label(j), j.value_text("fluid.cohesion"), number_cell(j.number("fluid.viscosity")),
+    t.add_row({j.id, j.case_name, j.value_text("fluid.cohesion"), number_cell(j.number("fluid.viscosity")),
                number_cell(j.scalar("flow_curve_levels_done")), number_cell(j.scalar("flow_curve_min_wall_stress")),
                number_cell(j.scalar("flow_curve_viscosity_max_rel_error")), number_cell(j.scalar("yield_stress_up")),
                number_cell(j.scalar("yield_stress_down")), number_cell(j.scalar("plastic_viscosity_up")),

@@ -54,9 +54,10 @@ Table contact_angles_table(const CampaignData& c);   // wall scenes
 Table wenzel_table(const CampaignData& c);
 Table surface_tension_table(const CampaignData& c);  // zero-gravity droplets
 // The flow curve of couette_flow jobs in ramp mode (issue 13): one row per job and level reached,
-// in level order (up, top, down), with wall stress, shear rate and their ratio over μ; and one
-// row per job with the Bingham fits of each branch (a static yield stress shows on the way up, a
-// dynamic one on the way down). Empty without such jobs.
+// in level order (up, top, down), with wall stress, shear rate and their ratio over μ
+// (`export --what flow-curve`); and one row per job with the Bingham fits of each branch, a static
+// yield stress showing on the way up, a dynamic one on the way down (`--what flow-curve-fits`).
+// Empty without such jobs.
 Table flow_curve_table(const CampaignData& c);
 Table flow_curve_summary_table(const CampaignData& c);
 

@@ -210,8 +210,8 @@ void drop_on_wall_wall_results(const SimulationState& s, RunResult& out) {
     for (std::size_t i = 0; i < s.particles.n_fluid(); ++i) in_wall += s.particles.z[i] < deep ? 1 : 0;
     out.scalars["fluid_in_wall"] = static_cast<double>(in_wall);
     out.texts["fluid_in_wall_method"] =
-        "fluid particles at the end more than a quarter spacing below the wall's top layer (fluid_below_wall: below "
-        "its surface, half a spacing above that layer, which includes those in the top layer's hollows)";
+        "fluid particles at the end more than a quarter spacing below the (lower) wall's top layer (fluid_below_wall: "
+        "below its surface, half a spacing above that layer, which includes those in the top layer's hollows)";
     return;
   }
   out.scalars["wall_roughness_ratio"] = it->second;

@@ -89,8 +89,10 @@ double drop_on_wall_earliest_gravity_up_time(const Params& prm);
 // map that reads (wall.height_map, errors naming the file and line) and, on a wall periodic along
 // x with PERIODIC_LENGTH_X (0: not periodic), whose period divides the wall's.
 std::vector<ParamError> drop_on_wall_check(const Params& prm, double periodic_length_x = 0.0);
-// The wall's roughness (wall.surface self_affine): wall_roughness_ratio (Wenzel's r),
-// wall_roughness_rms, wall_roughness_rms_lattice and the method; nothing for a flat wall.
+// The wall's roughness (wall.surface self_affine or height_map): wall_roughness_ratio (Wenzel's
+// r), wall_roughness_rms, wall_roughness_rms_lattice and the method; for a flat wall instead
+// fluid_in_wall (fluid more than a quarter spacing below the lower wall's top layer: inside it or
+// beyond; a fracture's upper wall is not counted) and its method.
 void drop_on_wall_wall_results(const SimulationState& s, RunResult& out);
 // The result fields of settling: settle_time, settled (0/1), settle_height_drift (the drift at
 // the settle time) and the text settle_reason.

@@ -52,9 +52,10 @@ TEST(Couette, PlainSphViscosityAndProfileWithinFivePercent) {
 
 // The default liquid (long_range cohesion, walls of weight s_fs/s_ref = 0.87) ten times above the
 // issue's lowest wall stress, μ U/H = 1e-2 (U = 0.02944): where the pairwise-force liquid was
-// a plug (yield stress ~0.008), this one must shear with the viscosity μ within 5%. Measured
-// (physics version 3): μ 0.997 from the profile's slope, 0.998 from U/H, profile linear within
-// 0.4%, slip −0.002 h (and at 3e-2: 1.000, 1.000); 946 steps, ~130 s on a loaded core.
+// a plug (yield stress ~0.008), this one must shear with the viscosity μ within 5%. Measured on
+// physics version 5: μ 0.997 from the profile's slope, 0.995 from U/H, profile linear within
+// 0.4%, slip 0.003 h (26 s). Version 3: 0.997, 0.998, 0.4%, slip −0.002 h (and at 3e-2: 1.000,
+// 1.000).
 TEST(Couette, LiquidViscosityWithinFivePercentAtWallStress1e2) {
   const RunResult r = couette(true, 0.02944);
   ASSERT_EQ(r.status, "ok") << r.reason;

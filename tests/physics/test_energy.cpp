@@ -7,7 +7,8 @@
 // sample every step (the dissipated work is a trapezoid over samples; every 20 steps, the
 // default, gives -1.4e-5), so the test samples every step. Physics version 3 (the long_range
 // liquid, whose attraction of range 2 h moves more energy per step): -1.06e-5 at the default
-// cfl 0.25, so the test halves the step (velocity Verlet: a quarter of the error).
+// cfl 0.25, so the test halves the step (velocity Verlet: a quarter of the error). Version 5 (the
+// many-body repulsion's energy Σ e(ñ) counted in the pair potential): -3.1e-6 at cfl 0.125.
 #include <gtest/gtest.h>
 
 #include <cmath>

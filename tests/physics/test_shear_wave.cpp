@@ -50,8 +50,10 @@ TEST(ShearWave, PlainSphDecaysAtNuKSquaredWithoutOscillating) {
   EXPECT_LT(r.scalars.at("amplitude_end"), 0.1 * r.scalars.at("amplitude_start"));
 }
 
-// Physics version 5's liquid. Measured with the candidate before it became the default (box
-// 4.8 h, K = 0.0011, walls not counted, one thread): +0.46%, no sign change; version 4: −12.5%.
+// Physics version 5's liquid. Measured on version 5 (box 4.8 h, one thread, 86 s): decay rate
+// 0.04561 against ν k² = 0.04540 (+0.46%), no sign change; the candidate before it became the
+// default (K = 0.0011, walls not counted) gave +0.46% too (the conservative forces vanish in the
+// uniform bulk at n_ref, so K hardly enters); version 4: −12.5%.
 TEST(ShearWave, LiquidDecaysAtNuKSquaredWithoutOscillating) {
   const RunResult r = wave(true, 1.0, 0.01, 175.0);
   ASSERT_EQ(r.status, "ok") << r.reason;

@@ -3,15 +3,18 @@
 // the pairwise-force liquid had a yield stress (~0.008), this one must shear with the viscosity
 // μ within 5% and a linear profile.
 //
-// Measured (physics version 3, `fracsph simulate`, one thread): the stress does not approach
-// μ U/H monotonically as plain SPH's does (within 0.3% from t = 50, viscous time 8.5). It falls
-// below it to 0.806e-3 at t = 80, an accumulated strain of 0.08, and comes back to
-// 1.007e-3 at t = 173 (strain 0.18), a slow oscillation of the stress and the shear rate
-// together: a residual elasticity of the packing that yields at strains of ~0.1. Averaged over
-// t = 49–70 (the CI test's window at 1e-2) it gives μ 0.82 (the version-3 acceptance table);
-// over t = 160–200: μ 0.997 from U/H, 1.033 from the profile's slope, profile linear within
-// 1.3%, slip 0.05 h. At 1e-2 and 3e-2 (strains 0.7 and 2 by t = 70) the transient is gone by
-// t = 49 and μ is within 0.3% (Couette.LiquidViscosityWithinFivePercentAtWallStress1e2).
+// Measured on physics version 5 (the many-body repulsion, walls counted in its smoothed density;
+// one thread, 68 s): over t = 160–200 μ 0.994 from the profile's slope and 0.969 from U/H,
+// profile linear within 1.6%, slip 0.04 h; the stress / (μ U/H) of the same liquid before it
+// became the default: 1.02, 0.96, 0.94, 0.95, 0.96, 0.97 at t = 31, 49, 80, 120, 160, 200.
+//
+// Version 3–4 (the attraction alone, bulk held by the SPH pressure): the stress did not approach
+// μ U/H monotonically as plain SPH's does (within 0.3% from t = 50, viscous time 8.5). It fell
+// to 0.806e-3 at t = 80 (strain 0.08) and came back to 1.007e-3 at t = 173 (strain 0.18): a
+// residual elasticity of the packing that yields at strains of ~0.1. Over t = 160–200: μ 0.997
+// from U/H, 1.033 from the profile's slope, profile 1.3%, slip 0.05 h. At 1e-2 and 3e-2 the
+// transient is gone by t = 49 and μ is within 0.3%
+// (Couette.LiquidViscosityWithinFivePercentAtWallStress1e2).
 #include <gtest/gtest.h>
 
 #include "solver/simulation.hpp"

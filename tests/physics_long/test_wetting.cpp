@@ -15,8 +15,9 @@ using namespace fracsph::solver;
 namespace {
 // Nothing inside or through the wall. Fluid below the wall's surface plane (fluid_below_wall)
 // is allowed: on wetting walls the first fluid layer sits in the hollows of the wall's top layer
-// (measured on physics version 5, s_fs = 0.05, R = 1.5 h: 110 particles below the surface, every
-// one within 0.007–0.011 h above the top layer's plane, none deeper).
+// (measured on physics version 5, s_fs = 0.05, R = 1.5 h, Bo 0.5: 114 particles below the surface
+// at t = 700; in a snapshot of the same run 110, every one within 0.007–0.011 h above the top
+// layer's plane, none deeper).
 void expect_wall_kept(const RunResult& r) {
   ASSERT_EQ(r.status, "ok") << r.reason;
   EXPECT_EQ(r.scalars.at("fluid_in_wall"), 0.0) << "fluid passed into the wall";
@@ -81,7 +82,8 @@ TEST(ContactAngle, IndependentOfResolutionAtFixedBond) {
 // Measured on the liquid of physics version 5 (2026-12-21, one campaign before it became the
 // default): Ca = 0.00627, 0.01346, 0.02052; the line γ = 0.0134, −Δθ = +0.0032 (a positive
 // intercept: no pinning, the slow drops relatively fast), largest residual 0.0004 (2.1% of the
-// largest Ca). Version 4: Ca/(Bo sin α) 0.0273, 0.0221, 0.0161 on the same drops.
+// largest Ca); v_last / v∞ = 0.901, 0.939, 0.958 (the first just steady). Version 4:
+// Ca/(Bo sin α) 0.0273, 0.0221, 0.0161 on the same drops.
 namespace {
 struct SlidingRun {
   double bo_sin_alpha, ca;
@@ -104,7 +106,8 @@ std::vector<SlidingRun> sliding_drops() {
                 bond, r.scalars.at("velocity_last"),
                 r.scalars.count("velocity_terminal") ? r.scalars.at("velocity_terminal") : -1.0,
                 r.scalars.at("capillary_number"), r.scalars.at("ca_over_bo_sin_alpha"), r.scalars.at("steady"),
-                r.scalars.at("settled"), r.scalars.at("settle_time"), r.texts.at("stop_reason").c_str(),
+                r.scalars.at("settled"), r.scalars.count("settle_time") ? r.scalars.at("settle_time") : -1.0,
+                r.texts.at("stop_reason").c_str(),
                 r.scalars.at("simulated_time"));
     EXPECT_EQ(r.scalars.at("steady"), 1.0) << "Bo = " << bond;
     EXPECT_EQ(r.scalars.at("settled"), 1.0) << "Bo = " << bond;
@@ -138,7 +141,7 @@ TEST(SlidingDrop, CapillaryNumberLinearInBondSinAlpha) {
 // are larger (R = 5.85 h at fixed g).
 TEST(SlidingDrop, DISABLED_CapillaryNumberOverBondSinAlphaInThePapersBand) {
   for (const auto& p : sliding_drops()) {
-    EXPECT_GE(p.ca / p.bo_sin_alpha, 0.0015);
-    EXPECT_LE(p.ca / p.bo_sin_alpha, 0.004);
+    EXPECT_GE(p.ca / p.bo_sin_alpha, 0.002);
+    EXPECT_LE(p.ca / p.bo_sin_alpha, 0.003);
   }
 }

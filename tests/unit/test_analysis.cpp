@@ -756,6 +756,7 @@ TEST(Report, WenzelTableSetsRoughWallAnglesBesideArccosRCosThetaFlat) {
 // The flow-curve section and export (issue 13) on known levels: a Newtonian case (τ = μ γ̇ at
 // every level) and a Bingham one (τ = 0.004 + μ γ̇ on the way up, 0.002 + μ γ̇ down); three
 // levels up, the top, two down. The Bingham lines of the stored results come back as given.
+// (The scene's own Bingham fit is the couette scene's; this checks the report and exports.)
 TEST(Report, FlowCurveListsEveryLevelWithItsViscosityAndEachCaseItsBinghamLines) {
   const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "flow_curve");
   {
@@ -804,6 +805,19 @@ TEST(Report, FlowCurveListsEveryLevelWithItsViscosityAndEachCaseItsBinghamLines)
       EXPECT_NEAR(ratio, 1.0, 1e-12);
     else
       EXPECT_NEAR(ratio, 1.0 + (l < 2 ? 0.004 : 0.002) / (mu * rates[l]), 1e-12) << "level " << l;
+  }
+  const auto fits = fracsph::testing::run_fracsph("export " + dir.string() + " --what flow-curve-fits --format csv");
+  ASSERT_EQ(fits.code, 0) << fits.output;
+  const auto frows = parse_csv(fits.output);
+  ASSERT_EQ(frows.size(), 3u) << fits.output;
+  auto fcol = [&frows](const std::string& name) {
+    return static_cast<std::size_t>(std::find(frows[0].begin(), frows[0].end(), name) - frows[0].begin());
+  };
+  for (std::size_t i = 1; i < frows.size(); ++i) {
+    const bool bingham = frows[i][fcol("case")] == "bingham";
+    EXPECT_EQ(frows[i][fcol("fluid.cohesion")], bingham ? "long_range" : "pairwise_spline");
+    EXPECT_NEAR(std::stod(frows[i][fcol("yield_stress_up")]), bingham ? 0.004 : 0.0, 1e-15);
+    EXPECT_NEAR(std::stod(frows[i][fcol("yield_stress_down")]), bingham ? 0.002 : 0.0, 1e-15);
   }
   ASSERT_EQ(fracsph::testing::run_fracsph("report " + dir.string()).code, 0);
   const auto md = slurp(dir / "report" / "report.md");

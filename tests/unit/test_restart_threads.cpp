@@ -175,7 +175,9 @@ SceneSpec candidate_drop(int threads, Candidate kind) {
   if (kind != Candidate::DensityDifference) {
     s.values["fluid.far_attraction"] = 0.0012;
     s.values["fluid.far_range"] = 2.0;
-    if (kind == Candidate::FarManyBody) s.values["fluid.far_repulsion"] = 10.0;
+    // Far: the attraction alone (the liquid of physics versions 3-4); FarManyBody: with the
+    // many-body repulsion (the default from version 5).
+    s.values["fluid.far_repulsion"] = kind == Candidate::FarManyBody ? 10.0 : 0.0;
   } else {
     s.values["fluid.cohesion"] = std::string("density_difference");
     s.values["fluid.cohesion_strength"] = 0.001;
