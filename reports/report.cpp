@@ -339,8 +339,9 @@ std::optional<Section> flow_curve_section(const CampaignData& c, std::vector<Plo
       "slope) at each level, averaged over the level's last ramp.window, the wall speed going up in steps and "
       "back down. A Newtonian liquid lies on τ = μ γ̇ at every level both ways (viscosity / μ = 1, dashed); a "
       "yield stress shows as levels that barely shear at a finite stress and as the intercepts of the Bingham "
-      "lines τ = τ_y + η γ̇, static on the way up and dynamic on the way down.";
-  std::vector<Series> curves;
+      "lines τ = τ_y + η γ̇, static on the way up and dynamic on the way down. The second plot shows the apparent "
+      "viscosity τ / (μ γ̇) against the stress on a log axis, where the low stresses are told apart.";
+  std::vector<Series> curves, ratios;
   std::map<std::string, std::size_t> colour;
   std::set<double> mus;  // one line τ = μ γ̇ per viscosity of the cases
   for (const auto& j : c.jobs) {
@@ -352,6 +353,8 @@ std::optional<Section> flow_curve_section(const CampaignData& c, std::vector<Plo
     down.title = label + " (down)";
     up.color = down.color = series_color(k);
     up.line = true;  // the way up joined, the way down as points only
+    Series ratio_up = up, ratio_down = down;  // τ / (μ γ̇) against τ
+    const double mu = j.number("fluid.viscosity").value_or(std::nan(""));
     const int n = static_cast<int>(*j.scalar("flow_curve_levels"));
     for (int l = 0; l < n; ++l) {
       const std::string key = "level_" + std::to_string(l) + "_";
@@ -361,10 +364,17 @@ std::optional<Section> flow_curve_section(const CampaignData& c, std::vector<Plo
       Series& into = branch < 0 ? down : up;
       into.x.push_back(*rate);
       into.y.push_back(*tau);
+      if (*rate != 0.0 && std::isfinite(mu)) {
+        Series& r = branch < 0 ? ratio_down : ratio_up;
+        r.x.push_back(*tau);
+        r.y.push_back(*tau / (mu * *rate));
+      }
     }
-    if (auto v = j.number("fluid.viscosity")) mus.insert(*v);
+    if (std::isfinite(mu)) mus.insert(mu);
     for (auto* ser : {&up, &down})
       if (!ser->x.empty()) curves.push_back(std::move(*ser));
+    for (auto* ser : {&ratio_up, &ratio_down})
+      if (!ser->x.empty()) ratios.push_back(std::move(*ser));
   }
   if (!curves.empty()) {
     const double hi = x_range(curves).second;
@@ -373,6 +383,14 @@ std::optional<Section> flow_curve_section(const CampaignData& c, std::vector<Plo
     plots.push_back({"flow_curve", "Couette flow curve", "shear rate (profile slope)", "wall stress", false, false,
                      0.0, 0.0, curves});
     s.plots.push_back("flow_curve");
+  }
+  if (!ratios.empty()) {
+    // The low stresses, where a yield stress or an elastic packing shows, on a log axis.
+    const auto [lo, hi] = x_range(ratios);
+    ratios.push_back(reference_line("Newtonian: τ / (μ γ̇) = 1", lo, hi, 1.0, 1.0));
+    plots.push_back({"flow_curve_viscosity", "Apparent viscosity over μ against wall stress", "wall stress",
+                     "τ / (μ γ̇)", true, false, std::nullopt, std::nullopt, ratios});
+    s.plots.push_back("flow_curve_viscosity");
   }
   s.tables.push_back(flow_curve_summary_table(c));
   s.tables.push_back(std::move(levels));
