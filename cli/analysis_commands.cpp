@@ -113,16 +113,16 @@ std::optional<int> run_analysis_command(const AnalysisCommands& a) {
     });
   if (*a.exp)
     return with_campaign(a.dir, [&](const CampaignData& c, const std::vector<ScalingFit>& fits) {
-      Table t = a.what == "fits"             ? fits_table(fits)
-                : a.what == "exclusions"     ? exclusions_table(fits)
-                : a.what == "velocities"     ? velocities_table(c, fits)
-                : a.what == "results"        ? results_table(c)
-                : a.what == "series"         ? series_table(c)
-                : a.what == "contact-angles" ? contact_angles_table(c)
-                : a.what == "wenzel"         ? wenzel_table(c)
+      Table t = a.what == "fits"              ? fits_table(fits)
+                : a.what == "exclusions"      ? exclusions_table(fits)
+                : a.what == "velocities"      ? velocities_table(c, fits)
+                : a.what == "results"         ? results_table(c)
+                : a.what == "series"          ? series_table(c)
+                : a.what == "contact-angles"  ? contact_angles_table(c)
+                : a.what == "wenzel"          ? wenzel_table(c)
                 : a.what == "flow-curve"      ? flow_curve_table(c)
                 : a.what == "flow-curve-fits" ? flow_curve_summary_table(c)
-                                             : surface_tension_table(c);
+                                              : surface_tension_table(c);
       const std::string text = render(t, a.format);
       if (a.out.empty())
         std::cout << text;

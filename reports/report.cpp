@@ -352,7 +352,7 @@ std::optional<Section> flow_curve_section(const CampaignData& c, std::vector<Plo
     up.title = label + " (up)";
     down.title = label + " (down)";
     up.color = down.color = series_color(k);
-    up.line = true;  // the way up joined, the way down as points only
+    up.line = true;                           // the way up joined, the way down as points only
     Series ratio_up = up, ratio_down = down;  // τ / (μ γ̇) against τ
     const double mu = j.number("fluid.viscosity").value_or(std::nan(""));
     const int n = static_cast<int>(*j.scalar("flow_curve_levels"));
@@ -378,10 +378,9 @@ std::optional<Section> flow_curve_section(const CampaignData& c, std::vector<Plo
   }
   if (!curves.empty()) {
     const double hi = x_range(curves).second;
-    for (double mu : mus)
-      curves.push_back(reference_line("τ = μ γ̇ (μ = " + fmt(mu) + ")", 0.0, hi, 0.0, mu * hi));
-    plots.push_back({"flow_curve", "Couette flow curve", "shear rate (profile slope)", "wall stress", false, false,
-                     0.0, 0.0, curves});
+    for (double mu : mus) curves.push_back(reference_line("τ = μ γ̇ (μ = " + fmt(mu) + ")", 0.0, hi, 0.0, mu * hi));
+    plots.push_back({"flow_curve", "Couette flow curve", "shear rate (profile slope)", "wall stress", false, false, 0.0,
+                     0.0, curves});
     s.plots.push_back("flow_curve");
   }
   if (!ratios.empty()) {

@@ -458,7 +458,9 @@ Table flow_curve_table(const CampaignData& c) {
       const double branch = j.scalar(k + "branch").value_or(0.0);
       const auto eta = j.scalar(k + "viscosity");
       t.add_row({j.id, j.case_name, static_cast<double>(l),
-                 std::string(branch > 0 ? "up" : branch < 0 ? "down" : "top"),
+                 std::string(branch > 0   ? "up"
+                             : branch < 0 ? "down"
+                                          : "top"),
                  number_cell(j.scalar(k + "wall_speed")), number_cell(j.scalar(k + "nominal_shear_rate")),
                  number_cell(j.scalar(k + "shear_rate")), number_cell(tau), number_cell(eta),
                  number_cell(eta ? std::optional(*eta / mu) : std::nullopt)});

@@ -23,16 +23,15 @@
 //    Posch 2000). The repulsion n kT/(1 − b n) is the SPH pressure on W (EosKind::
 //    VanDerWaalsRepulsive, no cut); the attraction −a n² is a pair potential
 //    φ_ij = −(s_ij/s_ref) K ψ(r) over a smooth, purely attractive, normalised kernel ψ broader than
-//    W (same support, larger ⟨r²⟩), K = 2 P_s a/ρ_s², so that at s_ij = s_ref the bulk is the vdW liquid (Σ_j φ_ij/2 = −a_eff ρ
-//    in the continuum). Measured: solid-like as well; the background pressure of ~16 on each
-//    term makes the disordered particle packing elastic.
+//    W (same support, larger ⟨r²⟩), K = 2 P_s a/ρ_s², so that at s_ij = s_ref the bulk is the vdW liquid (Σ_j φ_ij/2 =
+//    −a_eff ρ in the continuum). Measured: solid-like as well; the background pressure of ~16 on each term makes the
+//    disordered particle packing elastic.
 //
 //  density_difference (candidate): a capillary energy second order in the bulk's fluctuations,
-//    E = (κ/2) Σ_fluid d_i², d_i = ρ̃_i − ρ_i, the density over the broader kernel ψ (same support, larger ⟨r²⟩) (walls weighted
-//    by s_fs/s_ff) minus the SPH density over W. d ≈ 0 in any uniform bulk (no pressure, and a
-//    rearrangement changes E only at second order, as plain SPH's own energy at P = 0), d ≠ 0
-//    across an interface (surface tension) and next to a wall weighted below 1 (wetting). Bulk
-//    cohesion stays in the EOS. κ = fluid.cohesion_strength.
+//    E = (κ/2) Σ_fluid d_i², d_i = ρ̃_i − ρ_i, the density over the broader kernel ψ (same support, larger ⟨r²⟩) (walls
+//    weighted by s_fs/s_ff) minus the SPH density over W. d ≈ 0 in any uniform bulk (no pressure, and a rearrangement
+//    changes E only at second order, as plain SPH's own energy at P = 0), d ≠ 0 across an interface (surface tension)
+//    and next to a wall weighted below 1 (wetting). Bulk cohesion stays in the EOS. κ = fluid.cohesion_strength.
 //
 //  kernel_difference (candidate): φ_ij = −(s_ij/s_ref) K (ψ − W), a pair potential of zero
 //    integral (no bulk pressure, only interfaces feel it), on the cut EOS. Measured: elastic too

@@ -18,14 +18,13 @@ std::vector<ParamDecl> common_parameters() {
       D::real("time_step.floor", 1e-5, 1e-12, 1.0, "a time step below this is a collapse: unstable"),
       D::real("fluid.s_ff", 0.05, 0.0, 1.0,
               "fluid-fluid strength s_ff of the pairwise force, eq. (3) (not used by the long_range cohesion)"),
-      D::choice(
-          "fluid.cohesion", "long_range",
-          {"long_range", "pairwise_spline", "vdw_pair", "kernel_difference", "density_difference"},
-          "cohesion model (solver/cohesion.hpp, docs/liquid-model.md): long_range = a smooth attraction of range "
-          "fluid.far_range (a liquid; the default from physics version 3), its bulk held by the many-body "
-          "repulsion fluid.far_repulsion from version 5; pairwise_spline = the two-spline force "
-          "of eq. (3) (physics versions 1-2: a soft solid); vdw_pair, kernel_difference and density_difference "
-          "are measured candidates (none flows)"),
+      D::choice("fluid.cohesion", "long_range",
+                {"long_range", "pairwise_spline", "vdw_pair", "kernel_difference", "density_difference"},
+                "cohesion model (solver/cohesion.hpp, docs/liquid-model.md): long_range = a smooth attraction of range "
+                "fluid.far_range (a liquid; the default from physics version 3), its bulk held by the many-body "
+                "repulsion fluid.far_repulsion from version 5; pairwise_spline = the two-spline force "
+                "of eq. (3) (physics versions 1-2: a soft solid); vdw_pair, kernel_difference and density_difference "
+                "are measured candidates (none flows)"),
       D::real("fluid.cohesion_strength", 0.01, 0.0, 10.0,
               "kernel_difference: K of phi = -(s/s_ref) K (psi - W); density_difference: kappa"),
       D::real("fluid.far_attraction", 0.00097, 0.0, 10.0,

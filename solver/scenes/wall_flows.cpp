@@ -20,7 +20,8 @@ std::vector<ParamDecl> flow_parameters(double default_g, double default_end_time
       D::real("period_h", 4.8, 2.4, 100.0,
               "periodic lengths along x and y (h), at least 2 (range + skin): 2.4 h, or 4.4 h with the long_range "
               "cohesion's H = 2 h"),
-      D::real("body_force", default_g, 0.0, 1.0, "driving acceleration g along x (film: |g|, tilted by inclination_deg)"),
+      D::real("body_force", default_g, 0.0, 1.0,
+              "driving acceleration g along x (film: |g|, tilted by inclination_deg)"),
       D::real("fluid.viscosity", 1.0, 1e-6, 1e4, "dynamic viscosity mu: high, so the flow develops quickly"),
       D::real("wall.s_fs", 0.05, 0.0, 1.0, "fluid-solid strength s_fs of eq. (3)"),
       D::integer("wall.layers", 5, 1, 40, "wall thickness in lattice layers"),

@@ -101,14 +101,14 @@ std::vector<SlidingRun> sliding_drops() {
                                     {"threads", 1.0}}});
     expect_wall_kept(r);
     if (r.status != "ok") continue;
-    std::printf("Bo = %.2f: v_last = %.4f (v_inf %.4f), Ca = %.5f, Ca/(Bo sin a) = %.4f, steady %.0f, settled %.0f at "
-                "%.0f, stop %s at t = %.0f\n",
-                bond, r.scalars.at("velocity_last"),
-                r.scalars.count("velocity_terminal") ? r.scalars.at("velocity_terminal") : -1.0,
-                r.scalars.at("capillary_number"), r.scalars.at("ca_over_bo_sin_alpha"), r.scalars.at("steady"),
-                r.scalars.at("settled"), r.scalars.count("settle_time") ? r.scalars.at("settle_time") : -1.0,
-                r.texts.at("stop_reason").c_str(),
-                r.scalars.at("simulated_time"));
+    std::printf(
+        "Bo = %.2f: v_last = %.4f (v_inf %.4f), Ca = %.5f, Ca/(Bo sin a) = %.4f, steady %.0f, settled %.0f at "
+        "%.0f, stop %s at t = %.0f\n",
+        bond, r.scalars.at("velocity_last"),
+        r.scalars.count("velocity_terminal") ? r.scalars.at("velocity_terminal") : -1.0,
+        r.scalars.at("capillary_number"), r.scalars.at("ca_over_bo_sin_alpha"), r.scalars.at("steady"),
+        r.scalars.at("settled"), r.scalars.count("settle_time") ? r.scalars.at("settle_time") : -1.0,
+        r.texts.at("stop_reason").c_str(), r.scalars.at("simulated_time"));
     EXPECT_EQ(r.scalars.at("steady"), 1.0) << "Bo = " << bond;
     EXPECT_EQ(r.scalars.at("settled"), 1.0) << "Bo = " << bond;
     EXPECT_LT(r.scalars.at("film_fraction"), 0.05);  // slides as one cluster

@@ -773,8 +773,11 @@ TEST(Report, FlowCurveListsEveryLevelWithItsViscosityAndEachCaseItsBinghamLines)
   while (auto claim = store.claim_next(60)) {
     const auto job = store.job(claim->id);
     const bool bingham = job->params.at("fluid.cohesion") == "long_range";
-    nlohmann::json result = {{"status", "ok"}, {"code_version", "synthetic"}, {"dt_limit", "sound_speed"},
-                             {"flow_curve_levels", 5},  {"flow_curve_levels_done", 5}};
+    nlohmann::json result = {{"status", "ok"},
+                             {"code_version", "synthetic"},
+                             {"dt_limit", "sound_speed"},
+                             {"flow_curve_levels", 5},
+                             {"flow_curve_levels_done", 5}};
     for (int l = 0; l < 5; ++l) {
       const std::string k = "level_" + std::to_string(l) + "_";
       const double tau = (bingham ? (branch[l] > 0 ? 0.004 : 0.002) : 0.0) + mu * rates[l];
