@@ -56,8 +56,8 @@ void expect_in_band_and_agreeing(const std::vector<Drop>& drops) {
 
 // R = 2, 3 and 4 h. The R = 4 h drop (10.4 k particles) is the costly one: a shorter run, still
 // well past the set-up relaxation (its σ moves by < 2% after t = 100). Measured on physics
-// version 5: σ = 0.2571 (R = 3 h), 0.2588 (4 h) in this test's runs; the Fig. 2 campaign (t = 400)
-// 0.264 at R = 2 h, 0.255 at 3 h, 0.260 at 4 h. The small drop (R = 2 h, the attraction's range)
+// version 5 (204 s): σ = 0.2543 (R = 2 h), 0.2571 (3 h), 0.2588 (4 h); the Fig. 2 campaign
+// (t = 400) 0.264 at R = 2 h, 0.255 at 3 h, 0.260 at 4 h. The small drop (R = 2 h, the attraction's range)
 // failed before: σ = 0.13 on versions 3–4 (the bulk, held by the SPH pressure, never reached
 // inside so small a drop), 0.113 on versions 1–2 with the estimator unsettled (the virial sphere
 // R − 1.25 h gave 0.094, R − 1.5 h 0.449); the test was kept disabled then.
