@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
 
 #include "solver/simulation.hpp"
 #include "tests/support/couette_checks.hpp"
@@ -65,3 +66,32 @@ TEST(Couette, LiquidViscosityWithinFivePercentAtWallStress1e2) {
 
 // The same liquid at the lowest wall stress, 1e-3, needs a run to t = 200 (13 min on a
 // loaded core): tests/physics_long/test_couette_low_stress.cpp.
+
+// A short flow curve of the default liquid: the wall stress μ U/H at 1e-3, then 2e-3, then back
+// at 1e-3, 100 time units each (ramp.levels 2), from rest. A Newtonian liquid has τ / (μ γ̇) = 1
+// at every level both ways; a yield stress or an elastic packing does not. Measured on physics
+// version 5 (one thread; ~110 s on an idle core): 0.9735, 0.9859, 0.9866 (the 11-level flow curve
+// of reports/liquid-model-couette/: 0.974–0.991); version 4's liquid gave 0.81 and 0.93 on the way
+// up and 1.08 down in that flow curve (it would fail here), the pair force of eq. (3) −0.59
+// (sheared backwards).
+TEST(Couette, LiquidFlowCurveUpAndDownWithinFivePercentOfMu) {
+  SceneSpec spec{"couette_flow",
+                 {{"fluid.viscosity", 1.0},
+                  {"gap_h", 3.0},
+                  {"wall_speed", 0.005888},
+                  {"ramp.levels", 2.0},
+                  {"ramp.min_speed", 0.002944},
+                  {"ramp.level_time", 100.0},
+                  {"ramp.window", 0.5},
+                  {"stop.end_time", 300.0},
+                  {"threads", 1.0}}};
+  const RunResult r = run_scene(spec);
+  ASSERT_EQ(r.status, "ok") << r.reason;
+  ASSERT_EQ(r.scalars.at("flow_curve_levels_done"), 3.0);
+  for (int l = 0; l < 3; ++l) {
+    const std::string k = "level_" + std::to_string(l) + "_";
+    std::printf("level %d: wall stress %.6g, shear rate %.6g, viscosity / mu %.4f\n", l, r.scalars.at(k + "wall_stress"),
+                r.scalars.at(k + "shear_rate"), r.scalars.at(k + "viscosity"));
+    EXPECT_NEAR(r.scalars.at(k + "viscosity"), 1.0, 0.05) << "level " << l;
+  }
+}
