@@ -90,8 +90,8 @@ TEST(Couette, LiquidFlowCurveUpAndDownWithinFivePercentOfMu) {
   ASSERT_EQ(r.scalars.at("flow_curve_levels_done"), 3.0);
   for (int l = 0; l < 3; ++l) {
     const std::string k = "level_" + std::to_string(l) + "_";
-    std::printf("level %d: wall stress %.6g, shear rate %.6g, viscosity / mu %.4f\n", l, r.scalars.at(k + "wall_stress"),
-                r.scalars.at(k + "shear_rate"), r.scalars.at(k + "viscosity"));
+    std::printf("level %d: wall stress %.6g, shear rate %.6g, viscosity / mu %.4f\n", l,
+                r.scalars.at(k + "wall_stress"), r.scalars.at(k + "shear_rate"), r.scalars.at(k + "viscosity"));
     EXPECT_NEAR(r.scalars.at(k + "viscosity"), 1.0, 0.05) << "level " << l;
   }
 }
