@@ -345,7 +345,7 @@ std::optional<Section> flow_curve_section(const CampaignData& c, std::vector<Plo
   std::map<std::string, std::size_t> colour;
   std::set<double> mus;  // one line τ = μ γ̇ per viscosity of the cases
   for (const auto& j : c.jobs) {
-    if (j.state != "done" || j.scene != "couette_flow" || !j.scalar("flow_curve_levels")) continue;
+    if (j.state != "done" || !is_flow_curve(j)) continue;
     const std::string label = j.case_name.empty() ? j.id.substr(0, 12) : j.case_name;
     const std::size_t k = colour.emplace(label, colour.size()).first->second;
     Series up, down;

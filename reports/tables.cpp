@@ -438,9 +438,7 @@ Table surface_tension_table(const CampaignData& c) {
   return t;
 }
 
-namespace {
 bool is_flow_curve(const JobRecord& j) { return j.scene == "couette_flow" && j.scalar("flow_curve_levels"); }
-}  // namespace
 
 Table flow_curve_table(const CampaignData& c) {
   Table t;

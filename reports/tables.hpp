@@ -58,6 +58,7 @@ Table surface_tension_table(const CampaignData& c);  // zero-gravity droplets
 // (`export --what flow-curve`); and one row per job with the Bingham fits of each branch, a static
 // yield stress showing on the way up, a dynamic one on the way down (`--what flow-curve-fits`).
 // Empty without such jobs.
+bool is_flow_curve(const JobRecord& j);  // a couette_flow job run in ramp mode (it has levels)
 Table flow_curve_table(const CampaignData& c);
 Table flow_curve_summary_table(const CampaignData& c);
 
