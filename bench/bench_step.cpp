@@ -198,12 +198,16 @@ void BM_WholeStepCube(benchmark::State& state) {
   whole_step(state, s);
 }
 
-// The default liquid of physics version 3 (cohesion long_range, docs/liquid-model.md): no
-// pair force of eq. (3), the attraction of range H = 2 h on its own list (far_attraction.cpp).
+// Today's default liquid, as every scene resolves it (physics version 5: cohesion long_range, the
+// attraction of range H = 2 h with the many-body repulsion fluid.far_repulsion, on its own list;
+// far_attraction.cpp, docs/liquid-model.md), on the periodic lattice.
 void long_range_liquid(SimulationState& s, long side, int threads) {
-  s.model.cohesion.kind = CohesionKind::LongRange;
-  s.far_attraction.strength = 0.0011;
-  s.far_attraction.range = 2.0;
+  Params prm;
+  if (const auto errors = resolve_params(scene_parameters("shear_wave"), {}, prm); !errors.empty())
+    throw std::runtime_error("the default liquid: " + errors.front().message);
+  configure_model(prm, s);
+  if (s.model.cohesion.kind != CohesionKind::LongRange || !s.far_attraction.on())
+    throw std::runtime_error("the default liquid is no longer long_range: BM_WholeStepLongRange needs a look");
   periodic_liquid(s, side, threads);
 }
 

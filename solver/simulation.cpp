@@ -40,7 +40,9 @@ const std::vector<std::string> kCommonColumns = {"time",        "step",        "
                                                  "energy_pair", "viscous_work"};
 const std::vector<std::string> kTimeStepLimits = {"sound_speed", "viscous", "acceleration", "fixed"};
 
-void configure(const Params& prm, SimulationState& s) {
+}  // namespace
+
+void configure_model(const Params& prm, SimulationState& s) {
   s.threads = static_cast<int>(prm.integer("threads"));
   s.model.viscosity = prm.real("fluid.viscosity");
   s.model.visc_eps2 = prm.real("fluid.viscosity_epsilon2");
@@ -80,6 +82,8 @@ void configure(const Params& prm, SimulationState& s) {
   s.far_attraction.repulsion_density =
       prm.real("fluid.far_repulsion_density") > 0.0 ? prm.real("fluid.far_repulsion_density") : s.model.eos.rho0;
 }
+
+namespace {
 
 void set_time_step(SimulationState& s) {
   const TimeStepChoice c = choose_time_step(s);
@@ -373,7 +377,7 @@ RunResult run_scene(const SceneSpec& spec, const RunOptions& opt) {
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   RunResult result;
   SimulationState s;
-  configure(prm, s);
+  configure_model(prm, s);
   try {
     if (opt.setup_only && (scene.after_setup_keys(prm).empty() || opt.setup_output.empty()))
       throw std::runtime_error(scene.after_setup_keys(prm).empty() ? "scene " + spec.scene + " has no set-up stage"
@@ -514,7 +518,7 @@ SteppedRun::SteppedRun(const SceneSpec& spec, const std::string& checkpoint) {
   scene_ = &scene_or_throw(spec.scene);
   if (auto errors = resolve_params(scene_parameters(spec.scene), spec.values, prm_); !errors.empty())
     throw InvalidParameters(std::move(errors));
-  configure(prm_, s_);
+  configure_model(prm_, s_);
   restore(checkpoint, *scene_, prm_, false, s_);
 }
 

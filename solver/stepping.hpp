@@ -12,6 +12,11 @@ namespace fracsph::solver {
 
 class Scene;
 
+// The liquid model, time-step rule, neighbour skin and long-range attraction of a scene's resolved
+// parameters, set into s: what run_scene does before a scene builds its particles (benchmarks
+// use it to step today's default liquid).
+void configure_model(const Params& prm, SimulationState& s);
+
 class SteppedRun {
  public:
   // Throws InvalidParameters for a bad spec and std::runtime_error for a checkpoint that is not

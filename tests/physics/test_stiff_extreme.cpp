@@ -4,7 +4,11 @@
 // test's specification.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "campaign/store.hpp"
 #include "reports/campaign_data.hpp"
@@ -12,14 +16,6 @@
 #include "tests/support/run_fracsph.hpp"
 
 namespace fs = std::filesystem;
-
-namespace {
-// Measured and not met (see the README's closing notes): at s_fs = 0.1 (and 0.08) fluid leaves
-// through the bottom of the domain at t ~ 90, after the damping ends, with 5 wall layers and with
-// 10. The case stays in the study with the verdict physics asks for; here it is reported, not
-// counted, and FullyWettingWallHoldsItsFilm below keeps it failing.
-const char* kKnownFailure = "fully-wetting";
-}  // namespace
 
 TEST(StiffExtreme, EveryCaseGetsItsVerdict) {
   const auto dir = fracsph::testing::scratch_dir("fracsph_stiff", "campaign");
@@ -35,7 +31,6 @@ TEST(StiffExtreme, EveryCaseGetsItsVerdict) {
     std::printf("%-18s %-9s dt %-12s %s%s\n", j.case_name.c_str(), j.state.c_str(),
                 j.text("dt_limit").value_or("-").c_str(), miss.empty() ? "met" : ("NOT MET: " + miss).c_str(),
                 j.reason.empty() ? "" : ("  [" + j.reason.substr(0, 90) + "]").c_str());
-    if (j.case_name == kKnownFailure) continue;
     EXPECT_EQ(miss, "") << j.case_name;
     if (j.state == "unstable") {
       ++guarded;
@@ -53,12 +48,23 @@ TEST(StiffExtreme, EveryCaseGetsItsVerdict) {
   fs::remove_all(dir);
 }
 
-// s_fs = 0.1 > s_ff: the drop should spread toward a film and the run end ok. Measured: fluid
-// leaves the domain below the wall at t = 86 (step 2107), so the verdict is "unstable".
-TEST(StiffExtreme, DISABLED_FullyWettingWallHoldsItsFilm) {
+// s_fs = 0.1 > s_ff (the wall attracts more than the liquid): the drop spreads to a film one
+// particle layer thick and stays on the wall; the run ends ok. Physics versions 2–4 lost fluid
+// through the wall at t = 78–94 (a particle leaving the domain: unstable). Version 5, measured:
+// ok, droplet_height 0.122 h at t = 300 (the spacing is 0.294 h), fluid_in_wall 0, all 515
+// particles in the hollows of the wall's top layer (fluid_below_wall 515). A drop that kept a cap
+// (θ > 0) would stand R-high; fluid through the wall is unstable or counted in fluid_in_wall.
+TEST(StiffExtreme, FullyWettingWallHoldsItsFilm) {
   const auto dir = fracsph::testing::scratch_dir("fracsph_stiff", "wetting");
   const auto run = fracsph::testing::run_fracsph("simulate " + std::string(FRACSPH_SOURCE_DIR) +
                                                  "/studies/scenes/fully-wetting.yaml --quiet --out " + dir.string());
-  EXPECT_EQ(run.code, 0) << run.output;
+  ASSERT_EQ(run.code, 0) << run.output;
+  std::ifstream in(dir / "result.json");
+  const auto r = nlohmann::json::parse(in);
+  EXPECT_EQ(r.at("status"), "ok") << r.value("reason", "");
+  EXPECT_EQ(r.at("fluid_in_wall").get<double>(), 0.0) << "fluid deeper than a quarter spacing into the wall";
+  const double spacing = std::cbrt(1.0 / 39.2);
+  EXPECT_LT(r.at("droplet_height").get<double>(), spacing) << "not spread to a film of one layer";
+  EXPECT_GE(r.at("simulated_time").get<double>(), 300.0 - 1e-6);
   fs::remove_all(dir);
 }
