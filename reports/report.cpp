@@ -355,19 +355,15 @@ std::optional<Section> flow_curve_section(const CampaignData& c, std::vector<Plo
     up.line = true;                           // the way up joined, the way down as points only
     Series ratio_up = up, ratio_down = down;  // τ / (μ γ̇) against τ
     const double mu = j.number("fluid.viscosity").value_or(std::nan(""));
-    const int n = static_cast<int>(*j.scalar("flow_curve_levels"));
-    for (int l = 0; l < n; ++l) {
-      const std::string key = "level_" + std::to_string(l) + "_";
-      const auto tau = j.scalar(key + "wall_stress"), rate = j.scalar(key + "shear_rate");
-      if (!tau || !rate) continue;
-      const double branch = j.scalar(key + "branch").value_or(0.0);
-      Series& into = branch < 0 ? down : up;
-      into.x.push_back(*rate);
-      into.y.push_back(*tau);
-      if (*rate != 0.0 && std::isfinite(mu)) {
-        Series& r = branch < 0 ? ratio_down : ratio_up;
-        r.x.push_back(*tau);
-        r.y.push_back(*tau / (mu * *rate));
+    for (const auto& l : flow_curve_levels(j)) {
+      if (!l.shear_rate) continue;
+      Series& into = l.branch < 0 ? down : up;
+      into.x.push_back(*l.shear_rate);
+      into.y.push_back(l.wall_stress);
+      if (*l.shear_rate != 0.0 && std::isfinite(mu)) {
+        Series& r = l.branch < 0 ? ratio_down : ratio_up;
+        r.x.push_back(l.wall_stress);
+        r.y.push_back(l.wall_stress / (mu * *l.shear_rate));
       }
     }
     if (std::isfinite(mu)) mus.insert(mu);

@@ -440,6 +440,19 @@ Table surface_tension_table(const CampaignData& c) {
 
 bool is_flow_curve(const JobRecord& j) { return j.scene == "couette_flow" && j.scalar("flow_curve_levels"); }
 
+std::vector<FlowCurveLevel> flow_curve_levels(const JobRecord& j) {
+  std::vector<FlowCurveLevel> out;
+  const int n = is_flow_curve(j) ? static_cast<int>(*j.scalar("flow_curve_levels")) : 0;
+  for (int l = 0; l < n; ++l) {
+    const std::string k = "level_" + std::to_string(l) + "_";
+    const auto tau = j.scalar(k + "wall_stress");
+    if (!tau) continue;  // not reached
+    out.push_back({l, j.scalar(k + "branch").value_or(0.0), *tau, j.scalar(k + "wall_speed"),
+                   j.scalar(k + "nominal_shear_rate"), j.scalar(k + "shear_rate"), j.scalar(k + "viscosity")});
+  }
+  return out;
+}
+
 Table flow_curve_table(const CampaignData& c) {
   Table t;
   t.title = "Flow curve: wall stress against shear rate per level (plane Couette flow)";
@@ -448,21 +461,14 @@ Table flow_curve_table(const CampaignData& c) {
   for (const auto& j : c.jobs) {
     if (j.state != "done" || !is_flow_curve(j)) continue;
     const double mu = j.number("fluid.viscosity").value_or(std::nan(""));
-    const int levels = static_cast<int>(*j.scalar("flow_curve_levels"));
-    for (int l = 0; l < levels; ++l) {
-      const std::string k = "level_" + std::to_string(l) + "_";
-      const auto tau = j.scalar(k + "wall_stress");
-      if (!tau) continue;  // not reached
-      const double branch = j.scalar(k + "branch").value_or(0.0);
-      const auto eta = j.scalar(k + "viscosity");
-      t.add_row({j.id, j.case_name, static_cast<double>(l),
-                 std::string(branch > 0   ? "up"
-                             : branch < 0 ? "down"
-                                          : "top"),
-                 number_cell(j.scalar(k + "wall_speed")), number_cell(j.scalar(k + "nominal_shear_rate")),
-                 number_cell(j.scalar(k + "shear_rate")), number_cell(tau), number_cell(eta),
-                 number_cell(eta ? std::optional(*eta / mu) : std::nullopt)});
-    }
+    for (const auto& l : flow_curve_levels(j))
+      t.add_row({j.id, j.case_name, static_cast<double>(l.level),
+                 std::string(l.branch > 0   ? "up"
+                             : l.branch < 0 ? "down"
+                                            : "top"),
+                 number_cell(l.wall_speed), number_cell(l.nominal_shear_rate), number_cell(l.shear_rate),
+                 number_cell(std::optional(l.wall_stress)), number_cell(l.viscosity),
+                 number_cell(l.viscosity ? std::optional(*l.viscosity / mu) : std::nullopt)});
   }
   return t;
 }

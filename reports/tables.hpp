@@ -59,6 +59,15 @@ Table surface_tension_table(const CampaignData& c);  // zero-gravity droplets
 // yield stress showing on the way up, a dynamic one on the way down (`--what flow-curve-fits`).
 // Empty without such jobs.
 bool is_flow_curve(const JobRecord& j);  // a couette_flow job run in ramp mode (it has levels)
+// One level of such a job as its results give it (level_<l>_*); levels it did not reach are left
+// out. branch: +1 up, −1 down, 0 the top.
+struct FlowCurveLevel {
+  int level = 0;
+  double branch = 0.0;
+  double wall_stress = 0.0;
+  std::optional<double> wall_speed, nominal_shear_rate, shear_rate, viscosity;
+};
+std::vector<FlowCurveLevel> flow_curve_levels(const JobRecord& j);
 Table flow_curve_table(const CampaignData& c);
 Table flow_curve_summary_table(const CampaignData& c);
 
