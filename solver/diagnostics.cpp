@@ -84,6 +84,41 @@ double virial_pressure(const Particles& p, const NeighborList& nl, const ForceMo
   return sum / (3.0 * volume);
 }
 
+double plane_normal_stress(const Particles& p, const NeighborList& nl, const ForceModel& m,
+                           const std::array<double, 3>& c, double r_disk, int axis) {
+  if (r_disk <= 0.0) return 0.0;
+  const std::size_t nf = p.n_fluid();
+  const double rd2 = r_disk * r_disk;
+  const std::vector<double>* pos[3] = {&p.x, &p.y, &p.z};
+  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;  // the plane's own axes
+  double sum = 0.0;
+  for (std::size_t i = 0; i < nf; ++i) {
+    const double ni = (*pos[axis])[i];
+    if (ni < c[axis]) continue;  // i on the upper side, j on the lower: each crossing pair once
+    const double pi_rho2 = p.p[i] / (p.rho[i] * p.rho[i]);
+    for (std::uint64_t k = nl.begin(i); k < nl.end(i); ++k) {
+      const std::uint32_t j = nl.index[k];
+      if (j >= nf) continue;
+      double d[3] = {p.x[i] - p.x[j], p.y[i] - p.y[j], p.z[i] - p.z[j]};
+      nl.box.nearest_image(d[0], d[1], d[2]);
+      if (ni - d[axis] >= c[axis] || d[axis] <= 0.0) continue;  // j not on the lower side
+      const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      if (r2 >= 1.0) continue;
+      // Where the segment crosses the plane, relative to the disk's centre.
+      const double t = (ni - c[axis]) / d[axis];
+      const double u = (*pos[a1])[i] - t * d[a1] - c[a1], v = (*pos[a2])[i] - t * d[a2] - c[a2];
+      if (u * u + v * v >= rd2) continue;
+      const double r = std::sqrt(r2);
+      double f = central_pair_force_any(m.cohesion, pi_rho2, p.p[j] / (p.rho[j] * p.rho[j]), m.s_ff, r, kernel_dw(r));
+      if (m.cohesion.kind == CohesionKind::DensityDifference)
+        f -= m.cohesion.strength * (p.coh_d[i] + p.coh_d[j]) *
+             (cohesion_force_shape<CohesionKind::VdwPair>(m.cohesion, r, 0.0) - kernel_dw(r));
+      sum += f * d[axis] / r;  // the normal component of f_ij along e_ij
+    }
+  }
+  return sum / (std::numbers::pi * rd2);
+}
+
 std::vector<double> unwrapped_x(const Particles& p, const Periodicity& box) {
   std::vector<double> xs(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.n_fluid()));
   if (box.periodic[0])

@@ -207,6 +207,33 @@ double far_attraction_virial(const Particles& p, const NeighborList& far, const 
   return sum / (3.0 * 4.0 / 3.0 * std::numbers::pi * rv2 * r_virial);
 }
 
+double far_attraction_plane_stress(const Particles& p, const NeighborList& far, const FarAttraction& a,
+                                   const double c[3], double r_disk, int axis) {
+  if (!a.on() || r_disk <= 0.0 || !far_list_ready(p, far)) return 0.0;
+  const std::size_t nf = p.n_fluid();
+  const double h2 = a.range * a.range, rd2 = r_disk * r_disk;
+  const double k = a.strength * poly6_norm(a.range) * 6.0 / h2;
+  const std::vector<double> g = repulsion_weights(p, far, a);
+  const std::vector<double>* pos[3] = {&p.x, &p.y, &p.z};
+  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < nf; ++i) {
+    const double ni = (*pos[axis])[i];
+    if (ni < c[axis]) continue;  // i on the upper side, j on the lower
+    for_each_far_pair(p, far, h2, i, [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
+      const double d[3] = {dx, dy, dz};
+      if (j >= nf || d[axis] <= 0.0 || ni - d[axis] >= c[axis]) return;
+      const double t = (ni - c[axis]) / d[axis];
+      const double u = (*pos[a1])[i] - t * d[a1] - c[a1], v = (*pos[a2])[i] - t * d[a2] - c[a2];
+      if (u * u + v * v >= rd2) return;
+      const double w = 1.0 - r2 / h2;
+      // f_ij = −k w² r (1 − g_i − g_j) along e_ij (attractive); its normal component.
+      sum += -k * w * w * d[axis] * (g.empty() ? 1.0 : 1.0 - g[i] - g[j]);
+    });
+  }
+  return sum / (std::numbers::pi * rd2);
+}
+
 double far_attraction_energy(const Particles& p, const NeighborList& far, const FarAttraction& a) {
   if (!a.on() || !far_list_ready(p, far)) return 0.0;
   const std::size_t nf = p.n_fluid();

@@ -56,6 +56,11 @@ void add_far_attraction(Particles& p, NeighborList& far, const FarAttraction& a,
 double far_attraction_virial(const Particles& p, const NeighborList& far, const FarAttraction& a,
                              const double centre[3], double r_virial);
 
+// Its part of plane_normal_stress (diagnostics.hpp): the fluid pairs crossing the plane normal to
+// axis through c within r_disk of c, per disk area.
+double far_attraction_plane_stress(const Particles& p, const NeighborList& far, const FarAttraction& a,
+                                   const double c[3], double r_disk, int axis = 2);
+
 // Its potential energy (each pair once).
 double far_attraction_energy(const Particles& p, const NeighborList& far, const FarAttraction& a);
 

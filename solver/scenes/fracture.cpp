@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -73,14 +74,18 @@ class Fracture final : public InclinedWall {
 
   std::vector<std::string> sample_columns() const override {
     auto c = InclinedWall::sample_columns();
-    c.insert(c.end(), {"wetted_area_lower", "wetted_area_upper", "bridge_waist_radius", "bridge_pressure", "bridged"});
+    c.insert(c.end(), {"wetted_area_lower", "wetted_area_upper", "bridge_waist_radius", "bridge_pressure", "bridged",
+                       "bridge_pressure_plane", "bridge_plane_force",
+                       "bridge_pressure_lateral"});
     return c;
   }
 
   void sample(const Params& prm, const SimulationState& s, std::vector<double>& row) const override {
     InclinedWall::sample(prm, s, row);
     const Bridge b = bridge_of(prm, s);
-    row.insert(row.end(), {b.wetted_lower, b.wetted_upper, b.waist_radius, b.pressure, b.bridged ? 1.0 : 0.0});
+    row.insert(row.end(),
+               {b.wetted_lower, b.wetted_upper, b.waist_radius, b.pressure, b.bridged ? 1.0 : 0.0, b.pressure_plane,
+                            b.plane_force, b.pressure_lateral});
   }
 
   void finish(const Params& prm, const SimulationState& s, RunResult& out) const override {
@@ -126,13 +131,44 @@ class Fracture final : public InclinedWall {
     const double sigma = prm.real("fluid.surface_tension");
     out.scalars["bridge_laplace_pressure"] = sigma * (1.0 / waist - 2.0 * sag / (0.25 * gap * gap + sag * sag));
     out.scalars["bridge_contact_radius"] = a;
+    // The normal stress across the mid-plane, and Young–Laplace from the waist's own curvature
+    // (measured on the final state, away from the walls' foot).
+    const WindowStats pp = window_stats(s.series, "bridge_pressure_plane", t0);
+    if (pp.count > 0) {
+      out.scalars["bridge_pressure_plane"] = pp.mean;
+      out.scalars["bridge_pressure_plane_stderr"] = pp.stderr_;
+    }
+    const WindowStats pf = window_stats(s.series, "bridge_plane_force", t0);
+    if (pf.count > 0) {
+      out.scalars["bridge_plane_force"] = pf.mean;
+      out.scalars["bridge_plane_force_stderr"] = pf.stderr_;
+    }
+    const WindowStats pl = window_stats(s.series, "bridge_pressure_lateral", t0);
+    if (pl.count > 0) {
+      out.scalars["bridge_pressure_lateral"] = pl.mean;
+      out.scalars["bridge_pressure_lateral_stderr"] = pl.stderr_;
+    }
+    if (const auto k = meridian_curvature(s)) {
+      out.scalars["bridge_meridian_curvature"] = *k;
+      out.scalars["bridge_laplace_pressure_meridian"] = sigma * (1.0 / waist - *k);
+    }
     out.texts["bridge_pressure_method"] =
         "bridge_pressure: virial pressure of eq. (7) (pair forces and the long-range attraction, fluid pairs) in a "
         "sphere at mid-gap on the drop's axis, radius min(waist, b/2) - measure.virial_depth, NaN where below h/2 or "
         "crossing the periodic end; bridge_laplace_pressure = fluid.surface_tension (1/w - 2 (a - w) / ((b/2)^2 + "
         "(a - w)^2)): waist radius w from the fluid in the two lattice layers at mid-gap (area from its count and "
         "density), contact "
-        "radius a from the mean wetted area, b = fracture_aperture";
+        "radius a from the mean wetted area, b = fracture_aperture. bridge_pressure_plane: the normal stress across "
+        "the mid-gap plane (method of planes: the z-force of the fluid pairs crossing it, pressure and pair forces "
+        "and the long-range attraction, per area) in a disk on the drop's axis of radius waist - "
+        "measure.virial_depth; the sphere of bridge_pressure is smaller than the attraction's range and reaches "
+        "into the walls' force field and the liquid's layering. bridge_plane_force: the force across the whole "
+        "mid-plane (disk of radius waist + the attraction's range + h), negative when the halves attract. "
+        "bridge_pressure_lateral: the normal stress across the plane through the axis normal to y, in a disk of the "
+        "sphere's radius at mid-gap. bridge_laplace_pressure_meridian = fluid.surface_tension (1/w - k), k = "
+        "bridge_meridian_curvature (1/r1, positive for a concave meridian) from a least-squares parabola r = r0 + "
+        "(k/2) z^2 through the fluid's edge (the mean radius of the outermost tenth of the particles, plus half a "
+        "spacing) in slabs two lattice layers thick, more than h from both wall surfaces, in the final state";
   }
 
  private:
@@ -140,8 +176,49 @@ class Fracture final : public InclinedWall {
     double wetted_lower = 0.0, wetted_upper = 0.0;  // h²
     double waist_radius = 0.0;
     double pressure = std::numeric_limits<double>::quiet_NaN();
+    double pressure_plane = std::numeric_limits<double>::quiet_NaN();  // across the mid-plane
+    double plane_force = std::numeric_limits<double>::quiet_NaN();     // across all of it
+    double pressure_lateral = std::numeric_limits<double>::quiet_NaN();  // across a plane through the axis
     bool bridged = false;
   };
+
+  // 1/r1 of the bridge's meridian at mid-gap (bridge_pressure_method); nullopt when fewer than
+  // three slabs fit between the walls' feet.
+  static std::optional<double> meridian_curvature(const SimulationState& s) {
+    const Particles& p = s.particles;
+    const std::size_t nf = p.n_fluid();
+    const double sp = s.time_step.spacing, gap = s.scene_state.at("aperture");
+    const double mid = s.scene_state.at("wall_surface") + 0.5 * gap, half = 0.5 * gap - 1.0;
+    const std::vector<double> xs = unwrapped_x(p, s.neighbors.box);
+    double cx = 0.0, cy = 0.0;
+    for (std::size_t i = 0; i < nf; ++i) {
+      cx += xs[i] / static_cast<double>(nf);
+      cy += p.y[i] / static_cast<double>(nf);
+    }
+    // Least squares r = r0 + c z² over the slabs (z from mid-gap), c = k/2.
+    double n = 0.0, su = 0.0, sr = 0.0, suu = 0.0, sur = 0.0;
+    std::vector<double> radii;
+    for (double z = -half; z <= half + 1e-9; z += 0.5 * sp) {
+      radii.clear();
+      for (std::size_t i = 0; i < nf; ++i)
+        if (p.z[i] >= mid + z - sp && p.z[i] < mid + z + sp) radii.push_back(std::hypot(xs[i] - cx, p.y[i] - cy));
+      if (radii.size() < 30) continue;
+      std::sort(radii.begin(), radii.end());
+      const std::size_t from = radii.size() - radii.size() / 10;
+      double edge = 0.0;
+      for (std::size_t k = from; k < radii.size(); ++k) edge += radii[k] / static_cast<double>(radii.size() - from);
+      edge += 0.5 * sp;
+      const double u = z * z;
+      n += 1.0;
+      su += u;
+      sr += edge;
+      suu += u * u;
+      sur += u * edge;
+    }
+    const double det = n * suu - su * su;
+    if (n < 3.0 || det <= 0.0) return std::nullopt;
+    return 2.0 * (n * sur - su * sr) / det;
+  }
 
   static Bridge bridge_of(const Params& prm, const SimulationState& s) {
     const Particles& p = s.particles;
@@ -193,6 +270,21 @@ class Fracture final : public InclinedWall {
     const std::array<double, 3> c = {x, cy, mid};
     b.pressure = virial_pressure(p, nl, s.model, c, rv) +
                  far_attraction_virial(p, s.far_neighbors, s.far_attraction, c.data(), rv);
+    // The disks, like the sphere, not across the periodic end (their pairs reach a range beyond).
+    // The inner one is the interior's normal stress; the outer one, the whole cross-section and
+    // its surface, gives the force one half of the bridge exerts on the other.
+    const double rd = b.waist_radius - prm.real("measure.virial_depth");
+    const double all = b.waist_radius + s.far_attraction.range + 1.0, reach = all + s.far_attraction.range + nl.skin;
+    if (rd >= 0.5 && (!nl.box.periodic[0] || (x - reach >= nl.box.lo[0] && x + reach <= nl.box.lo[0] + nl.box.length[0]))) {
+      b.pressure_plane = plane_normal_stress(p, nl, s.model, c, rd) +
+                         far_attraction_plane_stress(p, s.far_neighbors, s.far_attraction, c.data(), rd);
+      const double area = std::numbers::pi * all * all;
+      b.plane_force = area * (plane_normal_stress(p, nl, s.model, c, all) +
+                              far_attraction_plane_stress(p, s.far_neighbors, s.far_attraction, c.data(), all));
+      // The lateral normal stress in the sphere's region: across the plane y = axis, a disk of its radius.
+      b.pressure_lateral = plane_normal_stress(p, nl, s.model, c, rv, 1) +
+                           far_attraction_plane_stress(p, s.far_neighbors, s.far_attraction, c.data(), rv, 1);
+    }
     return b;
   }
 };

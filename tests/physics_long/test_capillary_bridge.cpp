@@ -9,17 +9,27 @@
 
 using namespace fracsph::solver;
 
-// Disabled: not met. Measured on physics version 4 (2026-12-21, `fracsph simulate` of
-// studies/scenes/capillary-bridge.yaml, the same keys, one thread, 329 s): R = 3 h between flat
-// walls 5.30 h apart (18 spacings), s_fs = 0.03, no gravity, settled at t = 628, averaged over
-// t = 700–900: bridge_pressure 0.0900 ± 0.0006 against Young–Laplace 0.0802 (waist 2.49 h,
-// contact radius 2.76 h, σ = 0.246): +12%. With σ of a zero-gravity drop of the bridge's size
-// (0.229 at R = 3 h) +20%; the sampling sphere's radius is 1.3 h. On physics version 5
-// (2026-12-21, the same keys, 341 s): settled at t = 682, bridge_pressure 0.1123 ± 0.0003 against
-// Young–Laplace 0.0698 (waist 2.44 h, contact radius 2.95 h, σ = 0.258): +61%. The pressure is
-// about σ / waist (0.106), as if the meridian were straight, while the shape's contact radius
-// makes it concave (radius 7.3 h); the first layer on the walls reaching further than the
-// meniscus would do that. Not measured further yet.
+// Disabled: not met. The pressure is the interior's normal stress across the mid-plane
+// (bridge_pressure_plane: the method of planes, exact for the plane, no sphere smaller than the
+// forces' range), Young–Laplace is taken from the waist's own curvature
+// (bridge_laplace_pressure_meridian), since the contact radius of the wetted area includes the foot
+// that the walls' attraction draws out over their first 0.5 h (in a final snapshot the fluid's
+// edge lies at 2.59 h there and 2.30 h at the waist), which bends the circle through it too much.
+//
+// Measured on physics version 5 (2026-12-23, `fracsph simulate` of these keys, one thread beside
+// campaigns, 358 s; settled at t = 682, averages over t = 700–900): bridge_pressure_plane 0.1057 ±
+// 0.0013 against bridge_laplace_pressure_meridian 0.0828 (waist 2.44 h, meridian curvature 0.0884 per
+// h, r1 = 11.3 h, σ = 0.258): +28%. The sphere of bridge_pressure (radius 1.24 h) gives 0.1123 (+36%;
+// against the wetted-area shape's 0.0698, +61%; version 4: +12%), so the sampling is not the cause.
+// The force one half of the bridge exerts on the other across the whole mid-plane
+// (bridge_plane_force) is −1.112: with the interior at 0.1057 that is a line tension of 0.202 at
+// the waist, against σ = 0.258; σ and Young–Laplace would give −2.41. The three do not close
+// because the confined liquid's stress is anisotropic: across a plane through the axis, in the
+// sphere's region, the lateral normal stress (bridge_pressure_lateral) is 0.0704 ± 0.0013, 1.5 times
+// below the normal one (the liquid layered across a gap of 18 spacings, the walls' attraction
+// reaching 2 h into it), and 15% below Young–Laplace. No single pressure of this bridge is the
+// isotropic one Young–Laplace assumes. Walls left out of the fluid's smoothed density
+// (fluid.far_repulsion_wall_weight 0) changed nothing (0.1067 against 0.0666, bridge_pressure).
 TEST(CapillaryBridge, DISABLED_StaticBridgePressureWithinTenPercentOfYoungLaplace) {
   const RunResult r = run_scene({"fracture",
                                  {{"droplet_radius_h", 3.0},
@@ -34,9 +44,12 @@ TEST(CapillaryBridge, DISABLED_StaticBridgePressureWithinTenPercentOfYoungLaplac
   ASSERT_EQ(r.status, "ok") << r.reason;
   ASSERT_EQ(r.scalars.at("bridged"), 1.0);
   ASSERT_EQ(r.scalars.at("settled"), 1.0) << r.texts.at("settle_reason");
-  const double p = r.scalars.at("bridge_pressure"), yl = r.scalars.at("bridge_laplace_pressure");
-  std::printf("bridge pressure %.4f +- %.4f, Young-Laplace %.4f (waist %.3f, contact %.3f, b %.3f)\n", p,
-              r.scalars.at("bridge_pressure_stderr"), yl, r.scalars.at("bridge_waist_radius"),
-              r.scalars.at("bridge_contact_radius"), r.scalars.at("fracture_aperture"));
+  const double p = r.scalars.at("bridge_pressure_plane"), yl = r.scalars.at("bridge_laplace_pressure_meridian");
+  std::printf("bridge pressure (mid-plane) %.4f +- %.4f, Young-Laplace (waist curvature) %.4f (waist %.3f, "
+              "meridian curvature %.4f, b %.3f); sphere %.4f, Young-Laplace from the contact radius %.4f\n",
+              p, r.scalars.at("bridge_pressure_plane_stderr"), yl, r.scalars.at("bridge_waist_radius"),
+              r.scalars.at("bridge_meridian_curvature"), r.scalars.at("fracture_aperture"),
+              r.scalars.at("bridge_pressure"), r.scalars.at("bridge_laplace_pressure"));
+  EXPECT_GT(r.scalars.at("bridge_meridian_curvature"), 0.0) << "a wetting bridge (theta < 90 deg) is concave";
   EXPECT_NEAR(p, yl, 0.1 * yl);
 }
