@@ -30,11 +30,11 @@ double virial_pressure(const Particles& p, const NeighborList& nl, const ForceMo
                        const std::array<double, 3>& centre, double r_virial);
 
 // The normal stress across the plane normal to `axis` through centre (z = centre[2] for axis 2)
-// inside the disk of radius r_disk about centre (the method of planes, Todd, Evans & Daivis 1995): the z-force the fluid above the
-// plane exerts on the fluid below through the fluid pairs that cross it within the disk, per disk
-// area, repulsion positive (for axis 2; "above" is the side of larger coordinate); the same pressure and pair forces as virial_pressure. Exact for the
-// plane (no midpoint rule), so it holds where the virial sphere would be smaller than the forces'
-// range or span a layered liquid. Static part only (no kinetic term, as virial_pressure).
+// inside the disk of radius r_disk about centre (the method of planes, Todd, Evans & Daivis 1995): the z-force the
+// fluid above the plane exerts on the fluid below through the fluid pairs that cross it within the disk, per disk area,
+// repulsion positive (for axis 2; "above" is the side of larger coordinate); the same pressure and pair forces as
+// virial_pressure. Exact for the plane (no midpoint rule), so it holds where the virial sphere would be smaller than
+// the forces' range or span a layered liquid. Static part only (no kinetic term, as virial_pressure).
 double plane_normal_stress(const Particles& p, const NeighborList& nl, const ForceModel& model,
                            const std::array<double, 3>& centre, double r_disk, int axis = 2);
 

@@ -75,17 +75,15 @@ class Fracture final : public InclinedWall {
   std::vector<std::string> sample_columns() const override {
     auto c = InclinedWall::sample_columns();
     c.insert(c.end(), {"wetted_area_lower", "wetted_area_upper", "bridge_waist_radius", "bridge_pressure", "bridged",
-                       "bridge_pressure_plane", "bridge_plane_force",
-                       "bridge_pressure_lateral"});
+                       "bridge_pressure_plane", "bridge_plane_force", "bridge_pressure_lateral"});
     return c;
   }
 
   void sample(const Params& prm, const SimulationState& s, std::vector<double>& row) const override {
     InclinedWall::sample(prm, s, row);
     const Bridge b = bridge_of(prm, s);
-    row.insert(row.end(),
-               {b.wetted_lower, b.wetted_upper, b.waist_radius, b.pressure, b.bridged ? 1.0 : 0.0, b.pressure_plane,
-                            b.plane_force, b.pressure_lateral});
+    row.insert(row.end(), {b.wetted_lower, b.wetted_upper, b.waist_radius, b.pressure, b.bridged ? 1.0 : 0.0,
+                           b.pressure_plane, b.plane_force, b.pressure_lateral});
   }
 
   void finish(const Params& prm, const SimulationState& s, RunResult& out) const override {
@@ -176,8 +174,8 @@ class Fracture final : public InclinedWall {
     double wetted_lower = 0.0, wetted_upper = 0.0;  // h²
     double waist_radius = 0.0;
     double pressure = std::numeric_limits<double>::quiet_NaN();
-    double pressure_plane = std::numeric_limits<double>::quiet_NaN();  // across the mid-plane
-    double plane_force = std::numeric_limits<double>::quiet_NaN();     // across all of it
+    double pressure_plane = std::numeric_limits<double>::quiet_NaN();    // across the mid-plane
+    double plane_force = std::numeric_limits<double>::quiet_NaN();       // across all of it
     double pressure_lateral = std::numeric_limits<double>::quiet_NaN();  // across a plane through the axis
     bool bridged = false;
   };
@@ -275,7 +273,8 @@ class Fracture final : public InclinedWall {
     // its surface, gives the force one half of the bridge exerts on the other.
     const double rd = b.waist_radius - prm.real("measure.virial_depth");
     const double all = b.waist_radius + s.far_attraction.range + 1.0, reach = all + s.far_attraction.range + nl.skin;
-    if (rd >= 0.5 && (!nl.box.periodic[0] || (x - reach >= nl.box.lo[0] && x + reach <= nl.box.lo[0] + nl.box.length[0]))) {
+    if (rd >= 0.5 &&
+        (!nl.box.periodic[0] || (x - reach >= nl.box.lo[0] && x + reach <= nl.box.lo[0] + nl.box.length[0]))) {
       b.pressure_plane = plane_normal_stress(p, nl, s.model, c, rd) +
                          far_attraction_plane_stress(p, s.far_neighbors, s.far_attraction, c.data(), rd);
       const double area = std::numbers::pi * all * all;

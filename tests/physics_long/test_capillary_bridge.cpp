@@ -45,11 +45,12 @@ TEST(CapillaryBridge, DISABLED_StaticBridgePressureWithinTenPercentOfYoungLaplac
   ASSERT_EQ(r.scalars.at("bridged"), 1.0);
   ASSERT_EQ(r.scalars.at("settled"), 1.0) << r.texts.at("settle_reason");
   const double p = r.scalars.at("bridge_pressure_plane"), yl = r.scalars.at("bridge_laplace_pressure_meridian");
-  std::printf("bridge pressure (mid-plane) %.4f +- %.4f, Young-Laplace (waist curvature) %.4f (waist %.3f, "
-              "meridian curvature %.4f, b %.3f); sphere %.4f, Young-Laplace from the contact radius %.4f\n",
-              p, r.scalars.at("bridge_pressure_plane_stderr"), yl, r.scalars.at("bridge_waist_radius"),
-              r.scalars.at("bridge_meridian_curvature"), r.scalars.at("fracture_aperture"),
-              r.scalars.at("bridge_pressure"), r.scalars.at("bridge_laplace_pressure"));
+  std::printf(
+      "bridge pressure (mid-plane) %.4f +- %.4f, Young-Laplace (waist curvature) %.4f (waist %.3f, "
+      "meridian curvature %.4f, b %.3f); sphere %.4f, Young-Laplace from the contact radius %.4f\n",
+      p, r.scalars.at("bridge_pressure_plane_stderr"), yl, r.scalars.at("bridge_waist_radius"),
+      r.scalars.at("bridge_meridian_curvature"), r.scalars.at("fracture_aperture"), r.scalars.at("bridge_pressure"),
+      r.scalars.at("bridge_laplace_pressure"));
   EXPECT_GT(r.scalars.at("bridge_meridian_curvature"), 0.0) << "a wetting bridge (theta < 90 deg) is concave";
   EXPECT_NEAR(p, yl, 0.1 * yl);
 }

@@ -1,10 +1,10 @@
 // The method-of-planes normal stress (plane_normal_stress, far_attraction_plane_stress; the
 // capillary bridge's pressure across its mid-plane): with a disk wider than the particles, the
 // stress times the disk's area is the force along its normal that the particles on one side exert
-// on those on the other (each of the three axes). Forces between particles on one side cancel (they are antisymmetric), so it equals the
-// sum of the accelerations (m = 1) along that axis of the particles on the upper side, as the solver's own force passes
-// compute them. This checks the crossing test, the sign and the pair force against the passes,
-// the many-body factor 1 − g_i − g_j included; a narrow disk off the cloud sees nothing.
+// on those on the other (each of the three axes). Forces between particles on one side cancel (they are antisymmetric),
+// so it equals the sum of the accelerations (m = 1) along that axis of the particles on the upper side, as the solver's
+// own force passes compute them. This checks the crossing test, the sign and the pair force against the passes, the
+// many-body factor 1 − g_i − g_j included; a narrow disk off the cloud sees nothing.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -44,7 +44,7 @@ TEST(PlaneStress, PairForcesTimesAreaEqualTheForceOnTheParticlesAbove) {
   NeighborList nl;
   rebuild_neighbor_list(p, nl, 1, /*reorder=*/false);
   ForceModel m;
-  m.viscosity = 0.0;  // the particles are at rest anyway; the stress is the conservative part
+  m.viscosity = 0.0;             // the particles are at rest anyway; the stress is the conservative part
   m.eos.kind = EosKind::Linear;  // random clouds have density spikes the vdW pole cannot take
   m.eos.rho0 = 25.0;
   m.s_ff = 0.05;  // the pairwise force of eq. (3) beside the pressure
