@@ -198,13 +198,17 @@ void BM_WholeStepCube(benchmark::State& state) {
   whole_step(state, s);
 }
 
-// Today's default liquid, as every scene resolves it (physics version 5: cohesion long_range, the
-// attraction of range H = 2 h with the many-body repulsion fluid.far_repulsion, on its own list;
-// far_attraction.cpp, docs/liquid-model.md), on the periodic lattice.
+SceneSpec sliding_drop_spec();
+
+// The liquid of BM_SlidingDropStep's drop (its scene's keys resolved: today's default liquid at the
+// drop's μ = 0.03; physics version 5: cohesion long_range, the attraction of range H = 2 h with the
+// many-body repulsion fluid.far_repulsion, on its own list; far_attraction.cpp,
+// docs/liquid-model.md), on the periodic lattice: the reference the drop's cost is compared with.
 void long_range_liquid(SimulationState& s, long side, int threads) {
+  const SceneSpec drop = sliding_drop_spec();
   Params prm;
-  if (const auto errors = resolve_params(scene_parameters("shear_wave"), {}, prm); !errors.empty())
-    throw std::runtime_error("the default liquid: " + errors.front().message);
+  if (const auto errors = resolve_params(scene_parameters(drop.scene), drop.values, prm); !errors.empty())
+    throw std::runtime_error("the sliding drop's liquid: " + errors.front().message);
   configure_model(prm, s);
   if (s.model.cohesion.kind != CohesionKind::LongRange || !s.far_attraction.on())
     throw std::runtime_error("the default liquid is no longer long_range: BM_WholeStepLongRange needs a look");

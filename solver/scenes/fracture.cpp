@@ -162,8 +162,9 @@ class Fracture final : public InclinedWall {
         "measure.virial_depth; the sphere of bridge_pressure is smaller than the attraction's range and reaches "
         "into the walls' force field and the liquid's layering. bridge_plane_force: the force across the whole "
         "mid-plane (disk of radius waist + the attraction's range + h), negative when the halves attract. "
-        "bridge_pressure_lateral: the normal stress across the plane through the axis normal to y, in a disk of the "
-        "sphere's radius at mid-gap. bridge_laplace_pressure_meridian = fluid.surface_tension (1/w - k), k = "
+        "bridge_pressure_lateral: the normal stress across the plane through the axis normal to y, in a disk at "
+        "mid-gap of the sphere's radius, at most the distance that keeps the walls' reach (the attraction's range, h "
+        "without it) from their top layers, so that no wall pair crosses it; NaN where below h/2. bridge_laplace_pressure_meridian = fluid.surface_tension (1/w - k), k = "
         "bridge_meridian_curvature (1/r1, positive for a concave meridian) from a least-squares parabola r = r0 + "
         "(k/2) z^2 through the fluid's edge (the mean radius of the outermost tenth of the particles, plus half a "
         "spacing) in slabs two lattice layers thick, more than h from both wall surfaces, in the final state";
@@ -186,7 +187,8 @@ class Fracture final : public InclinedWall {
     const Particles& p = s.particles;
     const std::size_t nf = p.n_fluid();
     const double sp = s.time_step.spacing, gap = s.scene_state.at("aperture");
-    const double mid = s.scene_state.at("wall_surface") + 0.5 * gap, half = 0.5 * gap - 1.0;
+    // Slab centres from mid-gap out to where a slab (±sp) stays more than h from both surfaces.
+    const double mid = s.scene_state.at("wall_surface") + 0.5 * gap, half = 0.5 * gap - 1.0 - sp;
     const std::vector<double> xs = unwrapped_x(p, s.neighbors.box);
     double cx = 0.0, cy = 0.0;
     for (std::size_t i = 0; i < nf; ++i) {
@@ -259,31 +261,37 @@ class Fracture final : public InclinedWall {
                                  std::numbers::pi);
     b.bridged = b.wetted_lower >= kBridgedArea && b.wetted_upper >= kBridgedArea && in_mid > 0;
     if (!b.bridged) return b;
-    const double rv = std::min(b.waist_radius, 0.5 * gap) - prm.real("measure.virial_depth");
-    // The axis in the periodic box (the drop may have slid many periods).
+    const double depth = prm.real("measure.virial_depth"), H = s.far_attraction.on() ? s.far_attraction.range : 1.0;
+    // The axis in the periodic box (the drop may have slid many periods). Each measure is taken
+    // only where it does not cross the periodic end (its pairs reach a range beyond its region).
     const double x = nl.box.wrap_any(0, cx);
-    const double margin = rv + 0.5 * s.far_attraction.range + nl.skin;
-    if (rv < 0.5 || (nl.box.periodic[0] && (x - margin < nl.box.lo[0] || x + margin > nl.box.lo[0] + nl.box.length[0])))
-      return b;
+    const auto inside = [&](double half_width) {
+      return !nl.box.periodic[0] ||
+             (x - half_width >= nl.box.lo[0] && x + half_width <= nl.box.lo[0] + nl.box.length[0]);
+    };
     const std::array<double, 3> c = {x, cy, mid};
-    b.pressure = virial_pressure(p, nl, s.model, c, rv) +
-                 far_attraction_virial(p, s.far_neighbors, s.far_attraction, c.data(), rv);
-    // The disks, like the sphere, not across the periodic end (their pairs reach a range beyond).
-    // The inner one is the interior's normal stress; the outer one, the whole cross-section and
-    // its surface, gives the force one half of the bridge exerts on the other.
-    const double rd = b.waist_radius - prm.real("measure.virial_depth");
-    const double all = b.waist_radius + s.far_attraction.range + 1.0, reach = all + s.far_attraction.range + nl.skin;
-    if (rd >= 0.5 &&
-        (!nl.box.periodic[0] || (x - reach >= nl.box.lo[0] && x + reach <= nl.box.lo[0] + nl.box.length[0]))) {
+    const double rv = std::min(b.waist_radius, 0.5 * gap) - depth;
+    if (rv >= 0.5 && inside(rv + 0.5 * s.far_attraction.range + nl.skin))
+      b.pressure = virial_pressure(p, nl, s.model, c, rv) +
+                   far_attraction_virial(p, s.far_neighbors, s.far_attraction, c.data(), rv);
+    // The method of planes: the interior's normal stress across the mid-plane, and the whole
+    // cross-section with its surface (the force one half of the bridge exerts on the other). Fluid
+    // pairs only: wall pairs do not cross the mid-plane while the gap exceeds twice the walls' reach
+    // (in narrower gaps they would, and are left out).
+    const double rd = b.waist_radius - depth, all = b.waist_radius + H + 1.0;
+    if (rd >= 0.5 && inside(rd + H + nl.skin))
       b.pressure_plane = plane_normal_stress(p, nl, s.model, c, rd) +
                          far_attraction_plane_stress(p, s.far_neighbors, s.far_attraction, c.data(), rd);
-      const double area = std::numbers::pi * all * all;
-      b.plane_force = area * (plane_normal_stress(p, nl, s.model, c, all) +
-                              far_attraction_plane_stress(p, s.far_neighbors, s.far_attraction, c.data(), all));
-      // The lateral normal stress in the sphere's region: across the plane y = axis, a disk of its radius.
-      b.pressure_lateral = plane_normal_stress(p, nl, s.model, c, rv, 1) +
-                           far_attraction_plane_stress(p, s.far_neighbors, s.far_attraction, c.data(), rv, 1);
-    }
+    if (rd >= 0.5 && inside(all + H + nl.skin))
+      b.plane_force = std::numbers::pi * all * all *
+                      (plane_normal_stress(p, nl, s.model, c, all) +
+                       far_attraction_plane_stress(p, s.far_neighbors, s.far_attraction, c.data(), all));
+    // The lateral normal stress across the plane through the axis normal to y, in a disk at mid-gap
+    // that keeps the walls' reach from their top layers (so no wall pair crosses it).
+    const double rl = std::min(rv, 0.5 * gap + 0.5 * sp - H);
+    if (rl >= 0.5 && inside(rl + H + nl.skin))
+      b.pressure_lateral = plane_normal_stress(p, nl, s.model, c, rl, 1) +
+                           far_attraction_plane_stress(p, s.far_neighbors, s.far_attraction, c.data(), rl, 1);
     return b;
   }
 };

@@ -50,7 +50,7 @@ TEST(StiffExtreme, EveryCaseGetsItsVerdict) {
 // s_fs = 0.1 > s_ff (the wall attracts more than the liquid): the drop spreads to a film one
 // particle layer thick and stays on the wall; the run ends ok. Physics versions 2–4 lost fluid
 // through the wall at t = 78–94 (a particle leaving the domain: unstable). Version 5, measured:
-// ok, droplet_height 0.122 h at t = 300 (the spacing is 0.294 h), fluid_in_wall 0, all 515
+// ok, droplet_height 0.122 h at t = 300 (the spacing is 0.294 h), base_length 15.5 h, fluid_in_wall 0, all 515
 // particles in the hollows of the wall's top layer (fluid_below_wall 515). A drop that kept a cap
 // (θ > 0) would stand R-high; fluid through the wall is unstable or counted in fluid_in_wall.
 TEST(StiffExtreme, FullyWettingWallHoldsItsFilm) {
@@ -64,6 +64,10 @@ TEST(StiffExtreme, FullyWettingWallHoldsItsFilm) {
   EXPECT_EQ(r.at("fluid_in_wall").get<double>(), 0.0) << "fluid deeper than a quarter spacing into the wall";
   const double spacing = std::cbrt(1.0 / 39.2);
   EXPECT_LT(r.at("droplet_height").get<double>(), spacing) << "not spread to a film of one layer";
+  // And spread over the wall: at least as far along the slope as a one-layer disc of its particles
+  // (N spacing² of area: 7.5 h across for 515), not held in the footprint of a cap (measured 15.5 h).
+  const double n = r.at("n_particles").get<double>();
+  EXPECT_GT(r.at("base_length").get<double>(), 2.0 * std::sqrt(n * spacing * spacing / std::acos(-1.0)));
   EXPECT_GE(r.at("simulated_time").get<double>(), 300.0 - 1e-6);
   fs::remove_all(dir);
 }

@@ -17,19 +17,21 @@ using namespace fracsph::solver;
 // edge lies at 2.59 h there and 2.30 h at the waist), which bends the circle through it too much.
 //
 // Measured on physics version 5 (2026-12-23, `fracsph simulate` of these keys, one thread beside
-// campaigns, 358 s; settled at t = 682, averages over t = 700–900): bridge_pressure_plane 0.1057 ±
-// 0.0013 against bridge_laplace_pressure_meridian 0.0828 (waist 2.44 h, meridian curvature 0.0884 per
-// h, r1 = 11.3 h, σ = 0.258): +28%. The sphere of bridge_pressure (radius 1.24 h) gives 0.1123 (+36%;
+// campaigns, 432 s; settled at t = 682, averages over t = 700–900): bridge_pressure_plane 0.1057 ±
+// 0.0013 against bridge_laplace_pressure_meridian 0.0815 (waist 2.44 h, meridian curvature 0.0933 per
+// h, r1 = 10.7 h, σ = 0.258): +30%. The sphere of bridge_pressure (radius 1.24 h) gives 0.1123 (+38%;
 // against the wetted-area shape's 0.0698, +61%; version 4: +12%), so the sampling is not the cause.
 // The force one half of the bridge exerts on the other across the whole mid-plane
 // (bridge_plane_force) is −1.112: with the interior at 0.1057 that is a line tension of 0.202 at
 // the waist, against σ = 0.258; σ and Young–Laplace would give −2.41. The three do not close
-// because the confined liquid's stress is anisotropic: across a plane through the axis, in the
-// sphere's region, the lateral normal stress (bridge_pressure_lateral) is 0.0704 ± 0.0013, 1.5 times
-// below the normal one (the liquid layered across a gap of 18 spacings, the walls' attraction
-// reaching 2 h into it), and 15% below Young–Laplace. No single pressure of this bridge is the
-// isotropic one Young–Laplace assumes. Walls left out of the fluid's smoothed density
-// (fluid.far_repulsion_wall_weight 0) changed nothing (0.1067 against 0.0666, bridge_pressure).
+// because the confined liquid's stress is anisotropic: across a plane through the axis, in a disk
+// of 0.80 h at mid-gap clear of the walls' reach, the lateral normal stress
+// (bridge_pressure_lateral) is 0.0569 ± 0.0010, half the normal one, and 30% below Young–Laplace
+// (the liquid layered across a gap of 18 spacings, the walls' attraction reaching 2 h into it). No
+// single pressure of this bridge is the isotropic one Young–Laplace assumes, so this test cannot
+// pass as posed until the gap holds a bulk (b above twice the walls' reach plus a few h).
+// Walls left out of the fluid's smoothed density (fluid.far_repulsion_wall_weight 0) changed
+// nothing (0.1067 against 0.0666, bridge_pressure).
 TEST(CapillaryBridge, DISABLED_StaticBridgePressureWithinTenPercentOfYoungLaplace) {
   const RunResult r = run_scene({"fracture",
                                  {{"droplet_radius_h", 3.0},

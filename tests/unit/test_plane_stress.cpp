@@ -87,3 +87,52 @@ TEST(PlaneStress, LongRangeAttractionWithManyBodyRepulsionEqualsTheForceOnThePar
     }
   }
 }
+
+TEST(PlaneStress, ACrossingPairCountsWhereItCrossesThePlaneNotAtItsMidpoint) {
+  // One pair, i above and j below the plane z = 1.2, along a tilted segment: it crosses at
+  // t = (1.4 − 1.2)/0.8 = 1/4 of the way from i, at (0.175, 0.075); its midpoint projects to
+  // (0.05, 0.05), 0.127 away. A disk of radius 0.05 about the crossing point holds the pair's
+  // whole z-force (= i's acceleration, the only pair), one about the midpoint nothing; the same
+  // across the plane x = 0.175 and y = 0.075 is checked through the axis mapping, and periodic
+  // images: the pair placed across the periodic end of a box along x gives the same.
+  for (const bool periodic : {false, true}) {
+    const double shift = periodic ? 4.9 : 0.0;  // in a box [0, 5) along x: i at 0.2, j at 4.7
+    Particles p;
+    p.add(ParticleKind::Fluid, std::fmod(0.3 + shift, 5.0), 0.1, 1.4);
+    p.add(ParticleKind::Fluid, periodic ? std::fmod(-0.2 + shift, 5.0) : -0.2, 0.0, 0.6);
+    p.ax.assign(2, 0.0), p.ay.assign(2, 0.0), p.az.assign(2, 0.0);
+    NeighborList nl, far;
+    if (periodic) nl.box.set(0, 0.0, 5.0);
+    rebuild_neighbor_list(p, nl, 1, false);
+    ForceModel m;
+    m.viscosity = 0.0;
+    m.eos.kind = EosKind::Linear;
+    m.eos.rho0 = 0.5;  // a positive pressure at the pair's own density
+    m.s_ff = 0.05;
+    compute_density(p, nl, m.eos, 1);
+    compute_accelerations(p, nl, m, 1);
+    const double xc = std::fmod(0.175 + shift, 5.0), r = 0.05, area = std::numbers::pi * r * r;
+    ASSERT_GT(std::abs(p.az[0]), 1e-6);
+    EXPECT_NEAR(plane_normal_stress(p, nl, m, {xc, 0.075, 1.2}, r) * area, p.az[0], 1e-12) << periodic;
+    EXPECT_EQ(plane_normal_stress(p, nl, m, {std::fmod(0.05 + shift, 5.0), 0.05, 1.2}, r), 0.0) << periodic;
+    // Across x = const (i on the larger-x side) and y = const: the crossing point of the same segment.
+    if (!periodic) {
+      const double tx = (0.3 - 0.175) / 0.5, zx = 1.4 - tx * 0.8, yx = 0.1 - tx * 0.1;
+      EXPECT_NEAR(plane_normal_stress(p, nl, m, {0.175, yx, zx}, r, 0) * area, p.ax[0], 1e-12);
+      const double ty = (0.1 - 0.075) / 0.1, zy = 1.4 - ty * 0.8, xy = 0.3 - ty * 0.5;
+      EXPECT_NEAR(plane_normal_stress(p, nl, m, {xy, 0.075, zy}, r, 1) * area, p.ay[0], 1e-12);
+    }
+    // The long-range attraction, the same geometry.
+    FarAttraction a;
+    a.strength = 0.00097;
+    a.range = 2.0;
+    p.ax.assign(2, 0.0), p.ay.assign(2, 0.0), p.az.assign(2, 0.0);
+    far.box = nl.box;
+    update_far_list(p, nl, far, a, 1);
+    add_far_attraction(p, far, a, 1);
+    const double c[3] = {xc, 0.075, 1.2}, off[3] = {std::fmod(0.05 + shift, 5.0), 0.05, 1.2};
+    ASSERT_LT(p.az[0], 0.0);  // attractive: i is pulled down
+    EXPECT_NEAR(far_attraction_plane_stress(p, far, a, c, r) * area, p.az[0], 1e-15) << periodic;
+    EXPECT_EQ(far_attraction_plane_stress(p, far, a, off, r), 0.0) << periodic;
+  }
+}
