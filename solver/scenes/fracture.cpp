@@ -164,7 +164,8 @@ class Fracture final : public InclinedWall {
         "mid-plane (disk of radius waist + the attraction's range + h), negative when the halves attract. "
         "bridge_pressure_lateral: the normal stress across the plane through the axis normal to y, in a disk at "
         "mid-gap of the sphere's radius, at most the distance that keeps the walls' reach (the attraction's range, h "
-        "without it) from their top layers, so that no wall pair crosses it; NaN where below h/2. bridge_laplace_pressure_meridian = fluid.surface_tension (1/w - k), k = "
+        "without it) from their top layers, so that no wall pair crosses it; NaN where below h/2. "
+        "bridge_laplace_pressure_meridian = fluid.surface_tension (1/w - k), k = "
         "bridge_meridian_curvature (1/r1, positive for a concave meridian) from a least-squares parabola r = r0 + "
         "(k/2) z^2 through the fluid's edge (the mean radius of the outermost tenth of the particles, plus half a "
         "spacing) in slabs two lattice layers thick, more than h from both wall surfaces, in the final state";
