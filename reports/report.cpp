@@ -602,7 +602,8 @@ std::optional<Section> convergence_section(const CampaignData& c, std::vector<Pl
     s.text += " Richardson extrapolation from the three finest levels: observed order " + fmt(*cs->observed_order, 3) +
               ", extrapolated " + cs->quantity + " = " + fmt(*cs->extrapolated, 5) + ".";
   else if (cs->levels.size() >= 3)
-    s.text += " The three finest levels do not converge monotonically: no Richardson estimate.";
+    s.text += " The three finest levels do not converge monotonically (or their differences grow under refinement, "
+              "so they fit no order p > 0): no Richardson estimate.";
   Table t;
   t.title = "Error against run time";
   t.columns = {cs->axis,       cs->quantity, "relative_error_vs_finest", "relative_error_vs_extrapolated",
@@ -820,7 +821,13 @@ std::optional<ConvergenceSeries> convergence_series(const CampaignData& c) {
         }
         p = next;
       }
-      if (std::isfinite(p) && p > 0) {
+      // The order must reproduce the ratio of the differences, e21/e32 = r32^p (r21^p − 1)/(r32^p − 1):
+      // differences that grow under refinement (outside the asymptotic range) fit no p > 0, and the
+      // iteration's |·| would still return one.
+      const double model =
+          std::isfinite(p) && p > 0 ? std::pow(r32, p) * (std::pow(r21, p) - 1.0) / (std::pow(r32, p) - 1.0) : 0.0;
+      const bool consistent = model > 0 && std::abs(model - std::abs(e21 / e32)) <= 1e-6 * std::abs(e21 / e32);
+      if (consistent) {
         cs.observed_order = p;
         cs.extrapolated = l3.quantity + e32 / (std::pow(r32, p) - 1.0);
       }

@@ -830,6 +830,37 @@ TEST(Report, FlowCurveListsEveryLevelWithItsViscosityAndEachCaseItsBinghamLines)
   fs::remove_all(dir);
 }
 
+TEST(Convergence, NoRichardsonEstimateWhenTheDifferencesGrowUnderRefinement) {
+  // Monotonic but outside the asymptotic range: θ = 71.8, 72.3, 74.6 at R = 2, 2.5, 3 (the
+  // version-5 contact-angle series): e32 > e21 at nearly equal ratios fits no order p > 0 (the
+  // ratio e21/e32 is at least ln r21 / ln r32 = 1.22 for every p > 0; here it is 0.19).
+  const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "conv-grow");
+  {
+    std::ofstream(dir / "study.yaml")
+        << "study: conv\nscene: zero_gravity_droplet\n"
+           "grid:\n  droplet_radius_h: [2, 2.5, 3]\n"
+           "convergence: {quantity: surface_tension, axis: droplet_radius_h, finest: max}\n";
+  }
+  const auto study = campaign::load_study((dir / "study.yaml").string());
+  campaign::Store store((dir / "campaign.db").string());
+  store.add_study_version(study);
+  store.insert_jobs(study);
+  while (auto claim = store.claim_next(60)) {
+    const double r = store.job(claim->id)->params.at("droplet_radius_h").get<double>();
+    const double q = r == 2.0 ? 71.8 : r == 2.5 ? 72.3 : 74.6;
+    nlohmann::json file = {{"token", claim->token},
+                           {"result", {{"status", "ok"}, {"surface_tension", q}}},
+                           {"wall_seconds", r}};
+    ASSERT_TRUE(store.ingest(claim->id, file, 1));
+  }
+  const auto cs = convergence_series(load_campaign(dir.string()));
+  ASSERT_TRUE(cs);
+  ASSERT_EQ(cs->levels.size(), 3u);
+  EXPECT_FALSE(cs->observed_order) << *cs->observed_order;
+  EXPECT_FALSE(cs->extrapolated);
+  fs::remove_all(dir);
+}
+
 TEST(Convergence, RichardsonRecoversOrderAndLimitOfAKnownSeries) {
   // q(R) = 0.25 - 0.4 (1/R)^2 on R = 2, 3, 4.5 (unequal ratios): order 2 and the limit 0.25.
   const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "conv");
