@@ -602,8 +602,9 @@ std::optional<Section> convergence_section(const CampaignData& c, std::vector<Pl
     s.text += " Richardson extrapolation from the three finest levels: observed order " + fmt(*cs->observed_order, 3) +
               ", extrapolated " + cs->quantity + " = " + fmt(*cs->extrapolated, 5) + ".";
   else if (cs->levels.size() >= 3)
-    s.text += " The three finest levels do not converge monotonically (or their differences grow under refinement, "
-              "so they fit no order p > 0): no Richardson estimate.";
+    s.text +=
+        " The three finest levels do not converge monotonically (or their differences grow under refinement, "
+        "so they fit no order p > 0): no Richardson estimate.";
   Table t;
   t.title = "Error against run time";
   t.columns = {cs->axis,       cs->quantity, "relative_error_vs_finest", "relative_error_vs_extrapolated",

@@ -848,9 +848,8 @@ TEST(Convergence, NoRichardsonEstimateWhenTheDifferencesGrowUnderRefinement) {
   while (auto claim = store.claim_next(60)) {
     const double r = store.job(claim->id)->params.at("droplet_radius_h").get<double>();
     const double q = r == 2.0 ? 71.8 : r == 2.5 ? 72.3 : 74.6;
-    nlohmann::json file = {{"token", claim->token},
-                           {"result", {{"status", "ok"}, {"surface_tension", q}}},
-                           {"wall_seconds", r}};
+    nlohmann::json file = {
+        {"token", claim->token}, {"result", {{"status", "ok"}, {"surface_tension", q}}}, {"wall_seconds", r}};
     ASSERT_TRUE(store.ingest(claim->id, file, 1));
   }
   const auto cs = convergence_series(load_campaign(dir.string()));
