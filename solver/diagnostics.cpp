@@ -54,6 +54,20 @@ DropSize drop_size(const Particles& p, const std::array<double, 3>& c) {
   return out;
 }
 
+namespace {
+// The conservative pair force of fluid pair i, j at distance r along e_ij (m = 1, repulsion
+// positive): the pressure part of eq. (1) and the cohesion pair force (eq. 3, or
+// density_difference's pair part). pi_rho2 = P_i / ρ_i².
+inline double central_pair_force(const Particles& p, const ForceModel& m, std::size_t i, std::uint32_t j,
+                                 double pi_rho2, double r) {
+  double f = central_pair_force_any(m.cohesion, pi_rho2, p.p[j] / (p.rho[j] * p.rho[j]), m.s_ff, r, kernel_dw(r));
+  if (m.cohesion.kind == CohesionKind::DensityDifference)  // its pair part (density_difference.cpp)
+    f -= m.cohesion.strength * (p.coh_d[i] + p.coh_d[j]) *
+         (cohesion_force_shape<CohesionKind::VdwPair>(m.cohesion, r, 0.0) - kernel_dw(r));
+  return f;
+}
+}  // namespace
+
 double virial_pressure(const Particles& p, const NeighborList& nl, const ForceModel& m,
                        const std::array<double, 3>& c, double r_virial) {
   if (r_virial <= 0.0) return 0.0;
@@ -72,12 +86,7 @@ double virial_pressure(const Particles& p, const NeighborList& nl, const ForceMo
       const double mx = p.x[i] - 0.5 * dx - c[0], my = p.y[i] - 0.5 * dy - c[1], mz = p.z[i] - 0.5 * dz - c[2];
       if (mx * mx + my * my + mz * mz >= rv2) continue;
       const double r = std::sqrt(r2);
-      // r_ij · f_ij with f_ij along e_ij (m = 1): pressure part of eq. (1) and eq. (3).
-      double f = central_pair_force_any(m.cohesion, pi_rho2, p.p[j] / (p.rho[j] * p.rho[j]), m.s_ff, r, kernel_dw(r));
-      if (m.cohesion.kind == CohesionKind::DensityDifference)  // its pair part (density_difference.cpp)
-        f -= m.cohesion.strength * (p.coh_d[i] + p.coh_d[j]) *
-             (cohesion_force_shape<CohesionKind::VdwPair>(m.cohesion, r, 0.0) - kernel_dw(r));
-      sum += r * f;
+      sum += r * central_pair_force(p, m, i, j, pi_rho2, r);  // r_ij · f_ij
     }
   }
   const double volume = 4.0 / 3.0 * std::numbers::pi * r_virial * r_virial * r_virial;
@@ -109,11 +118,7 @@ double plane_normal_stress(const Particles& p, const NeighborList& nl, const For
       const double u = (*pos[a1])[i] - t * d[a1] - c[a1], v = (*pos[a2])[i] - t * d[a2] - c[a2];
       if (u * u + v * v >= rd2) continue;
       const double r = std::sqrt(r2);
-      double f = central_pair_force_any(m.cohesion, pi_rho2, p.p[j] / (p.rho[j] * p.rho[j]), m.s_ff, r, kernel_dw(r));
-      if (m.cohesion.kind == CohesionKind::DensityDifference)
-        f -= m.cohesion.strength * (p.coh_d[i] + p.coh_d[j]) *
-             (cohesion_force_shape<CohesionKind::VdwPair>(m.cohesion, r, 0.0) - kernel_dw(r));
-      sum += f * d[axis] / r;  // the normal component of f_ij along e_ij
+      sum += central_pair_force(p, m, i, j, pi_rho2, r) * d[axis] / r;  // the normal component of f_ij
     }
   }
   return sum / (std::numbers::pi * rd2);

@@ -14,7 +14,7 @@ class Scene;
 
 // The liquid model, time-step rule, neighbour skin and long-range attraction of a scene's resolved
 // parameters, set into s: what run_scene does before a scene builds its particles (benchmarks
-// use it to step today's default liquid).
+// use it to step a scene's liquid without its particles).
 void configure_model(const Params& prm, SimulationState& s);
 
 class SteppedRun {
