@@ -72,7 +72,11 @@ find_package(Threads REQUIRED)
 #    SPH background pressure (fluid.far_repulsion 10, walls counted with
 #    fluid.far_repulsion_wall_weight 1; docs/liquid-model.md): at mu = 0.03 the version-4 liquid
 #    oscillated in the shear wave; K = fluid.far_attraction 0.00097 and sigma 0.258 turns Bo into g.
-set(FRACSPH_PHYSICS_VERSION 5)
+# 6: sessile_droplet ramps gravity inside the damped set-up and settles under it (height and base
+#    radius), then measures undamped; its stop rule is the settle rule's drift over stop.window
+#    (versions <= 5: R = 3.5 h drops on non-wetting walls settled unspread without gravity, then
+#    oscillated for longer than the run). Every other scene's bits are those of version 5.
+set(FRACSPH_PHYSICS_VERSION 6)
 configure_file(solver/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/version.hpp @ONLY)
 # The commit is read at every build, not at configure time (cmake/code_version.cmake).
 set(FRACSPH_CODE_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/code_version.cpp)

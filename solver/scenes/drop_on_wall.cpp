@@ -56,7 +56,9 @@ std::vector<ParamDecl> drop_on_wall_parameters() {
       D::real("ramp.s_fs_time", 100.0, 0.0, 1e6, "s_fs rises linearly from 0 over this time (damped)"),
       D::real("relax.time", 150.0, 0.0, 1e8, "set-up with damping: covers the s_fs ramp"),
       D::real("settle.tolerance", 0.01, 0.0, 1.0,
-              "after set-up, gravity waits until the drop height drifts by at most this (relative) over settle.window"),
+              "after set-up, the drop settles (damped) until its height drifts by at most this (relative) over "
+              "settle.window; then gravity comes on (sessile_droplet: the measurement begins, gravity being on "
+              "already, and the base radius must not drift either)"),
       D::real("settle.window", 100.0, 1.0, 1e6,
               "time over which the height drift is measured (a least-squares line and the means of its thirds): "
               "longer than the drop's oscillation, ~160 at R = 2 h, s_fs = 0.01"),
@@ -64,8 +66,11 @@ std::vector<ParamDecl> drop_on_wall_parameters() {
               "damping rate of the settling phase (after relax.time, until settled): v <- v(1 - rate dt); "
               "undamped, a mu = 0.03 drop oscillates for longer than settle.max_time"),
       D::real("settle.max_time", 600.0, 0.0, 1e8,
-              "longest wait after set-up: then gravity comes on anyway and settled = 0 is recorded"),
-      D::real("ramp.gravity_time", 100.0, 0.0, 1e6, "gravity rises linearly over this time once the drop has settled"),
+              "longest wait after set-up: then gravity comes on (sessile_droplet: the measurement begins) anyway and "
+              "settled = 0 is recorded"),
+      D::real("ramp.gravity_time", 100.0, 0.0, 1e6,
+              "gravity rises linearly over this time once the drop has settled (sessile_droplet: from t = 0, in "
+              "the damped set-up)"),
   };
 }
 
@@ -431,8 +436,9 @@ std::vector<std::string> drop_on_wall_after_setup_keys(const Params& prm) {
 
 bool drop_on_wall_setup_done(const SimulationState& s) { return drop_on_wall_settle_time(s).has_value(); }
 
-double drop_on_wall_setup_end(const Params& prm) {
-  return std::max(prm.real("relax.time"), prm.real("ramp.s_fs_time"));
+double drop_on_wall_setup_end(const Params& prm, GravityOnset onset) {
+  const double end = std::max(prm.real("relax.time"), prm.real("ramp.s_fs_time"));
+  return onset == GravityOnset::during_setup ? std::max(end, prm.real("ramp.gravity_time")) : end;
 }
 
 std::optional<double> drop_on_wall_settle_time(const SimulationState& s) {
@@ -452,12 +458,9 @@ double drop_on_wall_earliest_gravity_up_time(const Params& prm) {
 }
 
 namespace {
-// Relative drift of the droplet height over [t − window, t], relative to its mean there: the
-// larger of the change along a least-squares line through the samples (|slope| · window) and
-// the spread (max − min) of the means of the window's three thirds. The line alone is fooled at
-// the turning point of an oscillation (measured: R = 2 h, s_fs = 0.03 passed 1% at t = 229, in a
-// trough of the spreading drop's 90-time-unit oscillation, at 68° against 77.6° once
-// stationary); the thirds are not. −1 with fewer than 3 samples or an empty third.
+// One column's drift (drop_on_wall_drift). The line alone is fooled at the turning point of an
+// oscillation (measured: R = 2 h, s_fs = 0.03 passed 1% at t = 229, in a trough of the spreading
+// drop's 90-time-unit oscillation, at 68° against 77.6° once stationary); the thirds are not.
 struct HeightDrift {
   double drift = -1.0;
   std::size_t samples = 0;
@@ -506,25 +509,21 @@ HeightDrift height_drift(const TimeSeries& series, double t, double window, cons
   return d;
 }
 
-void decide_settling(const Params& prm, SimulationState& s, const std::vector<std::string>& columns) {
+void decide_settling(const Params& prm, SimulationState& s, const std::vector<std::string>& columns,
+                     GravityOnset onset) {
   if (s.scene_state.count("settle.time")) return;
-  const double t = s.time, setup = drop_on_wall_setup_end(prm), window = prm.real("settle.window");
+  const double t = s.time, setup = drop_on_wall_setup_end(prm, onset), window = prm.real("settle.window");
   const bool sampled_now = !s.series.rows.empty() && s.series.rows.back()[1] == static_cast<double>(s.step);
   const bool timed_out = t >= setup + prm.real("settle.max_time");
   if (t < setup || !(sampled_now || timed_out)) return;
-  // The largest drift of the columns (any one not measurable: not measurable).
-  HeightDrift d;
-  for (std::size_t k = 0; k < columns.size(); ++k) {
-    const HeightDrift c = height_drift(s.series, t, window, columns[k].c_str());
-    if (k == 0 || c.drift < 0.0 || (d.drift >= 0.0 && c.drift > d.drift)) d.drift = c.drift;
-    d.samples = k == 0 ? c.samples : std::min(d.samples, c.samples);
-  }
-  const bool settled = t - window >= setup && d.drift >= 0.0 && d.drift <= prm.real("settle.tolerance");
+  std::size_t samples = 0;
+  const double drift = drop_on_wall_drift(s.series, t, window, columns, &samples);
+  const bool settled = t - window >= setup && drift >= 0.0 && drift <= prm.real("settle.tolerance");
   if (!settled && !timed_out) return;
   s.scene_state["settle.time"] = t;
   s.scene_state["settle.settled"] = settled ? 1.0 : 0.0;
-  s.scene_state["settle.drift"] = d.drift;
-  s.scene_state["settle.samples"] = static_cast<double>(d.samples);
+  s.scene_state["settle.drift"] = drift;
+  s.scene_state["settle.samples"] = static_cast<double>(samples);
 }
 
 std::string g3(double v) {
@@ -534,27 +533,44 @@ std::string g3(double v) {
 }
 }  // namespace
 
+double drop_on_wall_drift(const TimeSeries& series, double t, double window, const std::vector<std::string>& columns,
+                          std::size_t* samples) {
+  // The largest drift of the columns (any one not measurable: not measurable).
+  HeightDrift d;
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    const HeightDrift c = height_drift(series, t, window, columns[k].c_str());
+    if (k == 0 || c.drift < 0.0 || (d.drift >= 0.0 && c.drift > d.drift)) d.drift = c.drift;
+    d.samples = k == 0 ? c.samples : std::min(d.samples, c.samples);
+  }
+  if (samples) *samples = d.samples;
+  return d.drift;
+}
+
 void drop_on_wall_schedule(const Params& prm, SimulationState& s, double gravity, const double direction[3],
-                           const std::vector<std::string>& settle_columns) {
+                           const std::vector<std::string>& settle_columns, GravityOnset onset) {
   const double t = s.time;
   const double t_sfs = prm.real("ramp.s_fs_time");
   s.model.s_fs = prm.real("wall.s_fs") * (t_sfs > 0.0 ? std::min(1.0, t / t_sfs) : 1.0);
-  decide_settling(prm, s, settle_columns);
+  decide_settling(prm, s, settle_columns, onset);
   const auto settle = drop_on_wall_settle_time(s);
   s.damping = t < prm.real("relax.time") ? prm.real("relax.damping") : (!settle ? prm.real("settle.damping") : 0.0);
   const double t_g = prm.real("ramp.gravity_time");
-  const double ramp = !settle ? 0.0 : (t_g > 0.0 ? std::clamp((t - *settle) / t_g, 0.0, 1.0) : 1.0);
+  const double from = onset == GravityOnset::during_setup ? 0.0 : (settle ? *settle : 0.0);
+  const bool on = onset == GravityOnset::during_setup || settle.has_value();
+  const double ramp = !on ? 0.0 : (t_g > 0.0 ? std::clamp((t - from) / t_g, 0.0, 1.0) : 1.0);
   for (int k = 0; k < 3; ++k) s.model.gravity[k] = gravity * ramp * direction[k];
 }
 
-void drop_on_wall_settle_results(const Params& prm, const SimulationState& s, RunResult& out) {
+void drop_on_wall_settle_results(const Params& prm, const SimulationState& s, RunResult& out, GravityOnset onset) {
   const auto settle = drop_on_wall_settle_time(s);
   const double window = prm.real("settle.window"), tol = prm.real("settle.tolerance");
+  const bool after = onset == GravityOnset::after_settling;
   if (!settle) {
     out.scalars["settled"] = 0.0;
     out.texts["settle_reason"] = "the run ended at t = " + g3(s.time) +
                                  " while the drop was still settling (set-up ended at " +
-                                 g3(drop_on_wall_setup_end(prm)) + "): gravity never came on";
+                                 g3(drop_on_wall_setup_end(prm, onset)) +
+                                 (after ? "): gravity never came on" : "): nothing was measured");
     return;
   }
   const double drift = s.scene_state.at("settle.drift");
@@ -568,7 +584,7 @@ void drop_on_wall_settle_results(const Params& prm, const SimulationState& s, Ru
       settled ? "settled at t = " + g3(*settle) + ": " + measured + " <= settle.tolerance " + g3(tol)
               : "not settled: settle.max_time " + g3(prm.real("settle.max_time")) +
                     " after set-up passed at t = " + g3(*settle) + " with " + measured + " (settle.tolerance " +
-                    g3(tol) + "); gravity came on anyway";
+                    g3(tol) + (after ? "); gravity came on anyway" : "); measured anyway");
 }
 
 }  // namespace fracsph::solver

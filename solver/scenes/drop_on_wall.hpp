@@ -48,20 +48,35 @@ struct UpperWall {
 DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double periodic_length_x,
                               const UpperWall* upper = nullptr);
 
+// When gravity comes on. after_settling (inclined_wall, fracture: a drop must be at rest before
+// it slides): once the drop has settled, as below. during_setup (sessile_droplet from physics
+// version 6: a static angle is an equilibrium, and an undamped μ = 0.03 drop of R = 3.5 h spread
+// by gravity that came on after settling oscillated with a period of ~180 for longer than any
+// run, measured in reports/fig4-contact-angles on version 5): gravity rises from t = 0 over
+// ramp.gravity_time inside the damped set-up, and the drop settles under it.
+enum class GravityOnset { after_settling, during_setup };
+
 // The schedule (issue 13: settled drops before gravity). Set-up: s_fs ramped from 0 over
-// ramp.s_fs_time while velocities are damped until relax.time; it ends at
-// drop_on_wall_setup_end. Then the drop settles, damped at settle.damping (physics version 4):
-// gravity stays off until its height (the sample droplet_height, or each of the scene's
-// SETTLE_COLUMNS) drifts by at most settle.tolerance over settle.window — the larger
-// of the change along a least-squares line through the window's samples and the spread of the
-// means of its three thirds (an oscillation's turning point fools the line), relative to the
-// mean height, the window lying after set-up — or until settle.max_time after set-up has passed
-// (then settled = 0).
-// That moment, the settle time, is kept in scene_state (so a restarted run continues
-// bit-identically); gravity |g| then rises along `direction` (unit vector) over
-// ramp.gravity_time. The check runs when a sample is new, so the settle time is a sample time.
+// ramp.s_fs_time while velocities are damped until relax.time (under during_setup also gravity
+// ramped over ramp.gravity_time); it ends at drop_on_wall_setup_end. Then the drop settles, damped
+// at settle.damping (physics version 4): until its height (the sample droplet_height, or each of
+// the scene's SETTLE_COLUMNS) drifts by at most settle.tolerance over settle.window
+// (drop_on_wall_drift), the window lying after set-up, or until settle.max_time after set-up has
+// passed (then settled = 0). That moment, the settle time, is kept in scene_state (so a restarted
+// run continues bit-identically); under after_settling gravity |g| then rises along `direction`
+// (unit vector) over ramp.gravity_time. Nothing damps after the settle time. The check runs when
+// a sample is new, so the settle time is a sample time.
 void drop_on_wall_schedule(const Params& prm, SimulationState& s, double gravity, const double direction[3],
-                           const std::vector<std::string>& settle_columns = {"droplet_height"});
+                           const std::vector<std::string>& settle_columns = {"droplet_height"},
+                           GravityOnset onset = GravityOnset::after_settling);
+
+// The drift of each of COLUMNS over [t − window, t], relative to its mean there: the larger of
+// the change along a least-squares line through the samples (|slope| · window) and the spread
+// (max − min) of the means of the window's three thirds (an oscillation's turning point fools
+// the line, not the thirds); the largest over the columns, −1 when any is not measurable (fewer
+// than 3 samples or an empty third). SAMPLES (if given) receives the fewest samples of a column.
+double drop_on_wall_drift(const TimeSeries& series, double t, double window, const std::vector<std::string>& columns,
+                          std::size_t* samples = nullptr);
 
 // |g| once ramped up: eq. (8) from the drop's volume (scene_state) and the parameters.
 double drop_on_wall_gravity(const Params& prm, const SimulationState& s);
@@ -71,8 +86,8 @@ double drop_on_wall_gravity(const Params& prm, const SimulationState& s);
 // gravity_mode by_g bond and gravity (g comes in only after settling). The scenes add their own.
 std::vector<std::string> drop_on_wall_after_setup_keys(const Params& prm);
 bool drop_on_wall_setup_done(const SimulationState& s);
-// End of the set-up: max(relax.time, ramp.s_fs_time).
-double drop_on_wall_setup_end(const Params& prm);
+// End of the set-up: max(relax.time, ramp.s_fs_time), and ramp.gravity_time under during_setup.
+double drop_on_wall_setup_end(const Params& prm, GravityOnset onset = GravityOnset::after_settling);
 
 // The settle time, once decided (scene_state), else nullopt (still settling).
 std::optional<double> drop_on_wall_settle_time(const SimulationState& s);
@@ -96,6 +111,7 @@ std::vector<ParamError> drop_on_wall_check(const Params& prm, double periodic_le
 void drop_on_wall_wall_results(const SimulationState& s, RunResult& out);
 // The result fields of settling: settle_time, settled (0/1), settle_height_drift (the drift at
 // the settle time) and the text settle_reason.
-void drop_on_wall_settle_results(const Params& prm, const SimulationState& s, RunResult& out);
+void drop_on_wall_settle_results(const Params& prm, const SimulationState& s, RunResult& out,
+                                 GravityOnset onset = GravityOnset::after_settling);
 
 }  // namespace fracsph::solver

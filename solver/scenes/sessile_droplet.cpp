@@ -1,6 +1,7 @@
 // Scene sessile_droplet (paper Sec. III.A, Fig. 3–4): an equilibrated drop on a flat wall;
-// s_fs ramped up as the paper does, the drop left to settle, then gravity ramped up (the schedule
-// of drop_on_wall.hpp, as inclined_wall's); static contact angle once the drop is stationary.
+// s_fs and gravity ramped up as the paper does in the damped set-up, the drop left to settle under
+// gravity, damped (the schedule of drop_on_wall.hpp, GravityOnset::during_setup: physics version
+// 6), then left undamped; static contact angle once the drop is stationary.
 #include <cmath>
 #include <limits>
 
@@ -12,6 +13,11 @@ namespace fracsph::solver {
 namespace {
 
 const double kDown[3] = {0.0, 0.0, -1.0};
+constexpr GravityOnset kOnset = GravityOnset::during_setup;
+// A drop settles, and is stationary, when neither its height nor its base radius drifts: on a
+// non-wetting wall without gravity, an R = 3.5 h drop sat as a sphere (θ ≈ 170°) whose base grew
+// from 1.5 to 2.0 h over the settle window while its height drifted by 0.1% (version 5, s_fs 0.01).
+const std::vector<std::string> kSizeColumns = {"droplet_height", "base_radius"};
 
 class SessileDroplet final : public Scene {
  public:
@@ -25,13 +31,16 @@ class SessileDroplet final : public Scene {
     auto decls = drop_on_wall_parameters();
     decls.push_back(D::real("stop.end_time", 800.0, 0.0, 1e8, "simulated time at which the run stops"));
     decls.push_back(D::real("stop.window", 100.0, 1.0, 1e6,
-                            "stationary when the drop height changed by less than stop.height_rel_tol over this time"));
-    decls.push_back(D::real("stop.height_rel_tol", 0.005, 0.0, 1.0, "see stop.window; 0 = run to end_time"));
+                            "stationary when the drop height and base radius drift by at most stop.height_rel_tol "
+                            "over this time, all of it after the settle time (undamped); θ is averaged over it"));
+    decls.push_back(D::real("stop.height_rel_tol", 0.005, 0.0, 1.0,
+                            "see stop.window; the drift as settle.window's (a least-squares line and the means of "
+                            "its thirds); 0 = run to end_time"));
     // The paper's protocol for Fig. 4: one drop, s_fs lowered step by step, θ at each level.
     decls.push_back(D::real("sweep.s_fs_step", 0.0, 0.0, 1.0,
                             "after the first level, lower s_fs by this step at each level (0 = no sweep)"));
     decls.push_back(D::real("sweep.s_fs_min", 0.005, 0.0, 1.0, "last level of the sweep"));
-    decls.push_back(D::real("sweep.first_hold", 200.0, 1.0, 1e6, "time at the first level after gravity is up"));
+    decls.push_back(D::real("sweep.first_hold", 200.0, 1.0, 1e6, "time at the first level after the drop has settled"));
     decls.push_back(D::real("sweep.hold_time", 120.0, 1.0, 1e6, "time at every further level"));
     decls.push_back(D::real("sweep.measure_time", 50.0, 1.0, 1e6, "θ is averaged over the end of each level"));
     decls.push_back(D::real("sweep.ramp_time", 20.0, 0.0, 1e6,
@@ -46,9 +55,9 @@ class SessileDroplet final : public Scene {
   std::vector<ParamError> check(const Params& prm) const override { return drop_on_wall_check(prm); }
 
   void update_schedules(const Params& prm, SimulationState& s) const override {
-    drop_on_wall_schedule(prm, s, drop_on_wall_gravity(prm, s), kDown);
-    // The sweep begins once set-up (the s_fs ramp from 0), settling and the gravity ramp are over.
-    const double up = drop_on_wall_gravity_up_time(prm, s);
+    drop_on_wall_schedule(prm, s, drop_on_wall_gravity(prm, s), kDown, kSizeColumns, kOnset);
+    // The sweep begins once set-up (the s_fs and gravity ramps from 0) and settling are over.
+    const double up = measure_start(s);
     if (sweeping(prm) && s.time >= up) s.model.s_fs = swept_s_fs(prm, up, s.time);
   }
 
@@ -63,40 +72,36 @@ class SessileDroplet final : public Scene {
                            d.contact_angle_fit, static_cast<double>(d.below_wall)});
   }
 
-  // Stationary: the mean drop height over the last stop.window and over the window before it
-  // agree within stop.height_rel_tol (a two-point comparison is fooled by the oscillation that
-  // the gravity ramp leaves behind).
+  // Stationary: the drift of the drop's height and base radius over the last stop.window, which
+  // lies after the settle time, is at most stop.height_rel_tol (drop_on_wall_drift). Physics
+  // versions up to 5 compared the mean height of two windows, which an oscillation whose period
+  // (~180 at R = 3.5 h) exceeds the window passes mid-swing.
   std::optional<std::string> stop_reason(const Params& prm, const SimulationState& s) const override {
     if (sweeping(prm)) {
-      if (s.time >= level_end(prm, drop_on_wall_gravity_up_time(prm, s), levels(prm) - 1)) return "sweep_done";
+      if (s.time >= level_end(prm, measure_start(s), levels(prm) - 1)) return "sweep_done";
       return std::nullopt;
     }
     const double tol = prm.real("stop.height_rel_tol"), window = prm.real("stop.window");
-    if (tol <= 0.0 || s.time < drop_on_wall_gravity_up_time(prm, s) + 2.0 * window || s.series.rows.empty())
-      return std::nullopt;
+    if (tol <= 0.0 || s.time < measure_start(s) + window || s.series.rows.empty()) return std::nullopt;
     if (s.series.rows.back()[1] != static_cast<double>(s.step)) return std::nullopt;  // nothing new since the last sample
-    const WindowStats recent = window_stats(s.series, "droplet_height", s.time - window);
-    const WindowStats both = window_stats(s.series, "droplet_height", s.time - 2.0 * window);
-    if (recent.count < 3 || both.count <= recent.count) return std::nullopt;
-    const double earlier = (both.mean * static_cast<double>(both.count) - recent.mean * static_cast<double>(recent.count)) /
-                           static_cast<double>(both.count - recent.count);
-    if (std::abs(recent.mean - earlier) <= tol * recent.mean) return "stationary";
+    const double drift = drop_on_wall_drift(s.series, s.time, window, kSizeColumns);
+    if (drift >= 0.0 && drift <= tol) return "stationary";
     return std::nullopt;
   }
 
   [[nodiscard]] double energy_conserved_from(const Params& prm) const override {
-    // The earliest the set-up (damping, s_fs ramp), the settling and the gravity ramp can be
+    // The earliest the set-up (damping, the s_fs and gravity ramps) and the settling can be
     // over; never while s_fs is swept.
     if (sweeping(prm)) return std::numeric_limits<double>::infinity();
-    return drop_on_wall_earliest_gravity_up_time(prm);
+    return drop_on_wall_setup_end(prm, kOnset) + std::min(prm.real("settle.window"), prm.real("settle.max_time"));
   }
   [[nodiscard]] double energy_window_start(const Params& prm, const SimulationState& s) const override {
     if (sweeping(prm)) return std::numeric_limits<double>::infinity();
-    return drop_on_wall_gravity_up_time(prm, s);  // +inf while still settling
+    return measure_start(s);  // +inf while still settling
   }
   void finish(const Params& prm, const SimulationState& s, RunResult& out) const override {
     // Averages over the last stop.window (the stationary state), each estimate reported.
-    const double up = drop_on_wall_gravity_up_time(prm, s);
+    const double up = measure_start(s);
     const double from = std::max(up, s.time - prm.real("stop.window"));
     const WindowStats cap = window_stats(s.series, "contact_angle_cap_deg", from);
     const WindowStats fit = window_stats(s.series, "contact_angle_fit_deg", from);
@@ -119,7 +124,8 @@ class SessileDroplet final : public Scene {
     out.scalars["droplet_radius"] = drop_radius_for(prm);
     out.scalars["s_fs"] = prm.real("wall.s_fs");
     if (std::isfinite(from)) out.scalars["measure_from_time"] = from;
-    drop_on_wall_settle_results(prm, s, out);
+    drop_on_wall_settle_results(prm, s, out, kOnset);
+    out.texts["settle_columns"] = "droplet_height, base_radius";
     drop_on_wall_wall_results(s, out);
     const DropShape now = sessile_drop_shape(s.particles, s.particles.x, s.scene_state.at("wall_surface"), s.time_step.spacing);
     out.scalars["fluid_below_wall"] = static_cast<double>(now.below_wall);
@@ -134,9 +140,15 @@ class SessileDroplet final : public Scene {
     out.texts["contact_angle_method"] =
         "contact_angle_deg = circle fitted (least squares, centred on the drop axis) to the outermost particles of "
         "horizontal slabs one spacing thick (the hull), evaluated at the wall surface; contact_angle_cap_deg = "
-        "spherical cap 2 atan(H/a); both averaged over the last stop.window";
+        "spherical cap 2 atan(H/a); both averaged over the last stop.window, after the settle time (gravity "
+        "on, undamped)";
   }
  private:
+  // Gravity is up and the damping off from the settle time (+inf while still settling): every
+  // scheduled measurement (static angle, s_fs sweep, energy window) starts from it.
+  static double measure_start(const SimulationState& s) {
+    return drop_on_wall_settle_time(s).value_or(std::numeric_limits<double>::infinity());
+  }
   static bool sweeping(const Params& prm) { return prm.real("sweep.s_fs_step") > 0.0; }
   static int levels(const Params& prm) {
     const double top = prm.real("wall.s_fs"), step = prm.real("sweep.s_fs_step"), low = prm.real("sweep.s_fs_min");
@@ -148,9 +160,9 @@ class SessileDroplet final : public Scene {
     const double v = prm.real("wall.s_fs") - k * prm.real("sweep.s_fs_step");
     return k == levels(prm) - 1 ? prm.real("sweep.s_fs_min") : v;
   }
-  // Level k ends at up + first_hold + k · hold_time, up = when gravity is fully on (the settle
-  // time, kept in the checkpoint, + ramp.gravity_time): a function of time and state alone, so a
-  // restarted run does exactly what a continuous one does.
+  // Level k ends at up + first_hold + k · hold_time, up = the settle time (kept in the
+  // checkpoint): a function of time and state alone, so a restarted run does exactly what a
+  // continuous one does.
   static double level_end(const Params& prm, double up, int k) {
     return up + prm.real("sweep.first_hold") + k * prm.real("sweep.hold_time");
   }

@@ -1,6 +1,7 @@
 // Settled drops before gravity (issue 13): on a wall, gravity waits after the set-up until the
 // drop height has stopped drifting (settle.tolerance over settle.window) or settle.max_time has
-// passed; the settle time is state (checkpointed), and results record it.
+// passed; the settle time is state (checkpointed), and results record it. A sessile drop (physics
+// version 6) instead settles under gravity, which ramps up inside its damped set-up.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 
 #include "campaign/scene_file.hpp"
 #include "solver/scene.hpp"
+#include "solver/scenes/drop_on_wall.hpp"
 #include "solver/simulation.hpp"
 #include "solver/state.hpp"
 
@@ -48,7 +50,7 @@ void expect_gravity_off_until(const RunResult& r, double settle_time) {
 }  // namespace
 
 TEST(Settle, GravityWaitsForTheWindowAfterSetUpThenRecordsSettled) {
-  for (const char* scene : {"inclined_wall", "sessile_droplet"}) {
+  for (const char* scene : {"inclined_wall", "fracture"}) {
     // Tolerance 1: the first sample that closes a full window after set-up passes.
     const RunResult r = run_scene(small_wall_drop(scene, 1.0, 100.0, 150.0));
     ASSERT_EQ(r.status, "ok") << r.reason;
@@ -61,6 +63,34 @@ TEST(Settle, GravityWaitsForTheWindowAfterSetUpThenRecordsSettled) {
     EXPECT_EQ(r.texts.at("settle_reason").rfind("settled at t = ", 0), 0u) << r.texts.at("settle_reason");
     expect_gravity_off_until(r, t);
   }
+}
+
+TEST(Settle, SessileDropSettlesUnderGravityRampedInItsSetUpThenRunsUndamped) {
+  // Tolerance 1: the first sample that closes a full window after set-up passes; the set-up
+  // ends at max(relax.time 1, ramp.s_fs_time 0.5, ramp.gravity_time 0.5) = 1.
+  const RunResult r = run_scene(small_wall_drop("sessile_droplet", 1.0, 100.0, 150.0));
+  ASSERT_EQ(r.status, "ok") << r.reason;
+  ASSERT_TRUE(r.scalars.count("settle_time")) << r.texts.at("settle_reason");
+  const double settle = r.scalars.at("settle_time"), g = r.scalars.at("gravity");
+  EXPECT_GE(settle, 2.0);
+  EXPECT_LT(settle, 2.2);
+  EXPECT_EQ(r.scalars.at("settled"), 1.0);
+  EXPECT_GT(g, 0.0);
+  const int ct = r.series.column("time"), cg = r.series.column("gravity");
+  ASSERT_GE(cg, 0);
+  // A sample shows the gravity of the step that ended at its time (set at the step's start).
+  bool ramping = false;
+  for (const auto& row : r.series.rows) {
+    const double t = row[static_cast<std::size_t>(ct)], gt = row[static_cast<std::size_t>(cg)];
+    EXPECT_LE(gt, g * std::min(1.0, t / 0.5) * (1.0 + 1e-12)) << "t = " << t;
+    if (t >= 0.5 + 0.2) {
+      EXPECT_EQ(gt, g) << "t = " << t;  // dt < 0.2
+    }
+    ramping = ramping || (gt > 0.0 && gt < g);
+  }
+  EXPECT_TRUE(ramping) << "no sample inside the gravity ramp";
+  // The angle is averaged from the settle time on, not over the damped settling.
+  EXPECT_GE(r.scalars.at("measure_from_time"), settle);
 }
 
 TEST(Settle, MaxTimeBringsGravityAnywayAndRecordsNotSettled) {
@@ -91,17 +121,19 @@ TEST(Settle, RunEndingWhileSettlingHasNoSettleTimeAndNoEnergyWindow) {
 }
 
 TEST(Settle, EndTimeMustPassTheShortestSettling) {
-  // relax.time 150 + min(settle.window 100, settle.max_time 600) + ramp.gravity_time 100 = 350.
-  for (const auto& [end, refused] : {std::pair{340.0, true}, std::pair{360.0, false}}) {
-    Params prm;
-    ASSERT_TRUE(resolve_params(scene_parameters("inclined_wall"), {{"stop.end_time", end}}, prm).empty());
-    const auto why = fracsph::campaign::end_time_before_setup("inclined_wall", prm);
-    ASSERT_EQ(why.has_value(), refused) << end;
-    if (why) {
-      EXPECT_NE(why->find("above 350"), std::string::npos) << *why;
-      EXPECT_NE(why->find("settle.window = 100"), std::string::npos) << *why;
+  // inclined_wall: relax.time 150 + min(settle.window 100, settle.max_time 600) +
+  // ramp.gravity_time 100 = 350; sessile_droplet ramps gravity inside the set-up: 150 + 100 = 250.
+  for (const auto& [scene, shortest] : {std::pair{"inclined_wall", 350.0}, std::pair{"sessile_droplet", 250.0}})
+    for (const auto& [end, refused] : {std::pair{shortest - 10.0, true}, std::pair{shortest + 10.0, false}}) {
+      Params prm;
+      ASSERT_TRUE(resolve_params(scene_parameters(scene), {{"stop.end_time", end}}, prm).empty());
+      const auto why = fracsph::campaign::end_time_before_setup(scene, prm);
+      ASSERT_EQ(why.has_value(), refused) << scene << " " << end;
+      if (why) {
+        EXPECT_NE(why->find("above " + format_number(shortest)), std::string::npos) << *why;
+        EXPECT_NE(why->find("settle.window = 100"), std::string::npos) << *why;
+      }
     }
-  }
 }
 
 TEST(Settle, SettleDampingActsFromRelaxTimeUntilTheSettleTimeOnly) {
@@ -117,12 +149,15 @@ TEST(Settle, SettleDampingActsFromRelaxTimeUntilTheSettleTimeOnly) {
                     .empty());
     SimulationState s;
     s.scene_state["volume"] = 1.0;
+    // A sessile drop's gravity rises over ramp.gravity_time (100) from t = 0, damped.
+    const bool sessile = std::string(name) == "sessile_droplet";
+    const double g = drop_on_wall_gravity(prm, s);
     for (const auto& [t, want] :
          {std::pair{0.0, 0.3}, std::pair{9.9, 0.3}, std::pair{10.0, 0.07}, std::pair{50.0, 0.07}}) {
       s.time = t;
       scene->update_schedules(prm, s);
       EXPECT_EQ(s.damping, want) << name << " at t = " << t;
-      EXPECT_EQ(s.model.gravity[2], 0.0) << name;
+      EXPECT_DOUBLE_EQ(-s.model.gravity[2], sessile ? g * t / 100.0 : 0.0) << name << " at t = " << t;
     }
     s.scene_state["settle.time"] = 50.0;  // settled: as decide_settling records it
     s.time = 50.0;
