@@ -354,7 +354,7 @@ std::optional<Section> flow_curve_section(const CampaignData& c, std::vector<Plo
     up.color = down.color = series_color(k);
     up.line = true;                           // the way up joined, the way down as points only
     Series ratio_up = up, ratio_down = down;  // τ / (μ γ̇) against τ
-    const double mu = j.number("fluid.viscosity").value_or(std::nan(""));
+    const double mu = flow_curve_viscosity(j);
     for (const auto& l : flow_curve_levels(j)) {
       if (!l.shear_rate) continue;
       Series& into = l.branch < 0 ? down : up;

@@ -453,6 +453,11 @@ std::vector<FlowCurveLevel> flow_curve_levels(const JobRecord& j) {
   return out;
 }
 
+double flow_curve_viscosity(const JobRecord& j) {
+  if (const auto mu = j.scalar("flow_curve_viscosity_used")) return *mu;
+  return j.number("fluid.viscosity").value_or(std::nan(""));  // results written before it was recorded
+}
+
 Table flow_curve_table(const CampaignData& c) {
   Table t;
   t.title = "Flow curve: wall stress against shear rate per level (plane Couette flow)";
@@ -460,7 +465,7 @@ Table flow_curve_table(const CampaignData& c) {
                "shear_rate", "wall_stress", "viscosity", "viscosity_over_mu"};
   for (const auto& j : c.jobs) {
     if (j.state != "done" || !is_flow_curve(j)) continue;
-    const double mu = j.number("fluid.viscosity").value_or(std::nan(""));
+    const double mu = flow_curve_viscosity(j);
     for (const auto& l : flow_curve_levels(j))
       t.add_row({j.id, j.case_name, static_cast<double>(l.level),
                  std::string(l.branch > 0   ? "up"
@@ -489,7 +494,7 @@ Table flow_curve_summary_table(const CampaignData& c) {
                "plastic_viscosity_down"};
   for (const auto& j : c.jobs) {
     if (j.state != "done" || !is_flow_curve(j)) continue;
-    t.add_row({j.id, j.case_name, j.value_text("fluid.cohesion"), number_cell(j.number("fluid.viscosity")),
+    t.add_row({j.id, j.case_name, j.value_text("fluid.cohesion"), number_cell(std::optional(flow_curve_viscosity(j))),
                number_cell(j.scalar("flow_curve_levels_done")), number_cell(j.scalar("flow_curve_min_wall_stress")),
                number_cell(j.scalar("flow_curve_viscosity_max_rel_error")), number_cell(j.scalar("yield_stress_up")),
                number_cell(j.scalar("yield_stress_down")), number_cell(j.scalar("plastic_viscosity_up")),

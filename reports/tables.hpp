@@ -68,6 +68,9 @@ struct FlowCurveLevel {
   std::optional<double> wall_speed, nominal_shear_rate, shear_rate, viscosity;
 };
 std::vector<FlowCurveLevel> flow_curve_levels(const JobRecord& j);
+// The μ the job's levels were run with (its result flow_curve_viscosity_used); for results written
+// before that was recorded, fluid.viscosity as the campaign resolves it today.
+double flow_curve_viscosity(const JobRecord& j);
 Table flow_curve_table(const CampaignData& c);
 Table flow_curve_summary_table(const CampaignData& c);
 

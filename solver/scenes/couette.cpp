@@ -316,6 +316,7 @@ class CouetteFlow : public Scene {
     }
     out.scalars["flow_curve_levels"] = levels;
     out.scalars["flow_curve_levels_done"] = done;
+    out.scalars["flow_curve_viscosity_used"] = mu;  // the μ every level is compared with (reports read it)
     if (done > 0) {
       out.scalars["flow_curve_viscosity_max_rel_error"] = worst;
       out.scalars["flow_curve_min_wall_stress"] = lowest;

@@ -1,13 +1,16 @@
 // Drops settle before gravity (issue "A liquid that flows like a liquid", deliverable 5): the
 // static angle of an inclined-wall drop, measured at its settle time before gravity acts, agrees
 // within 3° with a sessile drop of the same R on the same wall at Bo = 0. Both settle by the same
-// rule (height drift ≤ settle.tolerance over settle.window); the inclined wall is a periodic strip,
-// the sessile wall a footprint, so this also checks that the strip does not change the drop.
+// rule (height drift ≤ settle.tolerance over settle.window; the sessile drop's base radius too);
+// the inclined wall is a periodic strip, the sessile wall a footprint, so this also checks that
+// the strip does not change the drop.
 //
 // Physics version 5, R = 2 h, s_fs = 0.03, μ = 0.03 (the reduced Fig. 5 study's drop), measured
 // 2026-12-23 with `fracsph simulate`: sessile 76.98° (hull fit, settled at t = 510), inclined
-// 76.57° (settled at t = 513): 0.41° apart. On physics version 2 inclined drops began to slide
-// before they had spread: 117.8° against 71–75° for sessile drops.
+// 76.57° (settled at t = 513): 0.41° apart. Version 6 (the sessile drop settles by its base radius
+// as well, at Bo = 0 the same settle time here, and is measured over the stop.window after it):
+// sessile 76.36°, 0.21° apart. On physics version 2 inclined drops began to slide before they had
+// spread: 117.8° against 71–75° for sessile drops.
 #include <gtest/gtest.h>
 
 #include <cmath>

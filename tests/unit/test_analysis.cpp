@@ -756,7 +756,10 @@ TEST(Report, WenzelTableSetsRoughWallAnglesBesideArccosRCosThetaFlat) {
 // The flow-curve section and export (issue 13) on known levels: a Newtonian case (τ = μ γ̇ at
 // every level) and a Bingham one (τ = 0.004 + μ γ̇ on the way up, 0.002 + μ γ̇ down); three
 // levels up, the top, two down. The Bingham lines of the stored results come back as given.
-// (The scene's own Bingham fit is the couette scene's; this checks the report and exports.)
+// (The scene's own Bingham fit is the couette scene's; this checks the report and exports.) The
+// Newtonian job ran at μ = 3 (as under other defaults than the study resolves to today) and says
+// so in flow_curve_viscosity_used: its levels are compared with that μ; the Bingham job's result
+// has no such record (older results), so the study's μ = 2 serves.
 TEST(Report, FlowCurveListsEveryLevelWithItsViscosityAndEachCaseItsBinghamLines) {
   const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "flow_curve");
   {
@@ -773,6 +776,7 @@ TEST(Report, FlowCurveListsEveryLevelWithItsViscosityAndEachCaseItsBinghamLines)
   while (auto claim = store.claim_next(60)) {
     const auto job = store.job(claim->id);
     const bool bingham = job->params.at("fluid.cohesion") == "long_range";
+    const double mu_run = bingham ? mu : 3.0;
     nlohmann::json result = {{"status", "ok"},
                              {"code_version", "synthetic"},
                              {"dt_limit", "sound_speed"},
@@ -780,13 +784,14 @@ TEST(Report, FlowCurveListsEveryLevelWithItsViscosityAndEachCaseItsBinghamLines)
                              {"flow_curve_levels_done", 5}};
     for (int l = 0; l < 5; ++l) {
       const std::string k = "level_" + std::to_string(l) + "_";
-      const double tau = (bingham ? (branch[l] > 0 ? 0.004 : 0.002) : 0.0) + mu * rates[l];
+      const double tau = (bingham ? (branch[l] > 0 ? 0.004 : 0.002) : 0.0) + mu_run * rates[l];
       result[k + "shear_rate"] = rates[l];
       result[k + "wall_stress"] = tau;
       result[k + "viscosity"] = tau / rates[l];
       result[k + "branch"] = branch[l];
       result[k + "wall_speed"] = 3.0 * rates[l];
     }
+    if (!bingham) result["flow_curve_viscosity_used"] = mu_run;
     result["yield_stress_up"] = bingham ? 0.004 : 0.0;
     result["yield_stress_down"] = bingham ? 0.002 : 0.0;
     EXPECT_TRUE(store.ingest(claim->id, {{"token", claim->token}, {"result", result}, {"wall_seconds", 1.0}}, 1));
@@ -819,6 +824,7 @@ TEST(Report, FlowCurveListsEveryLevelWithItsViscosityAndEachCaseItsBinghamLines)
   for (std::size_t i = 1; i < frows.size(); ++i) {
     const bool bingham = frows[i][fcol("case")] == "bingham";
     EXPECT_EQ(frows[i][fcol("fluid.cohesion")], bingham ? "long_range" : "pairwise_spline");
+    EXPECT_EQ(frows[i][fcol("fluid.viscosity")], bingham ? "2" : "3");
     EXPECT_NEAR(std::stod(frows[i][fcol("yield_stress_up")]), bingham ? 0.004 : 0.0, 1e-15);
     EXPECT_NEAR(std::stod(frows[i][fcol("yield_stress_down")]), bingham ? 0.002 : 0.0, 1e-15);
   }
