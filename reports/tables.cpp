@@ -301,11 +301,19 @@ Table results_table(const CampaignData& c) {
 }
 
 namespace {
-// "yes" / "no (height drift 4.8%)" for a drop on an inclined wall; empty for a sessile drop (its
-// angle is taken once it is stationary).
+// "yes" / "no (height drift 4.8%)" for a drop on an inclined wall. A sessile drop (physics
+// version 6: settled under gravity, then measured undamped until stationary): "yes" once it
+// settled and stopped at rest, else what it lacked; empty where the results do not say.
 Cell settled_cell(const JobRecord& j) {
   const auto drift = j.scalar("static_height_drift");
-  if (!drift) return Cell{std::string()};
+  if (!drift) {
+    const auto settled = j.scalar("settled");
+    if (!settled) return Cell{std::string()};
+    const std::string stop = j.text("stop_reason").value_or("");
+    if (*settled == 0.0) return Cell{std::string("no (not settled by settle.max_time)")};
+    if (stop == "stationary" || stop == "sweep_done") return Cell{std::string("yes")};
+    return Cell{"settled, not at rest (stopped: " + (stop.empty() ? std::string("unknown") : stop) + ")"};
+  }
   if (*drift <= kSettledHeightDrift) return Cell{std::string("yes")};
   char buf[64];
   std::snprintf(buf, sizeof buf, "no (height drift %.1f%%)", 100.0 * *drift);

@@ -578,8 +578,9 @@ void drop_on_wall_settle_results(const Params& prm, const SimulationState& s, Ru
   out.scalars["settle_time"] = *settle;
   out.scalars["settled"] = settled ? 1.0 : 0.0;
   if (drift >= 0.0) out.scalars["settle_height_drift"] = drift;
-  const std::string measured = drift >= 0.0 ? "height drift " + g3(drift) + " over the last " + g3(window)
-                                            : "height drift not measurable (fewer than 3 samples in the window)";
+  const std::string what = onset == GravityOnset::during_setup ? "drift of height and base radius" : "height drift";
+  const std::string measured = drift >= 0.0 ? what + " " + g3(drift) + " over the last " + g3(window)
+                                            : what + " not measurable (fewer than 3 samples in the window)";
   out.texts["settle_reason"] =
       settled ? "settled at t = " + g3(*settle) + ": " + measured + " <= settle.tolerance " + g3(tol)
               : "not settled: settle.max_time " + g3(prm.real("settle.max_time")) +

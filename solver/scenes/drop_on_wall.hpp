@@ -1,8 +1,8 @@
 #pragma once
-// What the wall scenes (sessile_droplet, inclined_wall) share: the drop, the wall under it, the
-// Bond-number scaling of eq. (8), and the set-up schedule of the paper — s_fs ramped from 0
-// while velocities are damped, the drop left to settle, then gravity ramped up, then the
-// measurement.
+// What the wall scenes (sessile_droplet, inclined_wall, fracture) share: the drop, the wall under
+// it, the Bond-number scaling of eq. (8), and the set-up schedule of the paper — s_fs ramped from
+// 0 while velocities are damped, the drop left to settle, then gravity ramped up (a sessile drop:
+// gravity ramped in the set-up, the drop left to settle under it), then the measurement.
 #include <optional>
 #include <string>
 #include <vector>
@@ -83,7 +83,8 @@ double drop_on_wall_gravity(const Params& prm, const SimulationState& s);
 // The stage (Scene::after_setup_keys, setup_done): the set-up of a drop on a wall is everything
 // before the settle decision (damped relaxation, s_fs ramp, settling); its output is the state at
 // the first step after it. Keys it never reads: threads, stop.end_time, stop.max_steps, and under
-// gravity_mode by_g bond and gravity (g comes in only after settling). The scenes add their own.
+// gravity_mode by_g bond and gravity (g comes in only after settling: GravityOnset::after_settling,
+// the scenes that have stages). The scenes add their own.
 std::vector<std::string> drop_on_wall_after_setup_keys(const Params& prm);
 bool drop_on_wall_setup_done(const SimulationState& s);
 // End of the set-up: max(relax.time, ramp.s_fs_time), and ramp.gravity_time under during_setup.
@@ -92,8 +93,9 @@ double drop_on_wall_setup_end(const Params& prm, GravityOnset onset = GravityOns
 // The settle time, once decided (scene_state), else nullopt (still settling).
 std::optional<double> drop_on_wall_settle_time(const SimulationState& s);
 
-// When gravity is fully on: settle time + ramp.gravity_time; +inf while still settling. Every
-// scheduled measurement (velocity fit, static angle, s_fs sweep, energy window) starts from it.
+// GravityOnset::after_settling (inclined_wall, fracture): when gravity is fully on, settle time +
+// ramp.gravity_time; +inf while still settling. Every scheduled measurement (velocity fit, last
+// velocity, energy window) starts from it. (sessile_droplet measures from the settle time.)
 double drop_on_wall_gravity_up_time(const Params& prm, const SimulationState& s);
 
 // The earliest gravity_up_time any run of these parameters can have (set-up end + the shorter of
@@ -110,7 +112,8 @@ std::vector<ParamError> drop_on_wall_check(const Params& prm, double periodic_le
 // beyond; a fracture's upper wall is not counted) and its method.
 void drop_on_wall_wall_results(const SimulationState& s, RunResult& out);
 // The result fields of settling: settle_time, settled (0/1), settle_height_drift (the drift at
-// the settle time) and the text settle_reason.
+// the settle time: under during_setup, sessile_droplet's, the larger of its height's and base
+// radius's) and the text settle_reason.
 void drop_on_wall_settle_results(const Params& prm, const SimulationState& s, RunResult& out,
                                  GravityOnset onset = GravityOnset::after_settling);
 

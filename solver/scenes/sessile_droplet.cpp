@@ -29,7 +29,9 @@ class SessileDroplet final : public Scene {
   std::vector<ParamDecl> parameters() const override {
     using D = ParamDecl;
     auto decls = drop_on_wall_parameters();
-    decls.push_back(D::real("stop.end_time", 800.0, 0.0, 1e8, "simulated time at which the run stops"));
+    decls.push_back(D::real("stop.end_time", 900.0, 0.0, 1e8,
+                            "simulated time at which the run stops (900: the longest settling, set-up 150 + "
+                            "settle.max_time 600, and a stop.window after it)"));
     decls.push_back(D::real("stop.window", 100.0, 1.0, 1e6,
                             "stationary when the drop height and base radius drift by at most stop.height_rel_tol "
                             "over this time, all of it after the settle time (undamped); θ is averaged over it"));

@@ -836,6 +836,51 @@ TEST(Report, FlowCurveListsEveryLevelWithItsViscosityAndEachCaseItsBinghamLines)
   fs::remove_all(dir);
 }
 
+// A sessile drop's angle counts only once the drop settled and then stopped at rest (physics
+// version 6; on version 5 the R = 3.5 h drops of Fig. 4 were averaged mid-swing with nothing to
+// say so): the contact-angle table says, per drop, which of the two it lacks.
+TEST(Report, SessileAnglesSayWhetherTheDropSettledAndCameToRest) {
+  const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "sessile_rest");
+  {
+    std::ofstream(dir / "study.yaml") << "study: sessile-rest\nscene: sessile_droplet\n"
+                                         "grid:\n  wall.s_fs: [0.01, 0.02, 0.03]\n";
+  }
+  const auto study = campaign::load_study((dir / "study.yaml").string());
+  campaign::Store store((dir / "campaign.db").string());
+  store.add_study_version(study);
+  store.insert_jobs(study);
+  while (auto claim = store.claim_next(60)) {
+    const auto job = store.job(claim->id);
+    const double s_fs = job->params.at("wall.s_fs").get<double>();
+    const bool at_rest = s_fs == 0.03, settled = s_fs != 0.01;
+    nlohmann::json result = {{"status", "ok"},
+                             {"code_version", "synthetic"},
+                             {"dt_limit", "sound_speed"},
+                             {"contact_angle_deg", 100.0 - 1000.0 * s_fs},
+                             {"settled", settled ? 1.0 : 0.0},
+                             {"stop_reason", at_rest ? "stationary" : "end_time"}};
+    EXPECT_TRUE(store.ingest(claim->id, {{"token", claim->token}, {"result", result}, {"wall_seconds", 1.0}}, 1));
+  }
+  const auto out = fracsph::testing::run_fracsph("export " + dir.string() + " --what contact-angles --format csv");
+  ASSERT_EQ(out.code, 0) << out.output;
+  const auto rows = parse_csv(out.output);
+  ASSERT_EQ(rows.size(), 4u) << out.output;
+  const auto& h = rows[0];
+  const auto col = [&h](const std::string& name) {
+    return static_cast<std::size_t>(std::find(h.begin(), h.end(), name) - h.begin());
+  };
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const std::string s_fs = rows[i][col("wall.s_fs")], settled = rows[i][col("settled")];
+    if (s_fs == "0.03")
+      EXPECT_EQ(settled, "yes");
+    else if (s_fs == "0.02")
+      EXPECT_EQ(settled, "settled, not at rest (stopped: end_time)");
+    else
+      EXPECT_EQ(settled, "no (not settled by settle.max_time)");
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Convergence, NoRichardsonEstimateWhenTheDifferencesGrowUnderRefinement) {
   // Monotonic but outside the asymptotic range: θ = 71.8, 72.3, 74.6 at R = 2, 2.5, 3 (the
   // version-5 contact-angle series): e32 > e21 at nearly equal ratios fits no order p > 0 (the

@@ -65,15 +65,17 @@ TEST(Settle, GravityWaitsForTheWindowAfterSetUpThenRecordsSettled) {
   }
 }
 
-TEST(Settle, SessileDropSettlesUnderGravityRampedInItsSetUpThenRunsUndamped) {
+TEST(Settle, SessileDropSettlesUnderGravityRampedInItsSetUpThenMeasuresFromTheSettleTime) {
   // Tolerance 1: the first sample that closes a full window after set-up passes; the set-up
-  // ends at max(relax.time 1, ramp.s_fs_time 0.5, ramp.gravity_time 0.5) = 1.
-  const RunResult r = run_scene(small_wall_drop("sessile_droplet", 1.0, 100.0, 150.0));
+  // ends at max(relax.time 1, ramp.s_fs_time 0.5, ramp.gravity_time 1.5) = 1.5.
+  SceneSpec spec = small_wall_drop("sessile_droplet", 1.0, 100.0, 150.0);
+  spec.values["ramp.gravity_time"] = 1.5;
+  const RunResult r = run_scene(spec);
   ASSERT_EQ(r.status, "ok") << r.reason;
   ASSERT_TRUE(r.scalars.count("settle_time")) << r.texts.at("settle_reason");
   const double settle = r.scalars.at("settle_time"), g = r.scalars.at("gravity");
-  EXPECT_GE(settle, 2.0);
-  EXPECT_LT(settle, 2.2);
+  EXPECT_GE(settle, 2.5);
+  EXPECT_LT(settle, 2.7);
   EXPECT_EQ(r.scalars.at("settled"), 1.0);
   EXPECT_GT(g, 0.0);
   const int ct = r.series.column("time"), cg = r.series.column("gravity");
@@ -82,15 +84,78 @@ TEST(Settle, SessileDropSettlesUnderGravityRampedInItsSetUpThenRunsUndamped) {
   bool ramping = false;
   for (const auto& row : r.series.rows) {
     const double t = row[static_cast<std::size_t>(ct)], gt = row[static_cast<std::size_t>(cg)];
-    EXPECT_LE(gt, g * std::min(1.0, t / 0.5) * (1.0 + 1e-12)) << "t = " << t;
-    if (t >= 0.5 + 0.2) {
+    EXPECT_LE(gt, g * std::min(1.0, t / 1.5) * (1.0 + 1e-12)) << "t = " << t;
+    if (t >= 1.5 + 0.2) {
       EXPECT_EQ(gt, g) << "t = " << t;  // dt < 0.2
     }
     ramping = ramping || (gt > 0.0 && gt < g);
   }
   EXPECT_TRUE(ramping) << "no sample inside the gravity ramp";
-  // The angle is averaged from the settle time on, not over the damped settling.
-  EXPECT_GE(r.scalars.at("measure_from_time"), settle);
+  // The angle is averaged from the settle time on (the run is shorter than stop.window), not over
+  // the damped settling nor from the settle time + ramp.gravity_time (version 5).
+  EXPECT_EQ(r.scalars.at("measure_from_time"), settle);
+}
+
+namespace {
+// A sessile drop's series: time, step, droplet_height, base_radius, sampled every 1 from t = 0
+// to t = 400 (the other columns are not read by the rules under test).
+TimeSeries sessile_series(double height_slope, double base_slope) {
+  TimeSeries ts;
+  ts.columns = {"time", "step", "droplet_height", "base_radius"};
+  for (int k = 0; k <= 400; ++k)
+    ts.rows.push_back({double(k), double(k), 3.0 * (1.0 + height_slope * k), 2.0 * (1.0 + base_slope * k)});
+  return ts;
+}
+}  // namespace
+
+TEST(Settle, SessileDropSettlesAndStopsOnlyWhenItsBaseRadiusStopsDriftingToo) {
+  // The drift over a window of 100: a height that does not move, a base radius that grows by
+  // 0.1% per time unit (version 5's R = 3.5 h sphere on a non-wetting wall grew its base by 30%
+  // over the settle window while its height drifted by 0.1%).
+  const TimeSeries creeping = sessile_series(0.0, 1e-3), still = sessile_series(0.0, 0.0);
+  EXPECT_LT(drop_on_wall_drift(creeping, 400.0, 100.0, {"droplet_height"}), 1e-12);  // 0 up to rounding
+  EXPECT_GT(drop_on_wall_drift(creeping, 400.0, 100.0, {"droplet_height", "base_radius"}), 0.05);
+  EXPECT_LT(drop_on_wall_drift(still, 400.0, 100.0, {"droplet_height", "base_radius"}), 1e-12);
+
+  const Scene* scene = find_scene("sessile_droplet");
+  ASSERT_NE(scene, nullptr);
+  Params prm;  // defaults: relax.time 150, settle.window 100, settle.tolerance 0.01, stop.window 100
+  ASSERT_TRUE(resolve_params(scene_parameters("sessile_droplet"), {}, prm).empty());
+  for (const bool moving : {true, false}) {
+    SimulationState s;
+    s.scene_state["volume"] = 1.0;
+    s.series = moving ? creeping : still;
+    s.step = 400;
+    s.time = 400.0;
+    // Settling: decided at the first sample that closes a window of 100 after the set-up (150).
+    for (int k = 250; k <= 400 && !s.scene_state.count("settle.time"); ++k) {
+      s.series.rows = (moving ? creeping : still).rows;
+      s.series.rows.resize(static_cast<std::size_t>(k + 1));
+      s.step = k;
+      s.time = k;
+      scene->update_schedules(prm, s);
+    }
+    if (moving) {
+      EXPECT_EQ(s.scene_state.count("settle.time"), 0u) << "settled while the base radius grew";
+      continue;
+    }
+    ASSERT_EQ(s.scene_state.count("settle.time"), 1u);
+    EXPECT_EQ(s.scene_state.at("settle.time"), 250.0);
+    EXPECT_EQ(s.damping, 0.0);
+    // Stationary only once a whole stop.window after the settle time has passed, and only if
+    // the base radius does not drift either.
+    s.series.rows = still.rows;
+    s.series.rows.resize(300);
+    s.step = 299;
+    s.time = 299.0;
+    EXPECT_FALSE(scene->stop_reason(prm, s).has_value()) << "stopped inside the first window after settling";
+    s.series.rows = still.rows;
+    s.step = 400;
+    s.time = 400.0;
+    EXPECT_EQ(scene->stop_reason(prm, s).value_or(""), "stationary");
+    s.series = creeping;
+    EXPECT_FALSE(scene->stop_reason(prm, s).has_value()) << "stationary while the base radius grew";
+  }
 }
 
 TEST(Settle, MaxTimeBringsGravityAnywayAndRecordsNotSettled) {
