@@ -567,10 +567,9 @@ void drop_on_wall_settle_results(const Params& prm, const SimulationState& s, Ru
   const bool after = onset == GravityOnset::after_settling;
   if (!settle) {
     out.scalars["settled"] = 0.0;
-    out.texts["settle_reason"] = "the run ended at t = " + g3(s.time) +
-                                 " while the drop was still settling (set-up ended at " +
-                                 g3(drop_on_wall_setup_end(prm, onset)) +
-                                 (after ? "): gravity never came on" : "): nothing was measured");
+    out.texts["settle_reason"] =
+        "the run ended at t = " + g3(s.time) + " while the drop was still settling (set-up ended at " +
+        g3(drop_on_wall_setup_end(prm, onset)) + (after ? "): gravity never came on" : "): nothing was measured");
     return;
   }
   const double drift = s.scene_state.at("settle.drift");
