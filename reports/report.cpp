@@ -407,7 +407,9 @@ std::optional<Section> contact_angle_section(const CampaignData& c, const std::v
       "drop differ only in Bo and α there: the table shows each such set-up once, with the number of jobs. "
       "The column settled says whether the drop had stopped changing shape by then (height drift at most "
       "settle.tolerance over settle.window: by default 1% over 100 time units from physics version 4, over 30 "
-      "before); unsettled angles are plotted but not averaged into the scaling table. "
+      "before); unsettled angles are plotted but not averaged into the scaling table. For a sessile drop "
+      "(physics version 6: settled under gravity, then measured undamped) it says whether the drop settled "
+      "by settle.max_time and then stopped at rest (stop_reason stationary) before its angle was averaged. "
       "Paper: 25° at s_fs = 0.05, 60° at 0.03, 120–140° at 0.001 (dashed).";
   auto series = grouped(c, "droplet_radius_h", [](const JobRecord& j, double& x, double& y, double& e) {
     auto sfs = j.number("wall.s_fs");
