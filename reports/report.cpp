@@ -409,7 +409,8 @@ std::optional<Section> contact_angle_section(const CampaignData& c, const std::v
       "settle.tolerance over settle.window: by default 1% over 100 time units from physics version 4, over 30 "
       "before); unsettled angles are plotted but not averaged into the scaling table. For a sessile drop "
       "(physics version 6: settled under gravity, then measured undamped) it says whether the drop settled "
-      "by settle.max_time and then stopped at rest (stop_reason stationary) before its angle was averaged. "
+      "by settle.max_time and then stopped at rest (stop_reason stationary) before its angle was averaged; "
+      "the mean per system leaves out the drops that did not settle. "
       "Paper: 25° at s_fs = 0.05, 60° at 0.03, 120–140° at 0.001 (dashed).";
   auto series = grouped(c, "droplet_radius_h", [](const JobRecord& j, double& x, double& y, double& e) {
     auto sfs = j.number("wall.s_fs");

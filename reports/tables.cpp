@@ -301,19 +301,23 @@ Table results_table(const CampaignData& c) {
 }
 
 namespace {
-// "yes" / "no (height drift 4.8%)" for a drop on an inclined wall. A sessile drop (physics
-// version 6: settled under gravity, then measured undamped until stationary): "yes" once it
-// settled and stopped at rest, else what it lacked; empty where the results do not say.
+// "yes" / "no (height drift 4.8%)" for a drop on an inclined wall (empty without a static drift).
+// A sessile drop (physics version 6: settled under gravity, then measured undamped until
+// stationary): "yes" once it settled and stopped at rest, else what it lacked; a sweep's levels
+// are timed, not checked for rest.
 Cell settled_cell(const JobRecord& j) {
   const auto drift = j.scalar("static_height_drift");
-  if (!drift) {
+  if (j.scene == "sessile_droplet") {
     const auto settled = j.scalar("settled");
     if (!settled) return Cell{std::string()};
     const std::string stop = j.text("stop_reason").value_or("");
+    if (!j.scalar("settle_time")) return Cell{std::string("no (the run ended while settling)")};
     if (*settled == 0.0) return Cell{std::string("no (not settled by settle.max_time)")};
-    if (stop == "stationary" || stop == "sweep_done") return Cell{std::string("yes")};
+    if (stop == "stationary") return Cell{std::string("yes")};
+    if (stop == "sweep_done") return Cell{std::string("yes (s_fs sweep: levels timed, rest not checked)")};
     return Cell{"settled, not at rest (stopped: " + (stop.empty() ? std::string("unknown") : stop) + ")"};
   }
+  if (!drift) return Cell{std::string()};
   if (*drift <= kSettledHeightDrift) return Cell{std::string("yes")};
   char buf[64];
   std::snprintf(buf, sizeof buf, "no (height drift %.1f%%)", 100.0 * *drift);

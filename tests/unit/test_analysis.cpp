@@ -840,43 +840,58 @@ TEST(Report, FlowCurveListsEveryLevelWithItsViscosityAndEachCaseItsBinghamLines)
 // version 6; on version 5 the R = 3.5 h drops of Fig. 4 were averaged mid-swing with nothing to
 // say so): the contact-angle table says, per drop, which of the two it lacks.
 TEST(Report, SessileAnglesSayWhetherTheDropSettledAndCameToRest) {
+  // Sessile drops: at rest; settled but stopped at end_time; not settled by settle.max_time; the
+  // run ended while settling; a sweep. And an inclined-wall drop whose run ended while settling
+  // (no static drift): its cell stays empty, as before version 6.
   const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "sessile_rest");
-  {
-    std::ofstream(dir / "study.yaml") << "study: sessile-rest\nscene: sessile_droplet\n"
-                                         "grid:\n  wall.s_fs: [0.01, 0.02, 0.03]\n";
-  }
-  const auto study = campaign::load_study((dir / "study.yaml").string());
-  campaign::Store store((dir / "campaign.db").string());
-  store.add_study_version(study);
-  store.insert_jobs(study);
-  while (auto claim = store.claim_next(60)) {
-    const auto job = store.job(claim->id);
-    const double s_fs = job->params.at("wall.s_fs").get<double>();
-    const bool at_rest = s_fs == 0.03, settled = s_fs != 0.01;
-    nlohmann::json result = {{"status", "ok"},
-                             {"code_version", "synthetic"},
-                             {"dt_limit", "sound_speed"},
-                             {"contact_angle_deg", 100.0 - 1000.0 * s_fs},
-                             {"settled", settled ? 1.0 : 0.0},
-                             {"stop_reason", at_rest ? "stationary" : "end_time"}};
-    EXPECT_TRUE(store.ingest(claim->id, {{"token", claim->token}, {"result", result}, {"wall_seconds", 1.0}}, 1));
-  }
-  const auto out = fracsph::testing::run_fracsph("export " + dir.string() + " --what contact-angles --format csv");
-  ASSERT_EQ(out.code, 0) << out.output;
-  const auto rows = parse_csv(out.output);
-  ASSERT_EQ(rows.size(), 4u) << out.output;
-  const auto& h = rows[0];
-  const auto col = [&h](const std::string& name) {
-    return static_cast<std::size_t>(std::find(h.begin(), h.end(), name) - h.begin());
+  struct Case {
+    double s_fs;
+    std::optional<double> settle_time;
+    double settled;
+    const char* stop;
+    const char* want;
   };
-  for (std::size_t i = 1; i < rows.size(); ++i) {
-    const std::string s_fs = rows[i][col("wall.s_fs")], settled = rows[i][col("settled")];
-    if (s_fs == "0.03")
-      EXPECT_EQ(settled, "yes");
-    else if (s_fs == "0.02")
-      EXPECT_EQ(settled, "settled, not at rest (stopped: end_time)");
-    else
-      EXPECT_EQ(settled, "no (not settled by settle.max_time)");
+  const std::vector<Case> cases = {{0.01, 500.0, 1.0, "stationary", "yes"},
+                                   {0.02, 500.0, 1.0, "end_time", "settled, not at rest (stopped: end_time)"},
+                                   {0.03, 750.0, 0.0, "stationary", "no (not settled by settle.max_time)"},
+                                   {0.04, std::nullopt, 0.0, "end_time", "no (the run ended while settling)"},
+                                   {0.05, 500.0, 1.0, "sweep_done", "yes (s_fs sweep: levels timed, rest not checked)"}};
+  for (const char* scene : {"sessile_droplet", "inclined_wall"}) {
+    const bool sessile = std::string(scene) == "sessile_droplet";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::ofstream(dir / "study.yaml") << "study: rest\nscene: " << scene
+                                      << "\ngrid:\n  wall.s_fs: [0.01, 0.02, 0.03, 0.04, 0.05]\n";
+    const auto study = campaign::load_study((dir / "study.yaml").string());
+    campaign::Store store((dir / "campaign.db").string());
+    store.add_study_version(study);
+    store.insert_jobs(study);
+    while (auto claim = store.claim_next(60)) {
+      const double s_fs = store.job(claim->id)->params.at("wall.s_fs").get<double>();
+      const auto c = std::find_if(cases.begin(), cases.end(), [&](const Case& k) { return k.s_fs == s_fs; });
+      ASSERT_NE(c, cases.end());
+      nlohmann::json result = {{"status", "ok"},        {"code_version", "synthetic"}, {"dt_limit", "sound_speed"},
+                               {"settled", c->settled}, {"stop_reason", c->stop},      {"contact_angle_deg", 90.0}};
+      if (c->settle_time) result["settle_time"] = *c->settle_time;
+      EXPECT_TRUE(store.ingest(claim->id, {{"token", claim->token}, {"result", result}, {"wall_seconds", 1.0}}, 1));
+    }
+    const auto out = fracsph::testing::run_fracsph("export " + dir.string() + " --what contact-angles --format csv");
+    ASSERT_EQ(out.code, 0) << out.output;
+    const auto rows = parse_csv(out.output);
+    ASSERT_EQ(rows.size(), cases.size() + 1) << out.output;
+    const auto& h = rows[0];
+    const auto col = [&h](const std::string& name) {
+      return static_cast<std::size_t>(std::find(h.begin(), h.end(), name) - h.begin());
+    };
+    ASSERT_LT(col("wall.s_fs"), h.size());
+    ASSERT_LT(col("settled"), h.size());
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      ASSERT_EQ(rows[i].size(), h.size());
+      const double s_fs = std::stod(rows[i][col("wall.s_fs")]);
+      const auto c = std::find_if(cases.begin(), cases.end(), [&](const Case& k) { return k.s_fs == s_fs; });
+      ASSERT_NE(c, cases.end()) << rows[i][col("wall.s_fs")];
+      EXPECT_EQ(rows[i][col("settled")], sessile ? c->want : "") << scene << " s_fs = " << s_fs;
+    }
   }
   fs::remove_all(dir);
 }
