@@ -447,14 +447,16 @@ std::optional<double> drop_on_wall_settle_time(const SimulationState& s) {
   return it->second;
 }
 
-double drop_on_wall_gravity_up_time(const Params& prm, const SimulationState& s) {
+double drop_on_wall_gravity_up_time(const Params& prm, const SimulationState& s, GravityOnset onset) {
   const auto t = drop_on_wall_settle_time(s);
-  return t ? *t + prm.real("ramp.gravity_time") : std::numeric_limits<double>::infinity();
+  if (!t) return std::numeric_limits<double>::infinity();
+  return onset == GravityOnset::during_setup ? *t : *t + prm.real("ramp.gravity_time");
 }
 
-double drop_on_wall_earliest_gravity_up_time(const Params& prm) {
-  return drop_on_wall_setup_end(prm) + std::min(prm.real("settle.window"), prm.real("settle.max_time")) +
-         prm.real("ramp.gravity_time");
+double drop_on_wall_earliest_gravity_up_time(const Params& prm, GravityOnset onset) {
+  const double settled =
+      drop_on_wall_setup_end(prm, onset) + std::min(prm.real("settle.window"), prm.real("settle.max_time"));
+  return onset == GravityOnset::during_setup ? settled : settled + prm.real("ramp.gravity_time");
 }
 
 namespace {
@@ -555,9 +557,9 @@ void drop_on_wall_schedule(const Params& prm, SimulationState& s, double gravity
   const auto settle = drop_on_wall_settle_time(s);
   s.damping = t < prm.real("relax.time") ? prm.real("relax.damping") : (!settle ? prm.real("settle.damping") : 0.0);
   const double t_g = prm.real("ramp.gravity_time");
-  const double from = onset == GravityOnset::during_setup ? 0.0 : (settle ? *settle : 0.0);
-  const bool on = onset == GravityOnset::during_setup || settle.has_value();
-  const double ramp = !on ? 0.0 : (t_g > 0.0 ? std::clamp((t - from) / t_g, 0.0, 1.0) : 1.0);
+  // Gravity ramps from t = 0 (during_setup) or from the settle time, once there is one.
+  const std::optional<double> from = onset == GravityOnset::during_setup ? std::optional(0.0) : settle;
+  const double ramp = !from ? 0.0 : (t_g > 0.0 ? std::clamp((t - *from) / t_g, 0.0, 1.0) : 1.0);
   for (int k = 0; k < 3; ++k) s.model.gravity[k] = gravity * ramp * direction[k];
 }
 

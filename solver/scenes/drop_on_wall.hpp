@@ -93,14 +93,17 @@ double drop_on_wall_setup_end(const Params& prm, GravityOnset onset = GravityOns
 // The settle time, once decided (scene_state), else nullopt (still settling).
 std::optional<double> drop_on_wall_settle_time(const SimulationState& s);
 
-// GravityOnset::after_settling (inclined_wall, fracture): when gravity is fully on, settle time +
-// ramp.gravity_time; +inf while still settling. Every scheduled measurement (velocity fit, last
-// velocity, energy window) starts from it. (sessile_droplet measures from the settle time.)
-double drop_on_wall_gravity_up_time(const Params& prm, const SimulationState& s);
+// When gravity is fully on and the drop has settled: after_settling (inclined_wall, fracture) the
+// settle time + ramp.gravity_time, during_setup (sessile_droplet) the settle time itself; +inf
+// while still settling. Every scheduled measurement (velocity fit, last velocity, static angle,
+// s_fs sweep, energy window) starts from it.
+double drop_on_wall_gravity_up_time(const Params& prm, const SimulationState& s,
+                                    GravityOnset onset = GravityOnset::after_settling);
 
 // The earliest gravity_up_time any run of these parameters can have (set-up end + the shorter of
-// settle.window and settle.max_time + ramp.gravity_time): the bound for stop.end_time checks.
-double drop_on_wall_earliest_gravity_up_time(const Params& prm);
+// settle.window and settle.max_time, + ramp.gravity_time under after_settling): the bound for
+// stop.end_time checks.
+double drop_on_wall_earliest_gravity_up_time(const Params& prm, GravityOnset onset = GravityOnset::after_settling);
 
 // Scene::check of the wall scenes: a self-affine relief of at least one lattice spacing; a height
 // map that reads (wall.height_map, errors naming the file and line) and, on a wall periodic along

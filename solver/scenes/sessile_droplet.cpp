@@ -59,7 +59,7 @@ class SessileDroplet final : public Scene {
   void update_schedules(const Params& prm, SimulationState& s) const override {
     drop_on_wall_schedule(prm, s, drop_on_wall_gravity(prm, s), kDown, kSizeColumns, kOnset);
     // The sweep begins once set-up (the s_fs and gravity ramps from 0) and settling are over.
-    const double up = measure_start(s);
+    const double up = drop_on_wall_gravity_up_time(prm, s, kOnset);
     if (sweeping(prm) && s.time >= up) s.model.s_fs = swept_s_fs(prm, up, s.time);
   }
 
@@ -80,11 +80,12 @@ class SessileDroplet final : public Scene {
   // (~180 at R = 3.5 h) exceeds the window passes mid-swing.
   std::optional<std::string> stop_reason(const Params& prm, const SimulationState& s) const override {
     if (sweeping(prm)) {
-      if (s.time >= level_end(prm, measure_start(s), levels(prm) - 1)) return "sweep_done";
+      if (s.time >= level_end(prm, drop_on_wall_gravity_up_time(prm, s, kOnset), levels(prm) - 1)) return "sweep_done";
       return std::nullopt;
     }
     const double tol = prm.real("stop.height_rel_tol"), window = prm.real("stop.window");
-    if (tol <= 0.0 || s.time < measure_start(s) + window || s.series.rows.empty()) return std::nullopt;
+    if (tol <= 0.0 || s.time < drop_on_wall_gravity_up_time(prm, s, kOnset) + window || s.series.rows.empty())
+      return std::nullopt;
     if (s.series.rows.back()[1] != static_cast<double>(s.step)) return std::nullopt;  // nothing new since the last sample
     const double drift = drop_on_wall_drift(s.series, s.time, window, kSizeColumns);
     if (drift >= 0.0 && drift <= tol) return "stationary";
@@ -95,15 +96,15 @@ class SessileDroplet final : public Scene {
     // The earliest the set-up (damping, the s_fs and gravity ramps) and the settling can be
     // over; never while s_fs is swept.
     if (sweeping(prm)) return std::numeric_limits<double>::infinity();
-    return drop_on_wall_setup_end(prm, kOnset) + std::min(prm.real("settle.window"), prm.real("settle.max_time"));
+    return drop_on_wall_earliest_gravity_up_time(prm, kOnset);
   }
   [[nodiscard]] double energy_window_start(const Params& prm, const SimulationState& s) const override {
     if (sweeping(prm)) return std::numeric_limits<double>::infinity();
-    return measure_start(s);  // +inf while still settling
+    return drop_on_wall_gravity_up_time(prm, s, kOnset);  // +inf while still settling
   }
   void finish(const Params& prm, const SimulationState& s, RunResult& out) const override {
     // Averages over the last stop.window (the stationary state), each estimate reported.
-    const double up = measure_start(s);
+    const double up = drop_on_wall_gravity_up_time(prm, s, kOnset);
     const double from = std::max(up, s.time - prm.real("stop.window"));
     const WindowStats cap = window_stats(s.series, "contact_angle_cap_deg", from);
     const WindowStats fit = window_stats(s.series, "contact_angle_fit_deg", from);
@@ -145,12 +146,8 @@ class SessileDroplet final : public Scene {
         "spherical cap 2 atan(H/a); both averaged over the last stop.window, after the settle time (gravity "
         "on, undamped)";
   }
+
  private:
-  // Gravity is up and the damping off from the settle time (+inf while still settling): every
-  // scheduled measurement (static angle, s_fs sweep, energy window) starts from it.
-  static double measure_start(const SimulationState& s) {
-    return drop_on_wall_settle_time(s).value_or(std::numeric_limits<double>::infinity());
-  }
   static bool sweeping(const Params& prm) { return prm.real("sweep.s_fs_step") > 0.0; }
   static int levels(const Params& prm) {
     const double top = prm.real("wall.s_fs"), step = prm.real("sweep.s_fs_step"), low = prm.real("sweep.s_fs_min");
