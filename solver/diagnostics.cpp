@@ -124,6 +124,28 @@ double plane_normal_stress(const Particles& p, const NeighborList& nl, const For
   return sum / (std::numbers::pi * rd2);
 }
 
+void add_virial_profile(const Particles& p, const NeighborList& nl, const ForceModel& m, int axis, double lo,
+                        double width, std::vector<VirialDiagonal>& bins) {
+  const std::size_t nf = p.n_fluid();
+  const std::vector<double>* pos[3] = {&p.x, &p.y, &p.z};
+  for (std::size_t i = 0; i < nf; ++i) {
+    const double pi_rho2 = p.p[i] / (p.rho[i] * p.rho[i]);
+    for (std::uint64_t k = nl.begin(i); k < nl.end(i); ++k) {
+      const std::uint32_t j = nl.index[k];
+      if (j <= i || j >= nf) continue;  // each fluid pair once
+      double d[3] = {p.x[i] - p.x[j], p.y[i] - p.y[j], p.z[i] - p.z[j]};
+      nl.box.nearest_image(d[0], d[1], d[2]);
+      const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      if (r2 >= 1.0) continue;
+      const double b = std::floor(((*pos[axis])[i] - 0.5 * d[axis] - lo) / width);
+      if (b < 0.0 || b >= static_cast<double>(bins.size())) continue;
+      const double r = std::sqrt(r2), f = central_pair_force(p, m, i, j, pi_rho2, r) / r;
+      VirialDiagonal& w = bins[static_cast<std::size_t>(b)];
+      for (int a = 0; a < 3; ++a) w[a] += f * d[a] * d[a];
+    }
+  }
+}
+
 std::vector<double> unwrapped_x(const Particles& p, const Periodicity& box) {
   std::vector<double> xs(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.n_fluid()));
   if (box.periodic[0])

@@ -38,6 +38,15 @@ double virial_pressure(const Particles& p, const NeighborList& nl, const ForceMo
 double plane_normal_stress(const Particles& p, const NeighborList& nl, const ForceModel& model,
                            const std::array<double, 3>& centre, double r_disk, int axis = 2);
 
+// The diagonal of the static virial tensor, W_aa = Σ_{fluid pairs i<j} (r_ij)_a (f_ij)_a, with the pressure and pair
+// forces of virial_pressure (repulsion positive), binned by the pair's midpoint along `axis`: bins[k] gains the pairs
+// whose midpoint lies in [lo + k·width, lo + (k+1)·width) (others are left out). A bin's sum over its volume is its
+// static stress (p_xx, p_yy, p_zz); the sum over a planar film gives its surface tension by the route of Kirkwood and
+// Buff (liquid_slab.cpp). The far attraction adds its part with add_far_attraction_virial_profile.
+using VirialDiagonal = std::array<double, 3>;
+void add_virial_profile(const Particles& p, const NeighborList& nl, const ForceModel& model, int axis, double lo,
+                        double width, std::vector<VirialDiagonal>& bins);
+
 // The shape of a drop resting on a horizontal wall whose surface is the plane z = wall_surface.
 // Particle centres lie half a spacing inside the liquid surface, so every outer extent gets Δ/2.
 struct DropShape {

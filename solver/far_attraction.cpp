@@ -234,6 +234,28 @@ double far_attraction_plane_stress(const Particles& p, const NeighborList& far, 
   return sum / (std::numbers::pi * rd2);
 }
 
+void add_far_attraction_virial_profile(const Particles& p, const NeighborList& far, const FarAttraction& a, int axis,
+                                       double lo, double width, std::vector<std::array<double, 3>>& bins) {
+  if (!a.on() || !far_list_ready(p, far)) return;
+  const std::size_t nf = p.n_fluid();
+  const double h2 = a.range * a.range;
+  const double k = a.strength * poly6_norm(a.range) * 6.0 / h2;
+  const std::vector<double> g = repulsion_weights(p, far, a);
+  const std::vector<double>* pos[3] = {&p.x, &p.y, &p.z};
+  for (std::size_t i = 0; i < nf; ++i)
+    for_each_far_pair(p, far, h2, i, [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
+      if (j <= i || j >= nf) return;  // each fluid pair once
+      const double d[3] = {dx, dy, dz};
+      const double b = std::floor(((*pos[axis])[i] - 0.5 * d[axis] - lo) / width);
+      if (b < 0.0 || b >= static_cast<double>(bins.size())) return;
+      const double w = 1.0 - r2 / h2;
+      // f_ij = −k w² r (1 − g_i − g_j) along e_ij: (r_ij)_a (f_ij)_a = −k w² (1 − g_i − g_j) d_a².
+      const double f = -k * w * w * (g.empty() ? 1.0 : 1.0 - g[i] - g[j]);
+      std::array<double, 3>& out = bins[static_cast<std::size_t>(b)];
+      for (int c = 0; c < 3; ++c) out[c] += f * d[c] * d[c];
+    });
+}
+
 double far_attraction_energy(const Particles& p, const NeighborList& far, const FarAttraction& a) {
   if (!a.on() || !far_list_ready(p, far)) return 0.0;
   const std::size_t nf = p.n_fluid();

@@ -4,7 +4,9 @@
 // ψ_H = 315/(64π H³) (1 − r²/H²)³ of support H (up to 3 h), on a neighbour list of its own (built
 // from the same reference positions as the main one, so valid as long as it is). w_ij = 1
 // between fluid particles, s_fs/s_fs_ref towards walls. Off (K = 0) under the other cohesion models.
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "solver/neighbors.hpp"
 #include "solver/particles.hpp"
@@ -60,6 +62,10 @@ double far_attraction_virial(const Particles& p, const NeighborList& far, const 
 // axis through c within r_disk of c, per disk area.
 double far_attraction_plane_stress(const Particles& p, const NeighborList& far, const FarAttraction& a,
                                    const double c[3], double r_disk, int axis = 2);
+
+// Its part of add_virial_profile (diagnostics.hpp): the fluid pairs' W_aa binned by midpoint along axis.
+void add_far_attraction_virial_profile(const Particles& p, const NeighborList& far, const FarAttraction& a, int axis,
+                                       double lo, double width, std::vector<std::array<double, 3>>& bins);
 
 // Its potential energy (each pair once).
 double far_attraction_energy(const Particles& p, const NeighborList& far, const FarAttraction& a);

@@ -1,6 +1,7 @@
 #pragma once
 // A scene builds only what it needs (particles, walls if any, gravity if any, schedules, stop
 // rule) and declares its parameters once. Scenes are registered in scenes/registry.cpp.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -79,6 +80,18 @@ void require_periodic_length(const Params& prm, const std::string& key, double l
 double wall_attraction_ratio(const Params& prm, double s_fs);
 
 void add_lattice_sphere(Particles& p, double radius, double spacing, const double centre[3]);
+
+// Uniform in [−1, 1) from a counter-based hash (splitmix64) of seed, lattice site and axis: a
+// lattice's jitter that is the same for any thread count, platform or restart. Inline, so that
+// shear_wave's lattice keeps the bits it had when the hash was written out in it.
+inline double lattice_jitter(std::uint64_t seed, std::uint64_t site, int axis) {
+  std::uint64_t z =
+      (seed * 0x9E3779B97F4A7C15ull) ^ (site * 3 + static_cast<std::uint64_t>(axis) + 1) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-52 - 1.0;
+}
 
 // Mean and standard error of column `col` over rows with time ≥ t_from, the error from
 // block averages (5 blocks) because consecutive samples are correlated. Non-finite samples (an

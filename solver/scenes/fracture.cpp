@@ -56,6 +56,9 @@ class Fracture final : public InclinedWall {
     d.push_back(D::real("measure.virial_depth", 1.2, 0.0, 10.0,
                         "the bridge pressure's sampling sphere at mid-gap has radius min(waist radius, b/2) minus "
                         "this (at least half the attraction's range, so no wall-fluid pair reaches into it)"));
+    d.push_back(D::real("measure.core_depth", 3.0, 0.0, 30.0,
+                        "bridge_pressure_core's sphere at mid-gap has radius min(waist radius, b/2) minus this: the "
+                        "bridge's core, beyond the surface zone (H + h with the long_range cohesion)"));
     return d;
   }
 
@@ -74,8 +77,9 @@ class Fracture final : public InclinedWall {
 
   std::vector<std::string> sample_columns() const override {
     auto c = InclinedWall::sample_columns();
-    c.insert(c.end(), {"wetted_area_lower", "wetted_area_upper", "bridge_waist_radius", "bridge_pressure", "bridged",
-                       "bridge_pressure_plane", "bridge_plane_force", "bridge_pressure_lateral"});
+    c.insert(c.end(),
+             {"wetted_area_lower", "wetted_area_upper", "bridge_waist_radius", "bridge_pressure", "bridged",
+              "bridge_pressure_plane", "bridge_plane_force", "bridge_pressure_lateral", "bridge_pressure_core"});
     return c;
   }
 
@@ -83,7 +87,7 @@ class Fracture final : public InclinedWall {
     InclinedWall::sample(prm, s, row);
     const Bridge b = bridge_of(prm, s);
     row.insert(row.end(), {b.wetted_lower, b.wetted_upper, b.waist_radius, b.pressure, b.bridged ? 1.0 : 0.0,
-                           b.pressure_plane, b.plane_force, b.pressure_lateral});
+                           b.pressure_plane, b.plane_force, b.pressure_lateral, b.pressure_core});
   }
 
   void finish(const Params& prm, const SimulationState& s, RunResult& out) const override {
@@ -146,6 +150,16 @@ class Fracture final : public InclinedWall {
       out.scalars["bridge_pressure_lateral"] = pl.mean;
       out.scalars["bridge_pressure_lateral_stderr"] = pl.stderr_;
     }
+    // The core's pressure, and the surface tension that balances it with the force across the
+    // whole mid-plane: F = P_core π w² − 2π w σ.
+    const WindowStats pc = window_stats(s.series, "bridge_pressure_core", t0);
+    if (pc.count > 0) {
+      out.scalars["bridge_pressure_core"] = pc.mean;
+      out.scalars["bridge_pressure_core_stderr"] = pc.stderr_;
+      if (pf.count > 0)
+        out.scalars["bridge_surface_tension_balance"] =
+            0.5 * pc.mean * waist - pf.mean / (2.0 * std::numbers::pi * waist);
+    }
     if (const auto k = meridian_curvature(s)) {
       out.scalars["bridge_meridian_curvature"] = *k;
       out.scalars["bridge_laplace_pressure_meridian"] = sigma * (1.0 / waist - *k);
@@ -165,6 +179,10 @@ class Fracture final : public InclinedWall {
         "bridge_pressure_lateral: the normal stress across the plane through the axis normal to y, in a disk at "
         "mid-gap of the sphere's radius, at most the distance that keeps the walls' reach (the attraction's range, h "
         "without it) from their top layers, so that no wall pair crosses it; NaN where below h/2. "
+        "bridge_pressure_core: the virial pressure in a sphere at mid-gap of radius min(waist, b/2) - "
+        "measure.core_depth (beyond the surface zone, whose tangential stress the larger regions hold; NaN where "
+        "below h/2); bridge_surface_tension_balance = P_core w / 2 - F / (2 pi w), F = bridge_plane_force (the force "
+        "balance across the mid-plane). "
         "bridge_laplace_pressure_meridian = fluid.surface_tension (1/w - k), k = "
         "bridge_meridian_curvature (1/r1, positive for a concave meridian) from a least-squares parabola r = r0 + "
         "(k/2) z^2 through the fluid's edge (the mean radius of the outermost tenth of the particles, plus half a "
@@ -179,6 +197,7 @@ class Fracture final : public InclinedWall {
     double pressure_plane = std::numeric_limits<double>::quiet_NaN();    // across the mid-plane
     double plane_force = std::numeric_limits<double>::quiet_NaN();       // across all of it
     double pressure_lateral = std::numeric_limits<double>::quiet_NaN();  // across a plane through the axis
+    double pressure_core = std::numeric_limits<double>::quiet_NaN();     // virial beyond the surface zone
     bool bridged = false;
   };
 
@@ -275,6 +294,10 @@ class Fracture final : public InclinedWall {
     if (rv >= 0.5 && inside(rv + 0.5 * s.far_attraction.range + nl.skin))
       b.pressure = virial_pressure(p, nl, s.model, c, rv) +
                    far_attraction_virial(p, s.far_neighbors, s.far_attraction, c.data(), rv);
+    const double rc = std::min(b.waist_radius, 0.5 * gap) - prm.real("measure.core_depth");
+    if (rc >= 0.5 && inside(rc + 0.5 * s.far_attraction.range + nl.skin))
+      b.pressure_core = virial_pressure(p, nl, s.model, c, rc) +
+                        far_attraction_virial(p, s.far_neighbors, s.far_attraction, c.data(), rc);
     // The method of planes: the interior's normal stress across the mid-plane, and the whole
     // cross-section with its surface (the force one half of the bridge exerts on the other). Fluid
     // pairs only: wall pairs do not cross the mid-plane while the gap exceeds twice the walls' reach

@@ -13,13 +13,13 @@ const Scene& nusselt_film_scene();
 const Scene& shear_wave_scene();
 const Scene& couette_flow_scene();
 const Scene& fracture_scene();
+const Scene& liquid_slab_scene();
 
 const std::vector<const Scene*>& scene_registry() {
-  static const std::vector<const Scene*> scenes = {&zero_gravity_droplet_scene(), &test_fast_scene(),
-                                                   &test_fault_scene(),           &sessile_droplet_scene(),
-                                                   &inclined_wall_scene(),        &poiseuille_channel_scene(),
-                                                   &nusselt_film_scene(),         &shear_wave_scene(),
-                                                   &couette_flow_scene(),         &fracture_scene()};
+  static const std::vector<const Scene*> scenes = {
+      &zero_gravity_droplet_scene(), &test_fast_scene(),          &test_fault_scene(),   &sessile_droplet_scene(),
+      &inclined_wall_scene(),        &poiseuille_channel_scene(), &nusselt_film_scene(), &shear_wave_scene(),
+      &couette_flow_scene(),         &fracture_scene(),           &liquid_slab_scene()};
   return scenes;
 }
 

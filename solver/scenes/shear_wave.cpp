@@ -51,16 +51,7 @@ class ShearWave final : public Scene {
     const double jitter = prm.real("initial.jitter") * dx;
     const auto seed = static_cast<std::uint64_t>(prm.integer("initial.seed"));
     std::uint64_t site = 0;
-    // Uniform in [−1, 1) from a counter-based hash (splitmix64) of seed and site: the same
-    // particles for any thread count, platform or restart.
-    auto uniform = [&](int axis) {
-      std::uint64_t z =
-          (seed * 0x9E3779B97F4A7C15ull) ^ (site * 3 + static_cast<std::uint64_t>(axis) + 1) * 0xBF58476D1CE4E5B9ull;
-      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-      z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-      z ^= z >> 31;
-      return static_cast<double>(z >> 11) * 0x1.0p-52 - 1.0;
-    };
+    auto uniform = [&](int axis) { return lattice_jitter(seed, site, axis); };
     for (long i = 0; i < n; ++i)
       for (long j = 0; j < n; ++j)
         for (long k = 0; k < n; ++k, ++site)

@@ -2,6 +2,7 @@
 // liquid lattice, no walls, no gravity, relaxed with set-up damping, then measured undamped.
 // Surface tension from Young–Laplace, σ = R P₀ / 2 (eq. 6), with the virial pressure P₀ (eq. 7).
 #include <cmath>
+#include <limits>
 
 #include "solver/diagnostics.hpp"
 #include "solver/integrator.hpp"
@@ -27,6 +28,9 @@ class ZeroGravityDroplet final : public Scene {
                 "stop once the kinetic energy per particle after set-up falls below this (0 = off)"),
         D::real("measure.virial_depth", 1.0, 0.0, 10.0,
                 "P0 is summed over pairs with midpoint within R - depth of the centre (eq. 7: depth = h)"),
+        D::real("measure.core_depth", 3.0, 0.0, 30.0,
+                "P_core is summed over pairs with midpoint within R - core_depth: the drop's core, beyond the surface "
+                "zone whose tangential stress the sphere of eq. (7) still holds (H + h with the long_range cohesion)"),
         D::real("measure.window", 0.5, 0.05, 1.0,
                 "fraction of the time after set-up, at the end, over which P0, R and sigma are averaged"),
     };
@@ -52,7 +56,7 @@ class ZeroGravityDroplet final : public Scene {
   }
 
   std::vector<std::string> sample_columns() const override {
-    return {"virial_pressure", "droplet_radius", "interior_density", "surface_tension"};
+    return {"virial_pressure", "droplet_radius", "interior_density", "surface_tension", "virial_pressure_core"};
   }
 
   void sample(const Params& prm, const SimulationState& s, std::vector<double>& row) const override {
@@ -66,6 +70,11 @@ class ZeroGravityDroplet final : public Scene {
     row.push_back(size.radius);
     row.push_back(size.interior_density);
     row.push_back(0.5 * size.radius * p0);  // eq. (6)
+    // The core's pressure: NaN where the drop has no core (R − core_depth below h/2).
+    const double rc = size.radius - prm.real("measure.core_depth");
+    row.push_back(rc < 0.5 ? std::numeric_limits<double>::quiet_NaN()
+                           : virial_pressure(s.particles, s.neighbors, s.model, c, rc) +
+                                 far_attraction_virial(s.particles, s.far_neighbors, s.far_attraction, centre, rc));
   }
 
   std::optional<std::string> stop_reason(const Params& prm, const SimulationState& s) const override {
@@ -89,11 +98,22 @@ class ZeroGravityDroplet final : public Scene {
     out.scalars["mean_density"] = rho.mean;
     out.scalars["surface_tension"] = 0.5 * r.mean * p0.mean;  // eq. (6) on the window means
     out.scalars["surface_tension_stderr"] = sigma.stderr_;
+    const WindowStats core = window_stats(s.series, "virial_pressure_core", t_from);
+    if (core.count > 0) {
+      out.scalars["virial_pressure_core"] = core.mean;
+      out.scalars["virial_pressure_core_stderr"] = core.stderr_;
+      out.scalars["surface_tension_core"] = 0.5 * r.mean * core.mean;
+      out.scalars["surface_tension_core_stderr"] = 0.5 * r.mean * core.stderr_;
+    }
     out.scalars["measure_from_time"] = t_from;
     out.scalars["measure_samples"] = static_cast<double>(p0.count);
     out.texts["surface_tension_method"] =
         "Young-Laplace sigma = R P0 / 2 (eq. 6); P0 virial pressure (eq. 7) over pairs with midpoint within "
-        "R - measure.virial_depth (default h) of the centre of mass; R = (3N/(4 pi rho_interior))^(1/3); window means after set-up";
+        "R - measure.virial_depth (default h) of the centre of mass; R = (3N/(4 pi rho_interior))^(1/3); window means "
+        "after set-up. "
+        "surface_tension_core = R P_core / 2 with P_core over R - measure.core_depth (the core beyond the surface "
+        "zone; "
+        "absent when R - core_depth < h/2)";
   }
 };
 

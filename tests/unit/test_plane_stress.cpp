@@ -136,3 +136,97 @@ TEST(PlaneStress, ACrossingPairCountsWhereItCrossesThePlaneNotAtItsMidpoint) {
     EXPECT_EQ(far_attraction_plane_stress(p, far, a, off, r), 0.0) << periodic;
   }
 }
+
+// The binned static virial (add_virial_profile, add_far_attraction_virial_profile; the liquid
+// film's Kirkwood–Buff surface tension): summed over bins that hold every pair, W_aa equals
+// Σ_i x_i,a F_i,a over the particles with the forces of the solver's own passes (for a cloud with
+// no periodic images, Σ_pairs (r_ij)_a (f_ij)_a = Σ_i (r_i)_a F_i,a), each axis on its own.
+namespace {
+double virial_of_the_passes(const Particles& p, int axis) {
+  const std::vector<double>* pos[3] = {&p.x, &p.y, &p.z};
+  const std::vector<double>* acc[3] = {&p.ax, &p.ay, &p.az};
+  double w = 0.0;
+  for (std::size_t i = 0; i < p.n_fluid(); ++i) w += (*pos[axis])[i] * (*acc[axis])[i];
+  return w;
+}
+}  // namespace
+
+TEST(VirialProfile, SummedOverItsBinsItIsTheVirialOfTheForcePasses) {
+  Particles p;
+  cloud(p);
+  NeighborList nl;
+  rebuild_neighbor_list(p, nl, 1, false);
+  ForceModel m;
+  m.viscosity = 0.0;
+  m.eos.kind = EosKind::Linear;
+  m.eos.rho0 = 25.0;
+  m.s_ff = 0.05;
+  compute_density(p, nl, m.eos, 1);
+  compute_accelerations(p, nl, m, 1);
+  // Four bins along z over [−0.5, 2.5): every midpoint of the cloud in [0, 2)³ is in one.
+  std::vector<VirialDiagonal> bins(4, VirialDiagonal{});
+  add_virial_profile(p, nl, m, 2, -0.5, 0.75, bins);
+  for (int a = 0; a < 3; ++a) {
+    double sum = 0.0;
+    for (const auto& b : bins) sum += b[static_cast<std::size_t>(a)];
+    const double expected = virial_of_the_passes(p, a);
+    ASSERT_GT(std::abs(expected), 1.0) << "axis " << a;
+    EXPECT_NEAR(sum, expected, 1e-9 * std::abs(expected)) << "axis " << a;
+  }
+  // The inner bins hold the most pairs, and a bin beside the cloud none.
+  EXPECT_GT(std::abs(bins[1][2]), std::abs(bins[0][2]));
+  std::vector<VirialDiagonal> beside(1, VirialDiagonal{});
+  add_virial_profile(p, nl, m, 2, 5.0, 1.0, beside);
+  EXPECT_EQ(beside[0][0] + beside[0][1] + beside[0][2], 0.0);
+}
+
+TEST(VirialProfile, LongRangeAttractionWithManyBodyRepulsionIsTheVirialOfItsPass) {
+  for (const double exponent : {0.0, 10.0}) {
+    Particles p;
+    cloud(p);
+    NeighborList main, far;
+    FarAttraction a;
+    a.strength = 0.00097;
+    a.range = 2.0;
+    a.repulsion_exponent = exponent;
+    a.repulsion_density = 31.0;
+    rebuild_neighbor_list(p, main, 1, false);
+    update_far_list(p, main, far, a, 1);
+    add_far_attraction(p, far, a, 1);
+    std::vector<std::array<double, 3>> bins(3, std::array<double, 3>{});
+    add_far_attraction_virial_profile(p, far, a, 0, -1.0, 1.5, bins);  // along x this time
+    for (int axis = 0; axis < 3; ++axis) {
+      double sum = 0.0;
+      for (const auto& b : bins) sum += b[static_cast<std::size_t>(axis)];
+      const double expected = virial_of_the_passes(p, axis);
+      ASSERT_GT(std::abs(expected), 1e-4) << "exponent " << exponent << ", axis " << axis;
+      EXPECT_NEAR(sum, expected, 1e-9 * std::abs(expected)) << "exponent " << exponent << ", axis " << axis;
+    }
+  }
+}
+
+TEST(VirialProfile, APairCountsInTheBinOfItsMidpointWithItsOwnComponents) {
+  // i at z 1.4, j at 0.6 (midpoint z 1.0, in bin 2 of width 0.5 from 0); d = (0.5, 0.1, 0.8).
+  Particles p;
+  p.add(ParticleKind::Fluid, 0.3, 0.1, 1.4);
+  p.add(ParticleKind::Fluid, -0.2, 0.0, 0.6);
+  p.ax.assign(2, 0.0), p.ay.assign(2, 0.0), p.az.assign(2, 0.0);
+  NeighborList nl;
+  rebuild_neighbor_list(p, nl, 1, false);
+  ForceModel m;
+  m.viscosity = 0.0;
+  m.eos.kind = EosKind::Linear;
+  m.eos.rho0 = 0.5;
+  m.s_ff = 0.05;
+  compute_density(p, nl, m.eos, 1);
+  compute_accelerations(p, nl, m, 1);
+  std::vector<VirialDiagonal> bins(4, VirialDiagonal{});
+  add_virial_profile(p, nl, m, 2, 0.0, 0.5, bins);
+  const double d[3] = {0.5, 0.1, 0.8}, f[3] = {p.ax[0], p.ay[0], p.az[0]};
+  for (std::size_t b = 0; b < bins.size(); ++b)
+    for (int a = 0; a < 3; ++a) {
+      const double expected = b == 2 ? d[a] * f[a] : 0.0;
+      EXPECT_NEAR(bins[b][static_cast<std::size_t>(a)], expected, 1e-12) << "bin " << b << ", axis " << a;
+    }
+  ASSERT_NE(f[2], 0.0);
+}

@@ -1,0 +1,10 @@
+# The liquid's surface tension without curvature: a planar film 9 h thick in a periodic 4.8 h cell,
+# two free surfaces, Kirkwood-Buff from the whole film's virial (docs/liquid-model.md, "Surface
+# tension"). Physics version 6: sigma = 0.10995 +- 0.00001, the core at rest (p_N -0.0001,
+# p_T +0.0003); 7936 particles, 473 s on one thread.
+#   fracsph simulate studies/scenes/liquid-film.yaml
+scene: liquid_slab
+box_h: 4.8
+film_h: 9.0
+stop: {end_time: 300}
+threads: 1

@@ -1,0 +1,53 @@
+// The model's surface tension on a planar film (liquid_slab): Kirkwood and Buff's route,
+// σ = (W_zz − (W_xx + W_yy)/2) / (2A) from the whole film's virial, needs no radius, no curvature
+// and no choice of where a drop's interior begins. Two laws of mechanics hold for any liquid at
+// rest and are checked here: across a planar film the normal stress vanishes (nothing outside
+// pushes on it), and deeper than the surface zone the liquid is an isotropic bulk (its tangential
+// stress equals the normal one). σ is intensive: a thinner film in a smaller cell must give the
+// σ of the reference film.
+//
+// The reference (the default liquid of physics version 6, measured 2026-12-23 with `fracsph
+// simulate`, one thread, 473 s): a 9.13 h film in a 4.8 h cell, 7936 particles, t = 300, window
+// t = 200–300: σ = 0.10995 ± 0.00001, p_N(core) = −0.00010, p_T(core) = +0.00031. This is
+// less than half the σ = 0.258 that fluid.surface_tension holds, which eq. (6)–(7) gave with the
+// sphere R − h: with the attraction's range H = 2 h that sphere still holds the surface zone's
+// tangential stress (docs/liquid-model.md, "Surface tension"; the paper's σ = 0.25 is
+// tests/physics_long/test_surface_tension.cpp, disabled).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "solver/simulation.hpp"
+
+using namespace fracsph::solver;
+
+namespace {
+constexpr double kReferenceSigma = 0.10995;
+}  // namespace
+
+// An 8 h film in the smallest cell the attraction's range allows (4.4 h; 6075 particles), to
+// t = 160 (the set-up's damping ends at 100). Measured 2026-12-23 (177 s beside other runs):
+// σ = 0.11177 ± 0.00003 (+1.7%: the film is younger, and σ still falls by ~1% over the reference's
+// t = 100–300), p_N(core) = −0.00022, p_T(core) = +0.00056 (a 7 h film, whose core is 0.8 h thick,
+// gives p_T − p_N = 0.0016). Tolerances: the core's static stresses within 0.002 of zero and of
+// each other (the attraction alone would put −K n²/2 ≈ −0.75 on the bulk, the SPH pressure +0.8
+// in versions 3–4: either term missing from the measure shows as ~0.1 or more); σ within 3% of
+// the reference.
+TEST(SurfaceTension, PlanarFilmHasAPressureFreeIsotropicCoreAndTheReferenceSigma) {
+  const SceneSpec spec{"liquid_slab", {{"box_h", 4.4}, {"film_h", 8.0}, {"stop.end_time", 160.0}, {"threads", 1.0}}};
+  const RunResult r = run_scene(spec);
+  ASSERT_EQ(r.status, "ok") << r.reason;
+  const double sigma = r.scalars.at("surface_tension"), pn = r.scalars.at("pressure_normal_core"),
+               pt = r.scalars.at("pressure_tangential_core");
+  std::printf(
+      "liquid film 8 h, cell 4.4 h: sigma = %.5f +- %.5f (reference %.5f), p_N core %.5f, p_T core %.5f, "
+      "core density %.3f, thickness %.3f h (%.0f s)\n",
+      sigma, r.scalars.at("surface_tension_stderr"), kReferenceSigma, pn, pt, r.scalars.at("core_density"),
+      r.scalars.at("film_thickness"), r.scalars.at("wall_seconds"));
+  EXPECT_NEAR(pn, 0.0, 0.002);
+  EXPECT_NEAR(pt - pn, 0.0, 0.002);
+  EXPECT_NEAR(sigma, kReferenceSigma, 0.03 * kReferenceSigma);
+  // The film keeps its volume: its thickness from the core's density is the lattice's.
+  EXPECT_NEAR(r.scalars.at("film_thickness"), r.scalars.at("film_thickness_built"), 0.02 * 8.0);
+}

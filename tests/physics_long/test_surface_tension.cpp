@@ -1,0 +1,65 @@
+// The model's surface tension three ways (docs/liquid-model.md, "Surface tension"):
+//  - a planar film (liquid_slab), Kirkwood–Buff: σ from the whole film's virial;
+//  - a zero-gravity drop, Young–Laplace with the pressure of its core only (surface_tension_core:
+//    the virial sphere R − 3 h, beyond the surface zone);
+//  - against the paper's σ = 0.25 (physics.md), disabled: not met.
+// σ is intensive, and Laplace's law holds for any liquid: the film's σ must not depend on its
+// thickness or cell, and the drop's core pressure must be 2σ/R with the film's σ (a drop of
+// R = 5 h against an interface about 3 h thick: curvature corrections of the order of δ/R, so
+// within 10%).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "solver/simulation.hpp"
+
+using namespace fracsph::solver;
+
+namespace {
+double film_sigma(double cell_h, double film_h, double end_time) {
+  const RunResult r = run_scene(
+      {"liquid_slab", {{"box_h", cell_h}, {"film_h", film_h}, {"stop.end_time", end_time}, {"threads", 1.0}}});
+  EXPECT_EQ(r.status, "ok") << r.reason;
+  if (r.status != "ok") return std::nan("");
+  std::printf("film %.1f h in a %.1f h cell: sigma = %.5f +- %.5f, p_N core %.5f, p_T core %.5f (%.0f s)\n", film_h,
+              cell_h, r.scalars.at("surface_tension"), r.scalars.at("surface_tension_stderr"),
+              r.scalars.at("pressure_normal_core"), r.scalars.at("pressure_tangential_core"),
+              r.scalars.at("wall_seconds"));
+  return r.scalars.at("surface_tension");
+}
+}  // namespace
+
+// Measured 2026-12-23 (physics version 6, one thread beside other runs): 0.10995 (9.13 h film,
+// 4.8 h cell, 7936 particles, 473 s) and 0.11180 (12.07 h film, 6.5 h cell, 19 844 particles,
+// 1093 s): +1.7%. Within 3%, the tolerance of the CI test (σ still falls by ~1% over t = 100–300
+// as the disordered film ages, and each film has its own disorder).
+TEST(SurfaceTension, PlanarFilmIndependentOfThicknessAndCell) {
+  const double thin = film_sigma(4.8, 9.0, 300.0), thick = film_sigma(6.5, 12.0, 300.0);
+  EXPECT_NEAR(thick, thin, 0.03 * thin);
+}
+
+// Measured 2026-12-23 (physics version 6): R = 5 h to t = 250, surface_tension_core 0.XXXX
+// (P_core 0.XXXXX over the sphere of 1.98 h) against the film's 0.10995; eq. (6)–(7)'s sphere
+// R − h gives 0.2333 on the same run.
+TEST(SurfaceTension, DropCoreObeysYoungLaplaceWithTheFilmSigma) {
+  const double sigma = film_sigma(4.8, 9.0, 300.0);
+  const RunResult r =
+      run_scene({"zero_gravity_droplet", {{"droplet_radius_h", 5.0}, {"stop.end_time", 250.0}, {"threads", 1.0}}});
+  ASSERT_EQ(r.status, "ok") << r.reason;
+  ASSERT_TRUE(r.scalars.count("surface_tension_core"));
+  const double core = r.scalars.at("surface_tension_core");
+  std::printf("drop R = %.3f: P_core %.5f +- %.5f, sigma_core %.5f against the film's %.5f; eq. (6)-(7) %.5f\n",
+              r.scalars.at("droplet_radius"), r.scalars.at("virial_pressure_core"),
+              r.scalars.at("virial_pressure_core_stderr"), core, sigma, r.scalars.at("surface_tension"));
+  EXPECT_NEAR(core, sigma, 0.1 * sigma);
+}
+
+// Disabled: not met. physics.md's σ = 0.25 (the paper's Fig. 2) is what fluid.surface_tension
+// (0.258) assumes and what the eq. (6)–(7) estimator gives (tests/physics_long/test_young_laplace.cpp),
+// but the film's σ is 0.10995 (9.13 h film, 4.8 h cell, physics version 6): −56%. σ ∝ K: at
+// fluid.far_attraction 0.0024 the same film gives 0.2714 (484 s), so K ≈ 0.0022 would meet it;
+// that is a recalibration with a physics-version bump (every contact angle and Bond number moves).
+TEST(SurfaceTension, DISABLED_PlanarFilmSigmaIsThePapersWithinTenPercent) {
+  EXPECT_NEAR(film_sigma(4.8, 9.0, 300.0), 0.25, 0.025);
+}

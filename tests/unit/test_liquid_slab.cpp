@@ -1,0 +1,46 @@
+// The planar film (liquid_slab): what it builds, what it refuses, and that a few steps give every
+// result it promises; and the zero-gravity drop's core results, present only for a drop with a
+// core. The film's physics (σ, its core at rest) is tests/physics/test_surface_tension.cpp.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "solver/simulation.hpp"
+
+using namespace fracsph::solver;
+
+TEST(LiquidSlab, BuildsAFilmOfWholeLayersInAPeriodicCellAndReportsItsResults) {
+  const RunResult r =
+      run_scene({"liquid_slab", {{"box_h", 4.4}, {"film_h", 7.0}, {"stop.end_time", 0.5}, {"threads", 1.0}}});
+  ASSERT_EQ(r.status, "ok") << r.reason;
+  const double dx = std::cbrt(1.0 / 39.2);
+  const long n = std::lround(4.4 / dx), layers = std::lround(7.0 / dx);
+  EXPECT_EQ(r.scalars.at("n_particles"), static_cast<double>(n * n * layers));
+  EXPECT_NEAR(r.scalars.at("film_thickness_built"), static_cast<double>(layers) * dx, 1e-12);
+  for (const char* k :
+       {"surface_tension", "pressure_normal_core", "pressure_tangential_core", "core_density", "film_thickness"})
+    EXPECT_TRUE(r.scalars.count(k) && std::isfinite(r.scalars.at(k))) << k;
+  // A lattice at rest before it relaxes: the film's thickness from its core density is the built one.
+  EXPECT_NEAR(r.scalars.at("film_thickness"), r.scalars.at("film_thickness_built"), 0.05);
+}
+
+TEST(LiquidSlab, ACellNarrowerThanTheAttractionsRangeIsRefusedNamingTheKey) {
+  const RunResult r = run_scene({"liquid_slab", {{"box_h", 3.0}, {"stop.end_time", 0.5}}});
+  EXPECT_EQ(r.status, "failed");
+  EXPECT_NE(r.reason.find("box_h"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("2 (range + neighbors.skin)"), std::string::npos) << r.reason;
+}
+
+TEST(ZeroGravityDroplet, CoreResultsOnlyForADropWithACore) {
+  // R − measure.core_depth (3 h) below h/2: no core, no core results; R = 3.6 h one of 0.6 h.
+  for (const double radius : {3.0, 3.6}) {
+    const RunResult r = run_scene(
+        {"zero_gravity_droplet", {{"droplet_radius_h", radius}, {"relax.time", 0.2}, {"stop.end_time", 0.5}}});
+    ASSERT_EQ(r.status, "ok") << r.reason;
+    EXPECT_EQ(r.scalars.count("surface_tension_core"), radius > 3.5 ? 1u : 0u) << radius;
+    if (radius > 3.5) {
+      EXPECT_NEAR(r.scalars.at("surface_tension_core"),
+                  0.5 * r.scalars.at("droplet_radius") * r.scalars.at("virial_pressure_core"), 1e-12);
+    }
+  }
+}
