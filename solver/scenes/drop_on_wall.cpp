@@ -25,7 +25,8 @@ std::vector<ParamDecl> drop_on_wall_parameters() {
       D::real("fluid.surface_tension", 0.258, 0.01, 10.0,
               "measured sigma used to turn Bo into g (zero-gravity drops of the long_range liquid of physics version "
               "5: 0.2564 at R = 3 h, 0.2606 at R = 4 h; of versions 3-4: 0.229 and 0.263, set to 0.246; the pairwise "
-              "force of eq. 3 at s_ff = 0.05: 0.21)"),
+              "force of eq. 3 at s_ff = 0.05: 0.21); all by eq. (6)-(7), whose sphere R - h still holds the long_range "
+              "liquid's surface zone: its planar sigma (liquid_slab) is 0.110"),
       D::real("wall.s_fs", 0.03, 0.0, 1.0,
               "fluid-solid strength s_fs: of the pairwise force, eq. (3), or (long_range) the wall weight "
               "s_fs / fluid.far_wall_s_ref"),

@@ -39,9 +39,9 @@ TEST(SurfaceTension, PlanarFilmIndependentOfThicknessAndCell) {
   EXPECT_NEAR(thick, thin, 0.03 * thin);
 }
 
-// Measured 2026-12-23 (physics version 6): R = 5 h to t = 250, surface_tension_core 0.XXXX
-// (P_core 0.XXXXX over the sphere of 1.98 h) against the film's 0.10995; eq. (6)–(7)'s sphere
-// R − h gives 0.2333 on the same run.
+// Measured 2026-12-23 (physics version 6): R = 5 h to t = 250 (664 s), surface_tension_core
+// 0.1157 ± 0.0002 (P_core 0.04648 over the sphere of 1.98 h) against the film's 0.10995: +5.3%;
+// eq. (6)–(7)'s sphere R − h gives 0.2333 on the same run.
 TEST(SurfaceTension, DropCoreObeysYoungLaplaceWithTheFilmSigma) {
   const double sigma = film_sigma(4.8, 9.0, 300.0);
   const RunResult r =

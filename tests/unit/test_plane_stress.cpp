@@ -27,6 +27,21 @@ void cloud(Particles& p) {
   p.ax.assign(p.size(), 0.0), p.ay.assign(p.size(), 0.0), p.az.assign(p.size(), 0.0);
 }
 
+// The long-range attraction of the default liquid (with the many-body repulsion when exponent > 0,
+// about the cloud's density 31, so that g is of order one) applied to p by its own pass.
+FarAttraction far_attraction_on(Particles& p, NeighborList& far, double exponent) {
+  NeighborList main;
+  FarAttraction a;
+  a.strength = 0.00097;
+  a.range = 2.0;
+  a.repulsion_exponent = exponent;
+  a.repulsion_density = 31.0;
+  rebuild_neighbor_list(p, main, 1, false);
+  update_far_list(p, main, far, a, 1);
+  add_far_attraction(p, far, a, 1);
+  return a;
+}
+
 // The force (m = 1) along axis on the particles on the upper side of the plane at kPlane.
 double force_on_the_upper_side(const Particles& p, int axis) {
   const std::vector<double>* pos[3] = {&p.x, &p.y, &p.z};
@@ -67,15 +82,8 @@ TEST(PlaneStress, LongRangeAttractionWithManyBodyRepulsionEqualsTheForceOnThePar
   for (const double exponent : {0.0, 10.0}) {
     Particles p;
     cloud(p);
-    NeighborList main, far;
-    FarAttraction a;
-    a.strength = 0.00097;
-    a.range = 2.0;
-    a.repulsion_exponent = exponent;
-    a.repulsion_density = 31.0;  // the cloud's density: g of order one
-    rebuild_neighbor_list(p, main, 1, false);
-    update_far_list(p, main, far, a, 1);
-    add_far_attraction(p, far, a, 1);
+    NeighborList far;
+    const FarAttraction a = far_attraction_on(p, far, exponent);
     const double r = 10.0, area = std::numbers::pi * r * r;
     for (int axis = 0; axis < 3; ++axis) {
       double c[3] = {1.0, 1.0, 1.0};
@@ -149,20 +157,27 @@ double virial_of_the_passes(const Particles& p, int axis) {
   for (std::size_t i = 0; i < p.n_fluid(); ++i) w += (*pos[axis])[i] * (*acc[axis])[i];
   return w;
 }
+
+// The pressure (a linear EOS about rho0) and the pair force of eq. (3) on particles at rest, by
+// the solver's own passes (accelerations in p).
+ForceModel pair_forces_at_rest(Particles& p, NeighborList& nl, double rho0) {
+  rebuild_neighbor_list(p, nl, 1, false);
+  ForceModel m;
+  m.viscosity = 0.0;
+  m.eos.kind = EosKind::Linear;
+  m.eos.rho0 = rho0;
+  m.s_ff = 0.05;
+  compute_density(p, nl, m.eos, 1);
+  compute_accelerations(p, nl, m, 1);
+  return m;
+}
 }  // namespace
 
 TEST(VirialProfile, SummedOverItsBinsItIsTheVirialOfTheForcePasses) {
   Particles p;
   cloud(p);
   NeighborList nl;
-  rebuild_neighbor_list(p, nl, 1, false);
-  ForceModel m;
-  m.viscosity = 0.0;
-  m.eos.kind = EosKind::Linear;
-  m.eos.rho0 = 25.0;
-  m.s_ff = 0.05;
-  compute_density(p, nl, m.eos, 1);
-  compute_accelerations(p, nl, m, 1);
+  const ForceModel m = pair_forces_at_rest(p, nl, 25.0);
   // Four bins along z over [−0.5, 2.5): every midpoint of the cloud in [0, 2)³ is in one.
   std::vector<VirialDiagonal> bins(4, VirialDiagonal{});
   add_virial_profile(p, nl, m, 2, -0.5, 0.75, bins);
@@ -184,15 +199,8 @@ TEST(VirialProfile, LongRangeAttractionWithManyBodyRepulsionIsTheVirialOfItsPass
   for (const double exponent : {0.0, 10.0}) {
     Particles p;
     cloud(p);
-    NeighborList main, far;
-    FarAttraction a;
-    a.strength = 0.00097;
-    a.range = 2.0;
-    a.repulsion_exponent = exponent;
-    a.repulsion_density = 31.0;
-    rebuild_neighbor_list(p, main, 1, false);
-    update_far_list(p, main, far, a, 1);
-    add_far_attraction(p, far, a, 1);
+    NeighborList far;
+    const FarAttraction a = far_attraction_on(p, far, exponent);
     std::vector<std::array<double, 3>> bins(3, std::array<double, 3>{});
     add_far_attraction_virial_profile(p, far, a, 0, -1.0, 1.5, bins);  // along x this time
     for (int axis = 0; axis < 3; ++axis) {
@@ -212,14 +220,7 @@ TEST(VirialProfile, APairCountsInTheBinOfItsMidpointWithItsOwnComponents) {
   p.add(ParticleKind::Fluid, -0.2, 0.0, 0.6);
   p.ax.assign(2, 0.0), p.ay.assign(2, 0.0), p.az.assign(2, 0.0);
   NeighborList nl;
-  rebuild_neighbor_list(p, nl, 1, false);
-  ForceModel m;
-  m.viscosity = 0.0;
-  m.eos.kind = EosKind::Linear;
-  m.eos.rho0 = 0.5;
-  m.s_ff = 0.05;
-  compute_density(p, nl, m.eos, 1);
-  compute_accelerations(p, nl, m, 1);
+  const ForceModel m = pair_forces_at_rest(p, nl, 0.5);  // a positive pressure at the pair's own density
   std::vector<VirialDiagonal> bins(4, VirialDiagonal{});
   add_virial_profile(p, nl, m, 2, 0.0, 0.5, bins);
   const double d[3] = {0.5, 0.1, 0.8}, f[3] = {p.ax[0], p.ay[0], p.az[0]};
