@@ -138,7 +138,7 @@ void add_virial_profile(const Particles& p, const NeighborList& nl, const ForceM
       const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
       if (r2 >= 1.0) continue;
       const double b = std::floor(((*pos[axis])[i] - 0.5 * d[axis] - lo) / width);
-      if (b < 0.0 || b >= static_cast<double>(bins.size())) continue;
+      if (!(b >= 0.0 && b < static_cast<double>(bins.size()))) continue;  // outside, or NaN
       const double r = std::sqrt(r2), f = central_pair_force(p, m, i, j, pi_rho2, r) / r;
       VirialDiagonal& w = bins[static_cast<std::size_t>(b)];
       for (int a = 0; a < 3; ++a) w[a] += f * d[a] * d[a];

@@ -40,7 +40,8 @@ double plane_normal_stress(const Particles& p, const NeighborList& nl, const For
 
 // The diagonal of the static virial tensor, W_aa = Σ_{fluid pairs i<j} (r_ij)_a (f_ij)_a, with the pressure and pair
 // forces of virial_pressure (repulsion positive), binned by the pair's midpoint along `axis`: bins[k] gains the pairs
-// whose midpoint lies in [lo + k·width, lo + (k+1)·width) (others are left out). A bin's sum over its volume is its
+// whose midpoint lies in [lo + k·width, lo + (k+1)·width), width > 0 (others are left out; the midpoint is not wrapped,
+// so `axis` is one without periodic images, as z of liquid_slab). A bin's sum over its volume is its
 // static stress (p_xx, p_yy, p_zz); the sum over a planar film gives its surface tension by the route of Kirkwood and
 // Buff (liquid_slab.cpp). The far attraction adds its part with add_far_attraction_virial_profile.
 using VirialDiagonal = std::array<double, 3>;

@@ -247,7 +247,7 @@ void add_far_attraction_virial_profile(const Particles& p, const NeighborList& f
       if (j <= i || j >= nf) return;  // each fluid pair once
       const double d[3] = {dx, dy, dz};
       const double b = std::floor(((*pos[axis])[i] - 0.5 * d[axis] - lo) / width);
-      if (b < 0.0 || b >= static_cast<double>(bins.size())) return;
+      if (!(b >= 0.0 && b < static_cast<double>(bins.size()))) return;  // outside, or NaN
       const double w = 1.0 - r2 / h2;
       // f_ij = −k w² r (1 − g_i − g_j) along e_ij: (r_ij)_a (f_ij)_a = −k w² (1 − g_i − g_j) d_a².
       const double f = -k * w * w * (g.empty() ? 1.0 : 1.0 - g[i] - g[j]);

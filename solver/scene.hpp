@@ -82,8 +82,9 @@ double wall_attraction_ratio(const Params& prm, double s_fs);
 void add_lattice_sphere(Particles& p, double radius, double spacing, const double centre[3]);
 
 // Uniform in [−1, 1) from a counter-based hash (splitmix64) of seed, lattice site and axis: a
-// lattice's jitter that is the same for any thread count, platform or restart. Inline, so that
-// shear_wave's lattice keeps the bits it had when the hash was written out in it.
+// lattice's jitter that is the same for any thread count, platform or restart. Inline: defined
+// out of line, it gave shear_wave's lattice other last bits (measured; the compiler contracts the
+// jitter's arithmetic with its caller's differently across a call).
 inline double lattice_jitter(std::uint64_t seed, std::uint64_t site, int axis) {
   std::uint64_t z =
       (seed * 0x9E3779B97F4A7C15ull) ^ (site * 3 + static_cast<std::uint64_t>(axis) + 1) * 0xBF58476D1CE4E5B9ull;

@@ -180,7 +180,7 @@ class Fracture final : public InclinedWall {
         "mid-gap of the sphere's radius, at most the distance that keeps the walls' reach (the attraction's range, h "
         "without it) from their top layers, so that no wall pair crosses it; NaN where below h/2. "
         "bridge_pressure_core: the virial pressure in a sphere at mid-gap of radius min(waist, b/2) - "
-        "measure.core_depth (beyond the surface zone, whose tangential stress the larger regions hold; NaN where "
+        "measure.core_depth (beyond the surface zone, whose tangential stress the larger regions hold; absent where "
         "below h/2); bridge_surface_tension_balance = P_core w / 2 - F / (2 pi w), F = bridge_plane_force (the force "
         "balance across the mid-plane). "
         "bridge_laplace_pressure_meridian = fluid.surface_tension (1/w - k), k = "

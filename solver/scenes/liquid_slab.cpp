@@ -1,17 +1,20 @@
 // Scene liquid_slab: a planar film of liquid, periodic in x and y, with a free surface above and
 // below (no walls, no gravity): the model's surface tension without curvature, radius or a choice
 // of where a drop's interior begins. By the route of Kirkwood and Buff (1949), the film's two
-// surfaces carry σ = ∫ (p_N − p_T) dz / 2 over the film, which with the whole film's static virial
-// W_aa (add_virial_profile, diagnostics.hpp) is σ = (W_zz − (W_xx + W_yy)/2) / (2A), A = L².
+// surfaces carry σ = ∫ (p_N − p_T) dz / 2 over the film, which with the whole film's virial W_aa
+// (add_virial_profile, diagnostics.hpp) plus its kinetic part Σ m v_a² is
+// σ = (W_zz − (W_xx + W_yy)/2) / (2A), A = L² (the cell as built, in whole lattice spacings).
 // In mechanical equilibrium p_N vanishes across the film (nothing outside it pushes), and in its
-// core, deeper than the surface zone, the liquid is an isotropic bulk at zero static pressure: both
-// are reported, as the checks that the film is at rest and thick enough.
+// core, deeper than the surface zone, the liquid is an isotropic bulk at zero pressure: both are
+// reported (their static parts; the kinetic part of a film at rest is below 1e-6), as the checks
+// that the film is at rest and thick enough.
 // Why it exists: eq. (6) on a drop (zero_gravity_droplet) takes P₀ over a sphere of radius R − h,
 // which with the long_range cohesion (range H = 2 h) still holds the surface zone's tangential
 // stress; this film measures σ without that choice (docs/liquid-model.md, "Surface tension").
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "solver/diagnostics.hpp"
 #include "solver/far_attraction.hpp"
@@ -46,6 +49,19 @@ class LiquidSlab final : public Scene {
                 "the film's core lies deeper than this below each surface (h): beyond the surface zone, "
                 "H + h with the long_range cohesion"),
     };
+  }
+
+  // The film must have a core: more than 2 measure.core_depth + h thick as built.
+  std::vector<ParamError> check(const Params& prm) const override {
+    const double dx = std::cbrt(1.0 / prm.real("fluid.density")), depth = prm.real("measure.core_depth");
+    const double thickness = static_cast<double>(std::max(2L, std::lround(prm.real("film_h") / dx))) * dx;
+    if (thickness >= 2.0 * depth + 1.0) return {};
+    std::ostringstream m;
+    m << "'film_h' builds a film " << thickness
+      << " h thick, which has no core deeper than measure.core_depth = " << depth
+      << " h below both surfaces: give film_h at least 2 measure.core_depth + 1 h = " << 2.0 * depth + 1.0
+      << " h, or a smaller measure.core_depth";
+    return {ParamError{"film_h", m.str()}};
   }
 
   void build(const Params& prm, SimulationState& s) const override {
@@ -101,12 +117,13 @@ class LiquidSlab final : public Scene {
     }
     out.scalars["measure_from_time"] = t_from;
     out.scalars["film_thickness_built"] = s.scene_state.at("film_thickness_built");
+    out.scalars["cell_length"] = s.scene_state.at("length");
     out.texts["surface_tension_method"] =
         "Kirkwood-Buff: sigma = (W_zz - (W_xx + W_yy)/2) / (2 A) from the static virial W_aa of every fluid pair "
-        "(pressure, pair and far-attraction forces) plus the kinetic part sum m v_a^2, A the periodic cell's area; "
-        "window means after "
-        "set-up. pressure_*_core: W_zz and (W_xx + W_yy)/2 of the pairs with midpoints deeper than measure.core_depth "
-        "below both surfaces, over that volume (0 in a film at rest). film_thickness = N / (core_density A)";
+        "(pressure, pair and far-attraction forces) plus the kinetic part sum m v_a^2, A = cell_length^2 (box_h in "
+        "whole lattice spacings); window means after set-up. pressure_*_core: W_zz and (W_xx + W_yy)/2 (static) of "
+        "the pairs with midpoints deeper than measure.core_depth below both equimolar surfaces (the film's mean z +- "
+        "N / (2 fluid.density A)), over that volume (0 in a film at rest). film_thickness = N / (core_density A)";
   }
 
  private:
@@ -123,15 +140,18 @@ class LiquidSlab final : public Scene {
     const std::size_t nf = p.n_fluid();
     Film f;
     if (nf == 0) return f;
-    // The film's extent in z.
-    double zmin = p.z[0], zmax = p.z[0];
+    // The film's extent in z, and its mid-plane.
+    double zmin = p.z[0], zmax = p.z[0], mid = 0.0;
     for (std::size_t i = 0; i < nf; ++i) {
       zmin = std::min(zmin, p.z[i]);
       zmax = std::max(zmax, p.z[i]);
+      mid += p.z[i] / static_cast<double>(nf);
     }
     const double length = s.scene_state.at("length"), area = length * length;
-    // The core: pair midpoints deeper than measure.core_depth below the outermost particle centres.
-    const double depth = prm.real("measure.core_depth"), core_lo = zmin + depth, core_hi = zmax - depth;
+    // The core: pair midpoints deeper than measure.core_depth below both equimolar surfaces, placed
+    // at the bulk density from the mid-plane (so that no single outlying particle moves them).
+    const double half = 0.5 * static_cast<double>(nf) / (prm.real("fluid.density") * area);
+    const double depth = prm.real("measure.core_depth"), core_lo = mid - half + depth, core_hi = mid + half - depth;
     if (core_hi > core_lo) {
       std::vector<VirialDiagonal> core(1, VirialDiagonal{});
       add_virial_profile(p, s.neighbors, s.model, 2, core_lo, core_hi - core_lo, core);

@@ -7,8 +7,8 @@
 // σ of the reference film.
 //
 // The reference (the default liquid of physics version 6, measured 2026-12-23 with `fracsph
-// simulate`, one thread, 473 s): a 9.13 h film in a 4.8 h cell, 7936 particles, t = 300, window
-// t = 200–300: σ = 0.10995 ± 0.00001, p_N(core) = −0.00010, p_T(core) = +0.00031. This is
+// simulate`, one thread, 473 s): a 9.13 h film in a 4.71 h cell (box_h 4.8), 7936 particles,
+// t = 300, window t = 200–300: σ = 0.10995 ± 0.00001. This is
 // less than half the σ = 0.258 that fluid.surface_tension holds, which eq. (6)–(7) gave with the
 // sphere R − h: with the attraction's range H = 2 h that sphere still holds the surface zone's
 // tangential stress (docs/liquid-model.md, "Surface tension"; the paper's σ = 0.25 is
@@ -26,14 +26,15 @@ namespace {
 constexpr double kReferenceSigma = 0.10995;
 }  // namespace
 
-// An 8 h film in the smallest cell the attraction's range allows (4.4 h; 6075 particles), to
-// t = 160 (the set-up's damping ends at 100). Measured 2026-12-23 (177 s beside other runs):
-// σ = 0.11177 ± 0.00003 (+1.7%: the film is younger, and σ still falls by ~1% over the reference's
-// t = 100–300), p_N(core) = −0.00022, p_T(core) = +0.00056 (a 7 h film, whose core is 0.8 h thick,
-// gives p_T − p_N = 0.0016). Tolerances: the core's static stresses within 0.002 of zero and of
-// each other (the attraction alone would put −K n²/2 ≈ −0.75 on the bulk, the SPH pressure +0.8
-// in versions 3–4: either term missing from the measure shows as ~0.1 or more); σ within 3% of
-// the reference.
+// An 8 h film in the smallest cell the attraction's range allows (box_h 4.4: 4.42 h built; 6075
+// particles), to t = 160 (the set-up's damping ends at 100). Measured 2026-12-23 (177 s beside
+// other runs): σ = 0.11177 ± 0.00003 (+1.7%: the film is younger, and σ still falls by ~1% over
+// the reference's t = 100–300), p_N(core) = −0.00035, p_T(core) = +0.00017. Tolerances: the core's
+// static stresses within 0.002 of zero and of each other. That catches a force term missing from
+// the measure or given the wrong sign (the attraction alone would put −K n²/2 ≈ −0.75 on the bulk,
+// the SPH pressure +0.8 in versions 3–4: ~0.1 or more), not a core that reaches into the surface
+// zone (a 7 h film, whose core is 1.07 h thick, gives p_T − p_N = 0.0008). σ within 3% of the
+// reference.
 TEST(SurfaceTension, PlanarFilmHasAPressureFreeIsotropicCoreAndTheReferenceSigma) {
   const SceneSpec spec{"liquid_slab", {{"box_h", 4.4}, {"film_h", 8.0}, {"stop.end_time", 160.0}, {"threads", 1.0}}};
   const RunResult r = run_scene(spec);

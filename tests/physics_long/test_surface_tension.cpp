@@ -4,9 +4,9 @@
 //    the virial sphere R − 3 h, beyond the surface zone);
 //  - against the paper's σ = 0.25 (physics.md), disabled: not met.
 // σ is intensive, and Laplace's law holds for any liquid: the film's σ must not depend on its
-// thickness or cell, and the drop's core pressure must be 2σ/R with the film's σ (a drop of
-// R = 5 h against an interface about 3 h thick: curvature corrections of the order of δ/R, so
-// within 10%).
+// thickness or cell, and the drop's core pressure must be 2σ/R with the film's σ. The 10% for
+// the drop is a judgement, not a derived bound: R = 5 h against an interface about 3 h thick
+// leaves room for curvature corrections (measured +5.3%).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -31,7 +31,7 @@ double film_sigma(double cell_h, double film_h, double end_time) {
 }  // namespace
 
 // Measured 2026-12-23 (physics version 6, one thread beside other runs): 0.10995 (9.13 h film,
-// 4.8 h cell, 7936 particles, 473 s) and 0.11180 (12.07 h film, 6.5 h cell, 19 844 particles,
+// 4.71 h cell (box_h 4.8), 7936 particles, 473 s) and 0.11180 (12.07 h film, 6.48 h cell (box_h 6.5), 19 844 particles,
 // 1093 s): +1.7%. Within 3%, the tolerance of the CI test (σ still falls by ~1% over t = 100–300
 // as the disordered film ages, and each film has its own disorder).
 TEST(SurfaceTension, PlanarFilmIndependentOfThicknessAndCell) {
@@ -57,7 +57,7 @@ TEST(SurfaceTension, DropCoreObeysYoungLaplaceWithTheFilmSigma) {
 
 // Disabled: not met. physics.md's σ = 0.25 (the paper's Fig. 2) is what fluid.surface_tension
 // (0.258) assumes and what the eq. (6)–(7) estimator gives (tests/physics_long/test_young_laplace.cpp),
-// but the film's σ is 0.10995 (9.13 h film, 4.8 h cell, physics version 6): −56%. σ ∝ K: at
+// but the film's σ is 0.10995 (9.13 h film, 4.71 h cell, physics version 6): −56%. σ ∝ K: at
 // fluid.far_attraction 0.0024 the same film gives 0.2714 (484 s), so K ≈ 0.0022 would meet it;
 // that is a recalibration with a physics-version bump (every contact angle and Bond number moves).
 TEST(SurfaceTension, DISABLED_PlanarFilmSigmaIsThePapersWithinTenPercent) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "solver/simulation.hpp"
 
@@ -29,6 +30,23 @@ TEST(LiquidSlab, ACellNarrowerThanTheAttractionsRangeIsRefusedNamingTheKey) {
   EXPECT_EQ(r.status, "failed");
   EXPECT_NE(r.reason.find("box_h"), std::string::npos) << r.reason;
   EXPECT_NE(r.reason.find("2 (range + neighbors.skin)"), std::string::npos) << r.reason;
+}
+
+TEST(LiquidSlab, AFilmWithoutACoreIsRefusedNamingTheKeys) {
+  // 5 h is below 2 measure.core_depth + 1 h = 7 h; with a core depth of 2 h it has a core.
+  try {
+    run_scene({"liquid_slab", {{"box_h", 4.4}, {"film_h", 5.0}, {"stop.end_time", 0.5}}});
+    ADD_FAILURE() << "a 5 h film was accepted";
+  } catch (const InvalidParameters& e) {
+    ASSERT_EQ(e.errors().size(), 1u);
+    EXPECT_EQ(e.errors().front().key, "film_h");
+    EXPECT_NE(e.errors().front().message.find("measure.core_depth = 3 h"), std::string::npos)
+        << e.errors().front().message;
+  }
+  const RunResult ok = run_scene(
+      {"liquid_slab", {{"box_h", 4.4}, {"film_h", 5.0}, {"measure.core_depth", 2.0}, {"stop.end_time", 0.5}}});
+  EXPECT_EQ(ok.status, "ok") << ok.reason;
+  EXPECT_TRUE(std::isfinite(ok.scalars.at("pressure_normal_core")));
 }
 
 TEST(ZeroGravityDroplet, CoreResultsOnlyForADropWithACore) {

@@ -7,9 +7,11 @@
 // many-body factor 1 − g_i − g_j included; a narrow disk off the cloud sees nothing.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "solver/diagnostics.hpp"
 #include "solver/far_attraction.hpp"
@@ -214,7 +216,8 @@ TEST(VirialProfile, LongRangeAttractionWithManyBodyRepulsionIsTheVirialOfItsPass
 }
 
 TEST(VirialProfile, APairCountsInTheBinOfItsMidpointWithItsOwnComponents) {
-  // i at z 1.4, j at 0.6 (midpoint z 1.0, in bin 2 of width 0.5 from 0); d = (0.5, 0.1, 0.8).
+  // i at z 1.4, j at 0.6 (midpoint z 1.0, in bin 1 of width 0.5 from 0.1, away from its edges);
+  // d = (0.5, 0.1, 0.8).
   Particles p;
   p.add(ParticleKind::Fluid, 0.3, 0.1, 1.4);
   p.add(ParticleKind::Fluid, -0.2, 0.0, 0.6);
@@ -222,11 +225,11 @@ TEST(VirialProfile, APairCountsInTheBinOfItsMidpointWithItsOwnComponents) {
   NeighborList nl;
   const ForceModel m = pair_forces_at_rest(p, nl, 0.5);  // a positive pressure at the pair's own density
   std::vector<VirialDiagonal> bins(4, VirialDiagonal{});
-  add_virial_profile(p, nl, m, 2, 0.0, 0.5, bins);
+  add_virial_profile(p, nl, m, 2, 0.1, 0.5, bins);
   const double d[3] = {0.5, 0.1, 0.8}, f[3] = {p.ax[0], p.ay[0], p.az[0]};
   for (std::size_t b = 0; b < bins.size(); ++b)
     for (int a = 0; a < 3; ++a) {
-      const double expected = b == 2 ? d[a] * f[a] : 0.0;
+      const double expected = b == 1 ? d[a] * f[a] : 0.0;
       EXPECT_NEAR(bins[b][static_cast<std::size_t>(a)], expected, 1e-12) << "bin " << b << ", axis " << a;
     }
   ASSERT_NE(f[2], 0.0);
