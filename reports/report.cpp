@@ -327,6 +327,44 @@ std::optional<Section> surface_tension_section(const CampaignData& c, std::vecto
   return s;
 }
 
+// The liquid's own surface tension on planar films (liquid_slab), against the attraction's strength
+// K where the study varies it: σ = c K through the origin (least squares) and the K that gives the
+// paper's 0.25.
+std::optional<Section> film_surface_tension_section(const CampaignData& c, std::vector<Plot>& plots) {
+  Table t = film_surface_tension_table(c);
+  if (t.rows.empty()) return std::nullopt;
+  Section s;
+  s.title = "Surface tension of planar films (the liquid's own σ)";
+  s.text =
+      "Kirkwood–Buff: σ = (W_zz − (W_xx + W_yy)/2) / (2A) from the whole film's virial (and kinetic part), A the "
+      "periodic cell's area; no radius, curvature or choice of a drop's interior enters. In a film at rest the "
+      "core's normal and tangential pressures are both 0. Paper: σ = 0.25 (dashed).";
+  double kk = 0.0, ks = 0.0;
+  std::size_t n = 0;
+  auto sigma = grouped(c, "film_h", [&](const JobRecord& j, double& x, double& y, double& e) {
+    auto k = j.number("fluid.far_attraction");
+    auto v = j.scalar("surface_tension");
+    if (j.scene != "liquid_slab" || !k || !v || !std::isfinite(*v)) return false;
+    x = *k, y = *v, e = j.scalar("surface_tension_stderr").value_or(0.0);
+    kk += x * x, ks += x * y, ++n;
+    return true;
+  });
+  if (n >= 2 && kk > 0.0) {
+    const double slope = ks / kk;
+    std::ostringstream m;
+    m << " Least squares through the origin over the " << n << " films: σ = " << slope << " K, so K = " << 0.25 / slope
+      << " gives σ = 0.25.";
+    s.text += m.str();
+    auto [lo, hi] = x_range(sigma);
+    sigma.push_back(reference_line("paper: σ = 0.25", lo, hi, 0.25, 0.25));
+    plots.push_back({"film_surface_tension", "Surface tension of planar films against the attraction's strength",
+                     "fluid.far_attraction K", "surface tension σ", false, false, 0.0, 0.0, sigma});
+    s.plots.push_back("film_surface_tension");
+  }
+  s.tables.push_back(std::move(t));
+  return s;
+}
+
 // The Couette flow curve (issue 13): stress against shear rate per case, up and down; a Newtonian
 // liquid lies on τ = μ γ̇ both ways, a yield stress shows as an intercept.
 std::optional<Section> flow_curve_section(const CampaignData& c, std::vector<Plot>& plots) {
@@ -847,6 +885,7 @@ ReportOutput write_report(const CampaignData& c, const std::vector<ScalingFit>& 
   std::vector<Plot> plots;
   std::vector<Section> sections;
   if (auto s = surface_tension_section(c, plots)) sections.push_back(std::move(*s));
+  if (auto s = film_surface_tension_section(c, plots)) sections.push_back(std::move(*s));
   if (auto s = flow_curve_section(c, plots)) sections.push_back(std::move(*s));
   if (auto s = contact_angle_section(c, fits, plots)) sections.push_back(std::move(*s));
   if (auto s = wenzel_section(c)) sections.push_back(std::move(*s));

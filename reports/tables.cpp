@@ -450,6 +450,31 @@ Table surface_tension_table(const CampaignData& c) {
   return t;
 }
 
+Table film_surface_tension_table(const CampaignData& c) {
+  Table t;
+  t.title = "Surface tension of planar films (Kirkwood-Buff)";
+  t.columns = {"job",
+               "state",
+               "fluid.far_attraction",
+               "film_h",
+               "cell_length",
+               "surface_tension",
+               "surface_tension_stderr",
+               "pressure_normal_core",
+               "pressure_tangential_core",
+               "core_density",
+               "wall_seconds"};
+  for (const auto& j : c.jobs) {
+    if (j.scene != "liquid_slab") continue;
+    t.add_row({j.id, j.state, number_cell(j.number("fluid.far_attraction")), number_cell(j.number("film_h")),
+               number_cell(j.scalar("cell_length")), number_cell(j.scalar("surface_tension")),
+               number_cell(j.scalar("surface_tension_stderr")), number_cell(j.scalar("pressure_normal_core")),
+               number_cell(j.scalar("pressure_tangential_core")), number_cell(j.scalar("core_density")),
+               number_cell(j.wall_seconds > 0 ? std::optional(j.wall_seconds) : std::nullopt)});
+  }
+  return t;
+}
+
 bool is_flow_curve(const JobRecord& j) { return j.scene == "couette_flow" && j.scalar("flow_curve_levels"); }
 
 std::vector<FlowCurveLevel> flow_curve_levels(const JobRecord& j) {

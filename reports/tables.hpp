@@ -53,6 +53,7 @@ Table contact_angles_table(const CampaignData& c);   // wall scenes
 // standard errors of both drops' window means combined; at least 1°. Empty without rough drops.
 Table wenzel_table(const CampaignData& c);
 Table surface_tension_table(const CampaignData& c);  // zero-gravity droplets
+Table film_surface_tension_table(const CampaignData& c);  // liquid_slab films (Kirkwood–Buff)
 // The flow curve of couette_flow jobs in ramp mode (issue 13): one row per job and level reached,
 // in level order (up, top, down), with wall stress, shear rate and their ratio over μ
 // (`export --what flow-curve`); and one row per job with the Bingham fits of each branch, a static

@@ -957,3 +957,34 @@ TEST(Convergence, RichardsonRecoversOrderAndLimitOfAKnownSeries) {
   EXPECT_NEAR(*cs->extrapolated, 0.25, 1e-9);
   fs::remove_all(dir);
 }
+
+TEST(Report, FilmSurfaceTensionSectionFitsSigmaProportionalToKAndGivesTheKOfThePapersSigma) {
+  const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "film");
+  std::ofstream(dir / "study.yaml")
+      << "study: film-check\nscene: liquid_slab\ngrid:\n  fluid.far_attraction: [0.001, 0.002]\n";
+  const auto study = campaign::load_study((dir / "study.yaml").string());
+  campaign::Store store((dir / "campaign.db").string());
+  store.add_study_version(study);
+  store.insert_jobs(study);
+  while (auto claim = store.claim_next(60)) {
+    const auto job = store.job(claim->id);
+    const double k = job->params.at("fluid.far_attraction").get<double>();
+    // σ = 110 K exactly on both films (the least squares through the origin must return 110).
+    nlohmann::json result = {{"status", "ok"},
+                             {"code_version", "synthetic"},
+                             {"dt_limit", "sound_speed"},
+                             {"surface_tension", 110.0 * k},
+                             {"surface_tension_stderr", 1e-5},
+                             {"pressure_normal_core", 0.0},
+                             {"pressure_tangential_core", 0.0},
+                             {"cell_length", 4.71}};
+    EXPECT_TRUE(store.ingest(claim->id, {{"token", claim->token}, {"result", result}, {"wall_seconds", 1.0}}, 1));
+  }
+  const auto out = fracsph::testing::run_fracsph("report " + dir.string());
+  ASSERT_EQ(out.code, 0) << out.output;
+  std::ifstream in(dir / "report" / "report.md");
+  const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("## Surface tension of planar films"), std::string::npos) << md;
+  EXPECT_NE(md.find("σ = 110 K, so K = 0.00227273 gives σ = 0.25"), std::string::npos) << md;
+  EXPECT_TRUE(std::filesystem::exists(dir / "report" / "film_surface_tension.svg"));
+}
