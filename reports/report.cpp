@@ -338,23 +338,30 @@ std::optional<Section> film_surface_tension_section(const CampaignData& c, std::
   s.text =
       "Kirkwood–Buff: σ = (W_zz − (W_xx + W_yy)/2) / (2A) from the whole film's virial (and kinetic part), A the "
       "periodic cell's area; no radius, curvature or choice of a drop's interior enters. In a film at rest the "
-      "core's normal and tangential pressures are both 0. Paper: σ = 0.25 (dashed).";
+      "core's normal and tangential pressures are both 0 (their difference grows with K: the core is not quite "
+      "beyond the surface zone). Paper: σ = 0.25 (dashed).";
   double kk = 0.0, ks = 0.0;
   std::size_t n = 0;
+  std::set<double> strengths;
   auto sigma = grouped(c, "film_h", [&](const JobRecord& j, double& x, double& y, double& e) {
     auto k = j.number("fluid.far_attraction");
     auto v = j.scalar("surface_tension");
     if (j.scene != "liquid_slab" || !k || !v || !std::isfinite(*v)) return false;
     x = *k, y = *v, e = j.scalar("surface_tension_stderr").value_or(0.0);
     kk += x * x, ks += x * y, ++n;
+    strengths.insert(x);
     return true;
   });
-  if (n >= 2 && kk > 0.0) {
+  for (auto& series : sigma)
+    if (!series.title.empty() && series.title.back() == ' ') series.title = "films";  // film_h not in the study
+  if (strengths.size() >= 2 && ks > 0.0) {                                            // a fit needs two strengths
     const double slope = ks / kk;
     std::ostringstream m;
     m << " Least squares through the origin over the " << n << " films: σ = " << slope << " K, so K = " << 0.25 / slope
       << " gives σ = 0.25.";
     s.text += m.str();
+  }
+  if (!sigma.empty()) {
     auto [lo, hi] = x_range(sigma);
     sigma.push_back(reference_line("paper: σ = 0.25", lo, hi, 0.25, 0.25));
     plots.push_back({"film_surface_tension", "Surface tension of planar films against the attraction's strength",

@@ -51,7 +51,7 @@ class LiquidSlab final : public Scene {
     };
   }
 
-  // The film must have a core: more than 2 measure.core_depth + h thick as built.
+  // The film must have a core: at least 2 measure.core_depth + h thick as built (whole layers).
   std::vector<ParamError> check(const Params& prm) const override {
     const double dx = std::cbrt(1.0 / prm.real("fluid.density")), depth = prm.real("measure.core_depth");
     const double thickness = static_cast<double>(std::max(2L, std::lround(prm.real("film_h") / dx))) * dx;
@@ -59,8 +59,9 @@ class LiquidSlab final : public Scene {
     std::ostringstream m;
     m << "'film_h' builds a film " << thickness
       << " h thick, which has no core deeper than measure.core_depth = " << depth
-      << " h below both surfaces: give film_h at least 2 measure.core_depth + 1 h = " << 2.0 * depth + 1.0
-      << " h, or a smaller measure.core_depth";
+      << " h below both surfaces: it must be at least 2 measure.core_depth + 1 h = " << 2.0 * depth + 1.0
+      << " h thick in whole lattice layers, so give film_h = " << std::ceil((2.0 * depth + 1.0) / dx) * dx
+      << " or more, or a smaller measure.core_depth";
     return {ParamError{"film_h", m.str()}};
   }
 

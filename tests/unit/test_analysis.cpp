@@ -959,9 +959,12 @@ TEST(Convergence, RichardsonRecoversOrderAndLimitOfAKnownSeries) {
 }
 
 TEST(Report, FilmSurfaceTensionSectionFitsSigmaProportionalToKAndGivesTheKOfThePapersSigma) {
+  // σ = 100 K + 0.01 on two films and a third film failed: the least squares through the origin over
+  // the two done films is Σ Kσ / Σ K² = 106 (a fit with an intercept gives 100, the mean of σ/K
+  // 107.5, either film alone 110 or 105), so K = 0.25/106 = 0.00235849.
   const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "film");
   std::ofstream(dir / "study.yaml")
-      << "study: film-check\nscene: liquid_slab\ngrid:\n  fluid.far_attraction: [0.001, 0.002]\n";
+      << "study: film-check\nscene: liquid_slab\ngrid:\n  fluid.far_attraction: [0.001, 0.002, 0.003]\n";
   const auto study = campaign::load_study((dir / "study.yaml").string());
   campaign::Store store((dir / "campaign.db").string());
   store.add_study_version(study);
@@ -969,15 +972,15 @@ TEST(Report, FilmSurfaceTensionSectionFitsSigmaProportionalToKAndGivesTheKOfTheP
   while (auto claim = store.claim_next(60)) {
     const auto job = store.job(claim->id);
     const double k = job->params.at("fluid.far_attraction").get<double>();
-    // σ = 110 K exactly on both films (the least squares through the origin must return 110).
-    nlohmann::json result = {{"status", "ok"},
-                             {"code_version", "synthetic"},
-                             {"dt_limit", "sound_speed"},
-                             {"surface_tension", 110.0 * k},
-                             {"surface_tension_stderr", 1e-5},
-                             {"pressure_normal_core", 0.0},
-                             {"pressure_tangential_core", 0.0},
-                             {"cell_length", 4.71}};
+    nlohmann::json result = {{"status", "ok"}, {"code_version", "synthetic"}, {"dt_limit", "sound_speed"}};
+    if (k > 0.0025) {
+      result["status"] = "failed";
+      result["reason"] = "synthetic failure";
+    } else {
+      result["surface_tension"] = 100.0 * k + 0.01;
+      result["surface_tension_stderr"] = 1e-5;
+      result["cell_length"] = 4.71;
+    }
     EXPECT_TRUE(store.ingest(claim->id, {{"token", claim->token}, {"result", result}, {"wall_seconds", 1.0}}, 1));
   }
   const auto out = fracsph::testing::run_fracsph("report " + dir.string());
@@ -985,6 +988,6 @@ TEST(Report, FilmSurfaceTensionSectionFitsSigmaProportionalToKAndGivesTheKOfTheP
   std::ifstream in(dir / "report" / "report.md");
   const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(md.find("## Surface tension of planar films"), std::string::npos) << md;
-  EXPECT_NE(md.find("σ = 110 K, so K = 0.00227273 gives σ = 0.25"), std::string::npos) << md;
+  EXPECT_NE(md.find("over the 2 films: σ = 106 K, so K = 0.00235849 gives σ = 0.25"), std::string::npos) << md;
   EXPECT_TRUE(std::filesystem::exists(dir / "report" / "film_surface_tension.svg"));
 }

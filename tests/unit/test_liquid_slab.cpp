@@ -33,7 +33,7 @@ TEST(LiquidSlab, ACellNarrowerThanTheAttractionsRangeIsRefusedNamingTheKey) {
 }
 
 TEST(LiquidSlab, AFilmWithoutACoreIsRefusedNamingTheKeys) {
-  // 5 h is below 2 measure.core_depth + 1 h = 7 h; with a core depth of 2 h it has a core.
+  // 5 h is below 2 measure.core_depth + 1 h = 7 h; with a core depth of 2 h (5 h needed) 5.5 h has a core.
   try {
     run_scene({"liquid_slab", {{"box_h", 4.4}, {"film_h", 5.0}, {"stop.end_time", 0.5}}});
     ADD_FAILURE() << "a 5 h film was accepted";
@@ -44,7 +44,7 @@ TEST(LiquidSlab, AFilmWithoutACoreIsRefusedNamingTheKeys) {
         << e.errors().front().message;
   }
   const RunResult ok = run_scene(
-      {"liquid_slab", {{"box_h", 4.4}, {"film_h", 5.0}, {"measure.core_depth", 2.0}, {"stop.end_time", 0.5}}});
+      {"liquid_slab", {{"box_h", 4.4}, {"film_h", 5.5}, {"measure.core_depth", 2.0}, {"stop.end_time", 0.5}}});
   EXPECT_EQ(ok.status, "ok") << ok.reason;
   EXPECT_TRUE(std::isfinite(ok.scalars.at("pressure_normal_core")));
 }
