@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "solver/diagnostics.hpp"
 #include "solver/far_attraction.hpp"
 
 namespace fracsph::solver {
@@ -92,6 +93,22 @@ double wall_attraction_ratio(const Params& prm, double s_fs) {
     return a.weight_at(s_fs);
   }
   return prm.real("fluid.s_ff") > 0.0 ? s_fs / prm.real("fluid.s_ff") : 0.0;
+}
+
+double liquid_virial_pressure(const SimulationState& s, const std::array<double, 3>& c, double r_virial) {
+  return virial_pressure(s.particles, s.neighbors, s.model, c, r_virial) +
+         far_attraction_virial(s.particles, s.far_neighbors, s.far_attraction, c.data(), r_virial);
+}
+
+double liquid_plane_normal_stress(const SimulationState& s, const std::array<double, 3>& c, double r_disk, int axis) {
+  return plane_normal_stress(s.particles, s.neighbors, s.model, c, r_disk, axis) +
+         far_attraction_plane_stress(s.particles, s.far_neighbors, s.far_attraction, c.data(), r_disk, axis);
+}
+
+void add_liquid_virial_profile(const SimulationState& s, int axis, double lo, double width,
+                               std::vector<std::array<double, 3>>& bins) {
+  add_virial_profile(s.particles, s.neighbors, s.model, axis, lo, width, bins);
+  add_far_attraction_virial_profile(s.particles, s.far_neighbors, s.far_attraction, axis, lo, width, bins);
 }
 
 void add_lattice_sphere(Particles& p, double radius, double spacing, const double c[3]) {

@@ -1,6 +1,7 @@
 #pragma once
 // A scene builds only what it needs (particles, walls if any, gravity if any, schedules, stop
 // rule) and declares its parameters once. Scenes are registered in scenes/registry.cpp.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -80,6 +81,14 @@ void require_periodic_length(const Params& prm, const std::string& key, double l
 double wall_attraction_ratio(const Params& prm, double s_fs);
 
 void add_lattice_sphere(Particles& p, double radius, double spacing, const double centre[3]);
+
+// The measures of diagnostics.hpp on the state's liquid: the pressure and pair forces (main list)
+// plus the long-range attraction (far list; nothing when it is off), fluid pairs only.
+double liquid_virial_pressure(const SimulationState& s, const std::array<double, 3>& centre, double r_virial);
+double liquid_plane_normal_stress(const SimulationState& s, const std::array<double, 3>& centre, double r_disk,
+                                  int axis = 2);
+void add_liquid_virial_profile(const SimulationState& s, int axis, double lo, double width,
+                               std::vector<std::array<double, 3>>& bins);
 
 // Uniform in [−1, 1) from a counter-based hash (splitmix64) of seed, lattice site and axis: a
 // lattice's jitter that is the same for any thread count, platform or restart. Inline: defined

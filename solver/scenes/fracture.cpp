@@ -291,31 +291,22 @@ class Fracture final : public InclinedWall {
     };
     const std::array<double, 3> c = {x, cy, mid};
     const double rv = std::min(b.waist_radius, 0.5 * gap) - depth;
-    if (rv >= 0.5 && inside(rv + 0.5 * s.far_attraction.range + nl.skin))
-      b.pressure = virial_pressure(p, nl, s.model, c, rv) +
-                   far_attraction_virial(p, s.far_neighbors, s.far_attraction, c.data(), rv);
+    if (rv >= 0.5 && inside(rv + 0.5 * s.far_attraction.range + nl.skin)) b.pressure = liquid_virial_pressure(s, c, rv);
     const double rc = std::min(b.waist_radius, 0.5 * gap) - prm.real("measure.core_depth");
     if (rc >= 0.5 && inside(rc + 0.5 * s.far_attraction.range + nl.skin))
-      b.pressure_core = virial_pressure(p, nl, s.model, c, rc) +
-                        far_attraction_virial(p, s.far_neighbors, s.far_attraction, c.data(), rc);
+      b.pressure_core = liquid_virial_pressure(s, c, rc);
     // The method of planes: the interior's normal stress across the mid-plane, and the whole
     // cross-section with its surface (the force one half of the bridge exerts on the other). Fluid
     // pairs only: wall pairs do not cross the mid-plane while the gap exceeds twice the walls' reach
     // (in narrower gaps they would, and are left out).
     const double rd = b.waist_radius - depth, all = b.waist_radius + H + 1.0;
-    if (rd >= 0.5 && inside(rd + H + nl.skin))
-      b.pressure_plane = plane_normal_stress(p, nl, s.model, c, rd) +
-                         far_attraction_plane_stress(p, s.far_neighbors, s.far_attraction, c.data(), rd);
+    if (rd >= 0.5 && inside(rd + H + nl.skin)) b.pressure_plane = liquid_plane_normal_stress(s, c, rd);
     if (rd >= 0.5 && inside(all + H + nl.skin))
-      b.plane_force = std::numbers::pi * all * all *
-                      (plane_normal_stress(p, nl, s.model, c, all) +
-                       far_attraction_plane_stress(p, s.far_neighbors, s.far_attraction, c.data(), all));
+      b.plane_force = std::numbers::pi * all * all * liquid_plane_normal_stress(s, c, all);
     // The lateral normal stress across the plane through the axis normal to y, in a disk at mid-gap
     // that keeps the walls' reach from their top layers (so no wall pair crosses it).
     const double rl = std::min(rv, 0.5 * gap + 0.5 * sp - H);
-    if (rl >= 0.5 && inside(rl + H + nl.skin))
-      b.pressure_lateral = plane_normal_stress(p, nl, s.model, c, rl, 1) +
-                           far_attraction_plane_stress(p, s.far_neighbors, s.far_attraction, c.data(), rl, 1);
+    if (rl >= 0.5 && inside(rl + H + nl.skin)) b.pressure_lateral = liquid_plane_normal_stress(s, c, rl, 1);
     return b;
   }
 };

@@ -155,8 +155,7 @@ class LiquidSlab final : public Scene {
     const double depth = prm.real("measure.core_depth"), core_lo = mid - half + depth, core_hi = mid + half - depth;
     if (core_hi > core_lo) {
       std::vector<VirialDiagonal> core(1, VirialDiagonal{});
-      add_virial_profile(p, s.neighbors, s.model, 2, core_lo, core_hi - core_lo, core);
-      add_far_attraction_virial_profile(p, s.far_neighbors, s.far_attraction, 2, core_lo, core_hi - core_lo, core);
+      add_liquid_virial_profile(s, 2, core_lo, core_hi - core_lo, core);
       const double volume = (core_hi - core_lo) * area;
       f.p_normal_core = core[0][2] / volume;
       f.p_tangential_core = 0.5 * (core[0][0] + core[0][1]) / volume;
@@ -175,8 +174,7 @@ class LiquidSlab final : public Scene {
     // Every pair: one bin reaching past the film on both sides.
     const double lo = zmin - 4.0, span = zmax - zmin + 8.0;
     std::vector<VirialDiagonal> all(1, VirialDiagonal{});
-    add_virial_profile(p, s.neighbors, s.model, 2, lo, span, all);
-    add_far_attraction_virial_profile(p, s.far_neighbors, s.far_attraction, 2, lo, span, all);
+    add_liquid_virial_profile(s, 2, lo, span, all);
     // The kinetic part Σ m v_a² (mass 1): nothing at rest, and isotropic motion cancels.
     for (std::size_t i = 0; i < nf; ++i) {
       all[0][0] += p.vx[i] * p.vx[i];

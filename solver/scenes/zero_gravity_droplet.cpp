@@ -63,18 +63,14 @@ class ZeroGravityDroplet final : public Scene {
     const auto c = fluid_centre_of_mass(s.particles);
     const DropSize size = drop_size(s.particles, c);
     const double rv = size.radius - prm.real("measure.virial_depth");
-    const double centre[3] = {c[0], c[1], c[2]};
-    const double p0 = virial_pressure(s.particles, s.neighbors, s.model, c, rv) +
-                      far_attraction_virial(s.particles, s.far_neighbors, s.far_attraction, centre, rv);
+    const double p0 = liquid_virial_pressure(s, c, rv);
     row.push_back(p0);
     row.push_back(size.radius);
     row.push_back(size.interior_density);
     row.push_back(0.5 * size.radius * p0);  // eq. (6)
     // The core's pressure: NaN where the drop has no core (R − core_depth below h/2).
     const double rc = size.radius - prm.real("measure.core_depth");
-    row.push_back(rc < 0.5 ? std::numeric_limits<double>::quiet_NaN()
-                           : virial_pressure(s.particles, s.neighbors, s.model, c, rc) +
-                                 far_attraction_virial(s.particles, s.far_neighbors, s.far_attraction, centre, rc));
+    row.push_back(rc < 0.5 ? std::numeric_limits<double>::quiet_NaN() : liquid_virial_pressure(s, c, rc));
   }
 
   std::optional<std::string> stop_reason(const Params& prm, const SimulationState& s) const override {
