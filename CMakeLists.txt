@@ -76,7 +76,11 @@ find_package(Threads REQUIRED)
 #    radius), then measures undamped; its stop rule is the settle rule's drift over stop.window
 #    (versions <= 5: R = 3.5 h drops on non-wetting walls settled unspread without gravity, then
 #    oscillated for longer than the run). Every other scene's bits are those of version 5.
-set(FRACSPH_PHYSICS_VERSION 6)
+# 7: the liquid's surface tension is the paper's: fluid.far_attraction 0.0022 (sigma 0.2505 on a
+#    planar film; 0.110 at versions 5-6's 0.00097), fluid.surface_tension 0.2505 (the film's sigma;
+#    0.258 before, from eq. 6-7's sphere R - h); inclined_wall settles by its base radius as well
+#    as its height (versions <= 6: an R = 4 h drop settled unspread before gravity, at 161 deg).
+set(FRACSPH_PHYSICS_VERSION 7)
 configure_file(solver/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/version.hpp @ONLY)
 # The commit is read at every build, not at configure time (cmake/code_version.cmake).
 set(FRACSPH_CODE_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/code_version.cpp)

@@ -63,6 +63,8 @@ std::string display_column(const std::string& c) {
       {"virial_pressure_stderr", "P₀ s.e."},
       {"surface_tension", "σ"},
       {"surface_tension_stderr", "σ s.e."},
+      {"surface_tension_core", "σ core"},
+      {"surface_tension_core_stderr", "σ core s.e."},
       {"capillary_number", "Ca"},
       {"bond_sin_alpha", "Bo sin α"},
       {"wall_seconds", "wall time (s)"},
@@ -293,10 +295,14 @@ std::optional<Section> surface_tension_section(const CampaignData& c, std::vecto
   Section s;
   s.title = "Surface tension from the virial pressure (paper Fig. 2)";
   s.text =
-      "σ = P₀ R / 2 (Young–Laplace, eq. 6), P₀ the virial pressure inside the drop (eq. 7), R from the "
-      "interior density and the particle count; error bars are ± one standard error (block averages). "
+      "σ = P₀ R / 2 (Young–Laplace, eq. 6), P₀ the virial pressure inside the drop (eq. 7, the sphere R − h), R "
+      "from the interior density and the particle count; error bars are ± one standard error (block averages). "
       "σ should not depend on the drop radius. Paper: σ = 0.25 at s_ff = 0.05 (dashed); physics.md band "
-      "0.20–0.30.";
+      "0.20–0.30. With the long_range liquid the sphere R − h still holds the surface zone (about 3 h thick), "
+      "whose tangential stress is two to three times the core's pressure, so eq. (7) overstates P₀ about twofold; "
+      "the core's Young–Laplace σ (surface_tension_core: the virial over the sphere R − measure.core_depth, 3 h "
+      "by default, only where that sphere exists) is the liquid's σ, as a planar film measures it (liquid_slab; "
+      "docs/liquid-model.md, \"Surface tension\").";
   auto sigma = grouped(c, "fluid.s_ff", [](const JobRecord& j, double& x, double& y, double& e) {
     auto r = j.number("droplet_radius_h");
     auto v = j.scalar("surface_tension");
@@ -304,6 +310,19 @@ std::optional<Section> surface_tension_section(const CampaignData& c, std::vecto
     x = *r, y = *v, e = j.scalar("surface_tension_stderr").value_or(0.0);
     return true;
   });
+  for (auto& g : sigma) g.title = "eq. (7), sphere R − h: " + g.title;
+  auto core = grouped(c, "fluid.s_ff", [](const JobRecord& j, double& x, double& y, double& e) {
+    auto r = j.number("droplet_radius_h");
+    auto v = j.scalar("surface_tension_core");
+    if (!r || !v || !std::isfinite(*v)) return false;
+    x = *r, y = *v, e = j.scalar("surface_tension_core_stderr").value_or(0.0);
+    return true;
+  });
+  for (std::size_t k = 0; k < core.size(); ++k) {
+    core[k].title = "core, sphere R − core_depth: " + core[k].title;
+    core[k].color = series_color(sigma.size() + k);
+    sigma.push_back(std::move(core[k]));
+  }
   auto p0 = grouped(c, "fluid.s_ff", [](const JobRecord& j, double& x, double& y, double& e) {
     auto r = j.number("droplet_radius_h");
     auto v = j.scalar("virial_pressure");
@@ -450,9 +469,9 @@ std::optional<Section> contact_angle_section(const CampaignData& c, const std::v
       "and their spread are in the table, error bars are ± one standard error where the run stores one. "
       "Inclined-wall jobs give their static angle, measured before gravity acts, so the jobs of one wall and "
       "drop differ only in Bo and α there: the table shows each such set-up once, with the number of jobs. "
-      "The column settled says whether the drop had stopped changing shape by then (height drift at most "
-      "settle.tolerance over settle.window: by default 1% over 100 time units from physics version 4, over 30 "
-      "before); unsettled angles are plotted but not averaged into the scaling table. For a sessile drop "
+      "The column settled says whether the drop had stopped changing shape by then (drift of its height, "
+      "and from physics version 7 of its base radius, at most settle.tolerance over settle.window: by default "
+      "1% over 100 time units from physics version 4, over 30 before); unsettled angles are plotted but not averaged into the scaling table. For a sessile drop "
       "(physics version 6: settled under gravity, then measured undamped) it says whether the drop settled "
       "by settle.max_time and then stopped at rest (stop_reason stationary) before its angle was averaged; "
       "the mean per system leaves out the drops that did not settle. "

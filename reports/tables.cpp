@@ -301,7 +301,8 @@ Table results_table(const CampaignData& c) {
 }
 
 namespace {
-// "yes" / "no (height drift 4.8%)" for a drop on an inclined wall (empty without a static drift).
+// "yes" / "no (drift 4.8%)" for a drop on an inclined wall (empty without a static drift; the drift
+// of its settle_columns: height, and from physics version 7 base radius).
 // A sessile drop (physics version 6: settled under gravity, then measured undamped until
 // stationary): "yes" once it settled and stopped at rest, else what it lacked; a sweep's levels
 // are timed, not checked for rest.
@@ -320,7 +321,7 @@ Cell settled_cell(const JobRecord& j) {
   if (!drift) return Cell{std::string()};
   if (*drift <= kSettledHeightDrift) return Cell{std::string("yes")};
   char buf[64];
-  std::snprintf(buf, sizeof buf, "no (height drift %.1f%%)", 100.0 * *drift);
+  std::snprintf(buf, sizeof buf, "no (drift %.1f%%)", 100.0 * *drift);
   return Cell{std::string(buf)};
 }
 }  // namespace
@@ -438,13 +439,16 @@ Table surface_tension_table(const CampaignData& c) {
                "virial_pressure_stderr",
                "surface_tension",
                "surface_tension_stderr",
+               "surface_tension_core",
+               "surface_tension_core_stderr",
                "wall_seconds"};
   for (const auto& j : c.jobs) {
     if (j.scene != "zero_gravity_droplet") continue;
     t.add_row({j.id, j.state, number_cell(j.number("droplet_radius_h")), number_cell(j.number("fluid.s_ff")),
                number_cell(j.scalar("droplet_radius")), number_cell(j.scalar("virial_pressure")),
                number_cell(j.scalar("virial_pressure_stderr")), number_cell(j.scalar("surface_tension")),
-               number_cell(j.scalar("surface_tension_stderr")),
+               number_cell(j.scalar("surface_tension_stderr")), number_cell(j.scalar("surface_tension_core")),
+               number_cell(j.scalar("surface_tension_core_stderr")),
                number_cell(j.wall_seconds > 0 ? std::optional(j.wall_seconds) : std::nullopt)});
   }
   return t;

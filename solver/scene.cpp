@@ -28,9 +28,10 @@ std::vector<ParamDecl> common_parameters() {
                 "are measured candidates (none flows)"),
       D::real("fluid.cohesion_strength", 0.01, 0.0, 10.0,
               "kernel_difference: K of phi = -(s/s_ref) K (psi - W); density_difference: kappa"),
-      D::real("fluid.far_attraction", 0.00097, 0.0, 10.0,
+      D::real("fluid.far_attraction", 0.0022, 0.0, 10.0,
               "long_range: K of the attraction phi = -w K psi_H (poly6 kernel of support fluid.far_range); sets the "
-              "surface tension (sigma proportional to K; 0.00097 from physics version 5, 0.0011 in versions 3-4)"),
+              "surface tension (sigma = 113.7 K on planar films: 0.0022 gives the paper's 0.25, from physics "
+              "version 7; 0.00097 in versions 5-6, sigma 0.110; 0.0011 in versions 3-4)"),
       D::real("fluid.far_range", 2.0, 0.5, 3.0,
               "long_range: support H of the attraction (h); periodic axes must be at least 3 (H + skin)"),
       D::real("fluid.far_repulsion", 10.0, 0.0, 50.0,

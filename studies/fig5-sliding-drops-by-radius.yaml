@@ -2,8 +2,8 @@
 # radius from Bo (gravity_mode: by_radius), so its drops reach R = 5.85 h, where the reduced
 # study's fixed R = 2 h gives far smaller Re at the same Bo. Here at the paper's g, for the two
 # fluid-solid strengths the paper reports Re_max for (302 at theta = 60 deg, s_fs = 0.03; 48 at
-# theta = 25 deg, s_fs = 0.05): Bo 0.5, 1.0, 1.5 give R = 3.3, 4.7 and 5.8 h (sigma = 0.258, the
-# default from physics version 5; 3.2, 4.6 and 5.6 h with version 4's 0.246). 12 drops; at
+# theta = 25 deg, s_fs = 0.05): Bo 0.5, 1.0, 1.5 give R = 3.29, 4.65 and 5.69 h (sigma = 0.2505,
+# the default from physics version 7; 3.3, 4.7 and 5.8 h with versions 5-6's 0.258). 12 drops; at
 # Bo = 1.5 the drop is about 31 600 fluid particles (version 4: 29 400 on 44 400 wall particles):
 # at the ~30 µs per particle-step measured on this machine, ~2 s a step and ~1 day per drop to
 # t = 3000 on one core: a cluster study (fracsph slurm submit); not run yet (its report will

@@ -2,7 +2,8 @@
 # mu = 1, Adami walls, body forces 1e-4 and 1.6e-3 (the issue's acceptance points). The pair
 # force of eq. (3) does not flow at 1e-4; the liquid of physics versions 3-4 (long_range without
 # repulsion, walls of weight s_fs/s_ref) comes within 5% of the parabola at both, and so must the
-# default of version 5 (case long-range, WallFlows tests). Every case names its model's keys.
+# default of version 7 (case long-range, K = 0.0022; versions 5-6: 0.00097; WallFlows tests).
+# Every case names its model's keys.
 #   fracsph run studies/liquid-model-poiseuille.yaml -j 2
 #   fracsph export campaigns/liquid-model-poiseuille --what results --format md
 study: liquid-model-poiseuille
@@ -17,5 +18,5 @@ cases:
   - {name: pairwise-spline, fluid.cohesion: pairwise_spline, fluid.s_ff: 0.05, wall.s_fs: 0.05}
   - {name: long-range-v4, fluid.cohesion: long_range, fluid.far_attraction: 0.0011, fluid.far_repulsion: 0,
      wall.s_fs: 0.05}
-  - {name: long-range, fluid.cohesion: long_range, fluid.far_attraction: 0.00097, fluid.far_repulsion: 10,
+  - {name: long-range, fluid.cohesion: long_range, fluid.far_attraction: 0.0022, fluid.far_repulsion: 10,
      fluid.far_repulsion_wall_weight: 1, wall.s_fs: 0.05}

@@ -22,11 +22,11 @@ std::vector<ParamDecl> drop_on_wall_parameters() {
       D::choice("gravity_mode", "by_g", {"by_g", "by_radius"},
                 "by_g: g from Bo at the given radius; by_radius: radius from Bo at the given g (paper Sec. IV)"),
       D::real("gravity", 1.139e-4, 1e-8, 1.0, "|g| for gravity_mode by_radius (the paper's 0.0001139)"),
-      D::real("fluid.surface_tension", 0.258, 0.01, 10.0,
-              "measured sigma used to turn Bo into g (zero-gravity drops of the long_range liquid of physics version "
-              "5: 0.2564 at R = 3 h, 0.2606 at R = 4 h; of versions 3-4: 0.229 and 0.263, set to 0.246; the pairwise "
-              "force of eq. 3 at s_ff = 0.05: 0.21); all by eq. (6)-(7), whose sphere R - h still holds the long_range "
-              "liquid's surface zone: its planar sigma (liquid_slab) is 0.110"),
+      D::real("fluid.surface_tension", 0.2505, 0.01, 10.0,
+              "measured sigma used to turn Bo into g and v into Ca: the default liquid's sigma on a planar film "
+              "(liquid_slab, Kirkwood-Buff; physics version 7, fluid.far_attraction 0.0022; "
+              "reports/calibration-surface-tension). Versions 5-6 held 0.258 from eq. (6)-(7), whose sphere R - h "
+              "still holds the long_range liquid's surface zone, for a liquid whose planar sigma was 0.110"),
       D::real("wall.s_fs", 0.03, 0.0, 1.0,
               "fluid-solid strength s_fs: of the pairwise force, eq. (3), or (long_range) the wall weight "
               "s_fs / fluid.far_wall_s_ref"),
@@ -564,7 +564,11 @@ void drop_on_wall_schedule(const Params& prm, SimulationState& s, double gravity
   for (int k = 0; k < 3; ++k) s.model.gravity[k] = gravity * ramp * direction[k];
 }
 
-void drop_on_wall_settle_results(const Params& prm, const SimulationState& s, RunResult& out, GravityOnset onset) {
+void drop_on_wall_settle_results(const Params& prm, const SimulationState& s, RunResult& out,
+                                 const std::vector<std::string>& columns, GravityOnset onset) {
+  std::string names;
+  for (const auto& c : columns) names += (names.empty() ? "" : ", ") + c;
+  out.texts["settle_columns"] = names;
   const auto settle = drop_on_wall_settle_time(s);
   const double window = prm.real("settle.window"), tol = prm.real("settle.tolerance");
   const bool after = onset == GravityOnset::after_settling;
@@ -580,7 +584,7 @@ void drop_on_wall_settle_results(const Params& prm, const SimulationState& s, Ru
   out.scalars["settle_time"] = *settle;
   out.scalars["settled"] = settled ? 1.0 : 0.0;
   if (drift >= 0.0) out.scalars["settle_height_drift"] = drift;
-  const std::string what = onset == GravityOnset::during_setup ? "drift of height and base radius" : "height drift";
+  const std::string what = "drift of " + names;
   const std::string measured = drift >= 0.0 ? what + " " + g3(drift) + " over the last " + g3(window)
                                             : what + " not measurable (fewer than 3 samples in the window)";
   out.texts["settle_reason"] =

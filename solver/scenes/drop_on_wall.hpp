@@ -115,9 +115,10 @@ std::vector<ParamError> drop_on_wall_check(const Params& prm, double periodic_le
 // beyond; a fracture's upper wall is not counted) and its method.
 void drop_on_wall_wall_results(const SimulationState& s, RunResult& out);
 // The result fields of settling: settle_time, settled (0/1), settle_height_drift (the drift at
-// the settle time: under during_setup, sessile_droplet's, the larger of its height's and base
-// radius's) and the text settle_reason.
+// the settle time: the largest of the settle COLUMNS', drop_on_wall_drift), the texts
+// settle_reason and settle_columns (COLUMNS, comma-separated).
 void drop_on_wall_settle_results(const Params& prm, const SimulationState& s, RunResult& out,
+                                 const std::vector<std::string>& columns,
                                  GravityOnset onset = GravityOnset::after_settling);
 
 }  // namespace fracsph::solver

@@ -70,9 +70,9 @@ class Fracture final : public InclinedWall {
     build_inclined(prm, s, &upper);
   }
 
-  void update_schedules(const Params& prm, SimulationState& s) const override {
-    // A bridge's height is the gap: it settles by its wetted area on each wall as well.
-    schedule(prm, s, {"droplet_height", "wetted_area_lower", "wetted_area_upper"});
+  // A bridge's height is the gap: it settles by its wetted area on each wall as well.
+  [[nodiscard]] std::vector<std::string> settle_columns() const override {
+    return {"droplet_height", "wetted_area_lower", "wetted_area_upper"};
   }
 
   std::vector<std::string> sample_columns() const override {

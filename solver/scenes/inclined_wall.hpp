@@ -63,9 +63,15 @@ class InclinedWall : public Scene {
 
   std::vector<ParamError> check(const Params& prm) const override { return drop_on_wall_check(prm, wall_length(prm)); }
 
-  void update_schedules(const Params& prm, SimulationState& s) const override { schedule(prm, s, {"droplet_height"}); }
+  void update_schedules(const Params& prm, SimulationState& s) const override { schedule(prm, s, settle_columns()); }
 
  protected:
+  // The samples by which the drop settles. A drop on a wall: its height and its base radius
+  // (physics version 7, as sessile_droplet from version 6): by its height alone, an R = 4 h drop at
+  // s_fs 0.03 passed the settle rule at t = 251 as an unspread sphere (static θ 160.8°,
+  // reports/convergence-sliding-resolution on version 6).
+  [[nodiscard]] virtual std::vector<std::string> settle_columns() const { return {"droplet_height", "base_radius"}; }
+
   // The drop on the periodic wall, with a second wall above it if UPPER is given (fracture).
   void build_inclined(const Params& prm, SimulationState& s, const UpperWall* upper) const {
     const double r = drop_radius_for(prm), len = wall_length(prm);
@@ -119,7 +125,8 @@ class InclinedWall : public Scene {
             "contact_angle_front_deg",
             "contact_angle_rear_deg",
             "below_wall",
-            "film_fraction"};
+            "film_fraction",
+            "base_radius"};
   }
 
   void sample(const Params& prm, const SimulationState& s, std::vector<double>& row) const override {
@@ -138,9 +145,10 @@ class InclinedWall : public Scene {
     for (std::size_t i = 0; i < xs.size(); ++i)
       if (xs[i] < centre - d.base_radius - 2.0 && p.z[i] < surface + 1.0) ++film;
     const double g = std::sqrt(s.model.gravity[0] * s.model.gravity[0] + s.model.gravity[2] * s.model.gravity[2]);
-    row.insert(row.end(), {s.model.s_fs, g, front, centre, rear, d.height, front - rear, d.contact_angle_cap,
-                           d.contact_angle_fit, edges.front, edges.rear, static_cast<double>(d.below_wall),
-                           xs.empty() ? 0.0 : static_cast<double>(film) / static_cast<double>(xs.size())});
+    row.insert(row.end(),
+               {s.model.s_fs, g, front, centre, rear, d.height, front - rear, d.contact_angle_cap, d.contact_angle_fit,
+                edges.front, edges.rear, static_cast<double>(d.below_wall),
+                xs.empty() ? 0.0 : static_cast<double>(film) / static_cast<double>(xs.size()), d.base_radius});
   }
 
   std::optional<std::string> stop_reason(const Params& prm, const SimulationState& s) const override {
@@ -171,7 +179,7 @@ class InclinedWall : public Scene {
   }
   bool setup_done(const Params&, const SimulationState& s) const override { return drop_on_wall_setup_done(s); }
   void finish_setup(const Params& prm, const SimulationState& s, RunResult& out) const override {
-    settle_and_static_angle(prm, s, out);
+    settle_and_static_angle(prm, s, out, settle_columns());
     out.scalars["droplet_radius"] = drop_radius_for(prm);
     out.scalars["s_fs"] = prm.real("wall.s_fs");
   }
@@ -225,7 +233,7 @@ class InclinedWall : public Scene {
     out.scalars["droplet_radius"] = drop_radius_for(prm);
     out.scalars["s_fs"] = prm.real("wall.s_fs");
     out.scalars["inclination_deg"] = prm.real("inclination_deg");
-    settle_and_static_angle(prm, s, out);
+    settle_and_static_angle(prm, s, out, settle_columns());
     // Shape at the end (the moving drop).
     out.scalars["droplet_height"] = window_mean(s.series, "droplet_height", s.time - window, s.time);
     out.scalars["base_length"] = window_mean(s.series, "base_length", s.time - window, s.time);
@@ -249,8 +257,9 @@ class InclinedWall : public Scene {
  protected:
   // Settling (settle_time, settled, static_height_drift: the drift over settle.window before
   // gravity) and the static contact angle over that same window, before gravity came on.
-  static void settle_and_static_angle(const Params& prm, const SimulationState& s, RunResult& out) {
-    drop_on_wall_settle_results(prm, s, out);
+  static void settle_and_static_angle(const Params& prm, const SimulationState& s, RunResult& out,
+                                      const std::vector<std::string>& columns) {
+    drop_on_wall_settle_results(prm, s, out, columns);
     drop_on_wall_wall_results(s, out);
     if (out.scalars.count("settle_height_drift"))
       out.scalars["static_height_drift"] = out.scalars["settle_height_drift"];

@@ -127,8 +127,7 @@ class SessileDroplet final : public Scene {
     out.scalars["droplet_radius"] = drop_radius_for(prm);
     out.scalars["s_fs"] = prm.real("wall.s_fs");
     if (std::isfinite(from)) out.scalars["measure_from_time"] = from;
-    drop_on_wall_settle_results(prm, s, out, kOnset);
-    out.texts["settle_columns"] = "droplet_height, base_radius";
+    drop_on_wall_settle_results(prm, s, out, kSizeColumns, kOnset);
     drop_on_wall_wall_results(s, out);
     const DropShape now = sessile_drop_shape(s.particles, s.particles.x, s.scene_state.at("wall_surface"), s.time_step.spacing);
     out.scalars["fluid_below_wall"] = static_cast<double>(now.below_wall);

@@ -6,13 +6,13 @@
 // stress equals the normal one). σ is intensive: a thinner film in a smaller cell must give the
 // σ of the reference film.
 //
-// The reference (the default liquid of physics version 6, measured 2026-12-23 with `fracsph
-// simulate`, one thread, 473 s): a 9.13 h film in a 4.71 h cell (box_h 4.8), 7936 particles,
-// t = 300, window t = 200–300: σ = 0.10995 ± 0.00001. This is
-// less than half the σ = 0.258 that fluid.surface_tension holds, which eq. (6)–(7) gave with the
-// sphere R − h: with the attraction's range H = 2 h that sphere still holds the surface zone's
-// tangential stress (docs/liquid-model.md, "Surface tension"; the paper's σ = 0.25 is
-// tests/physics_long/test_surface_tension.cpp, disabled).
+// The reference (the default liquid of physics version 7, K = fluid.far_attraction 0.0022): a
+// 9.13 h film in a 4.71 h cell (box_h 4.8), 7936 particles, t = 300, window t = 200–300:
+// σ = 0.25048 ± 0.00008 (reports/calibration-surface-tension, its K = 0.0022 job, 385 s; every
+// key of that job is version 7's default). This is the σ fluid.surface_tension holds from
+// version 7 (0.2505). Versions 5–6 (K = 0.00097) gave 0.10995 here, less than half the 0.258
+// they held from eq. (6)–(7), whose sphere R − h still holds the surface zone's tangential
+// stress (docs/liquid-model.md, "Surface tension").
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,18 +23,23 @@
 using namespace fracsph::solver;
 
 namespace {
-constexpr double kReferenceSigma = 0.10995;
+constexpr double kReferenceSigma = 0.25048;
+// The attraction's mean-field pressure on the bulk, K ρ₀²/2 (≈ 1.69 at K = 0.0022): what a
+// missing or wrongly signed attraction or repulsion term would leave in the core's stresses.
+constexpr double kAttractionPressure = 0.0022 * 39.2 * 39.2 / 2.0;
 }  // namespace
 
 // An 8 h film in the smallest cell the attraction's range allows (box_h 4.4: 4.42 h built; 6075
-// particles), to t = 160 (the set-up's damping ends at 100). Measured 2026-12-23 (177 s beside
-// other runs): σ = 0.11177 ± 0.00003 (+1.7%: the film is younger, and σ still falls by ~1% over
-// the reference's t = 100–300), p_N(core) = −0.00035, p_T(core) = +0.00017. Tolerances: the core's
-// static stresses within 0.002 of zero and of each other. That catches a force term missing from
-// the measure or given the wrong sign (the attraction alone would put −K n²/2 ≈ −0.75 on the bulk,
-// the SPH pressure +0.8 in versions 3–4: ~0.1 or more), not a core that reaches into the surface
-// zone (a 7 h film, whose core is 1.07 h thick, gives p_T − p_N = 0.0008). σ within 3% of the
-// reference.
+// particles), to t = 160 (the set-up's damping ends at 100). Measured 2026-12-24 on version 7
+// (170 s): σ = 0.25483 ± 0.00004 (+1.7%: the film is younger, and σ still falls by ~1% over the
+// reference's t = 100–300; version 6: 0.11177 against 0.10995, +1.7% too), p_N(core) = −0.00118,
+// p_T(core) = +0.00202. Tolerances: the core's static stresses within 0.27% of K ρ₀²/2 (0.0046)
+// of zero and of each other. That catches a force term missing from the measure or given the
+// wrong sign (the attraction alone would put −K ρ₀²/2 ≈ −1.7 on the bulk), not a core that
+// reaches into the surface zone. The tolerance scales with K because the cores' anisotropy does:
+// p_T − p_N = 0.0003, 0.0010, 0.0023, 0.0040 in the 9.13 h films at K = 0.00097, 0.0016, 0.0022,
+// 0.0028 (reports/calibration-surface-tension); at version 6's K it was 0.002 (a 7 h film, whose
+// core is 1.07 h thick, gave 0.0008 there). σ within 3% of the reference.
 TEST(SurfaceTension, PlanarFilmHasAPressureFreeIsotropicCoreAndTheReferenceSigma) {
   const SceneSpec spec{"liquid_slab", {{"box_h", 4.4}, {"film_h", 8.0}, {"stop.end_time", 160.0}, {"threads", 1.0}}};
   const RunResult r = run_scene(spec);
@@ -46,8 +51,8 @@ TEST(SurfaceTension, PlanarFilmHasAPressureFreeIsotropicCoreAndTheReferenceSigma
       "core density %.3f, thickness %.3f h (%.0f s)\n",
       sigma, r.scalars.at("surface_tension_stderr"), kReferenceSigma, pn, pt, r.scalars.at("core_density"),
       r.scalars.at("film_thickness"), r.scalars.at("wall_seconds"));
-  EXPECT_NEAR(pn, 0.0, 0.002);
-  EXPECT_NEAR(pt - pn, 0.0, 0.002);
+  EXPECT_NEAR(pn, 0.0, 0.0027 * kAttractionPressure);
+  EXPECT_NEAR(pt - pn, 0.0, 0.0027 * kAttractionPressure);
   EXPECT_NEAR(sigma, kReferenceSigma, 0.03 * kReferenceSigma);
   // The film keeps its volume: its thickness from the core's density is the lattice's.
   EXPECT_NEAR(r.scalars.at("film_thickness"), r.scalars.at("film_thickness_built"), 0.02 * 8.0);

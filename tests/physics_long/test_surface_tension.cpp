@@ -2,7 +2,7 @@
 //  - a planar film (liquid_slab), Kirkwood–Buff: σ from the whole film's virial;
 //  - a zero-gravity drop, Young–Laplace with the pressure of its core only (surface_tension_core:
 //    the virial sphere R − 3 h, beyond the surface zone);
-//  - against the paper's σ = 0.25 (physics.md), disabled: not met.
+//  - against the paper's σ = 0.25 (physics.md): met from physics version 7 (K = 0.0022).
 // σ is intensive, and Laplace's law holds for any liquid: the film's σ must not depend on its
 // thickness or cell, and the drop's core pressure must be 2σ/R with the film's σ. The 10% for
 // the drop is a judgement, not a derived bound: R = 5 h against an interface about 3 h thick
@@ -30,10 +30,12 @@ double film_sigma(double cell_h, double film_h, double end_time) {
 }
 }  // namespace
 
-// Measured 2026-12-23 (physics version 6, one thread beside other runs): 0.10995 (9.13 h film,
-// 4.71 h cell (box_h 4.8), 7936 particles, 473 s) and 0.11180 (12.07 h film, 6.48 h cell (box_h 6.5), 19 844 particles,
-// 1093 s): +1.7%. Within 3%, the tolerance of the CI test (σ still falls by ~1% over t = 100–300
-// as the disordered film ages, and each film has its own disorder).
+// Measured 2026-12-23 (physics version 6, K = 0.00097, one thread beside other runs): 0.10995
+// (9.13 h film, 4.71 h cell (box_h 4.8), 7936 particles, 473 s) and 0.11180 (12.07 h film, 6.48 h
+// cell (box_h 6.5), 19 844 particles, 1093 s): +1.7%. Within 3%, the tolerance of the CI test (σ
+// still falls by ~1% over t = 100–300 as the disordered film ages, and each film has its own
+// disorder). Version 7 (K = 0.0022): the 9.13 h film gives 0.25048 (the calibration campaign); the
+// 12 h film has not been run on it.
 TEST(SurfaceTension, PlanarFilmIndependentOfThicknessAndCell) {
   const double thin = film_sigma(4.8, 9.0, 300.0), thick = film_sigma(6.5, 12.0, 300.0);
   EXPECT_NEAR(thick, thin, 0.03 * thin);
@@ -41,7 +43,7 @@ TEST(SurfaceTension, PlanarFilmIndependentOfThicknessAndCell) {
 
 // Measured 2026-12-23 (physics version 6): R = 5 h to t = 250 (664 s), surface_tension_core
 // 0.1157 ± 0.0002 (P_core 0.04648 over the sphere of 1.98 h) against the film's 0.10995: +5.3%;
-// eq. (6)–(7)'s sphere R − h gives 0.2333 on the same run.
+// eq. (6)–(7)'s sphere R − h gives 0.2333 on the same run. Not yet run on version 7.
 TEST(SurfaceTension, DropCoreObeysYoungLaplaceWithTheFilmSigma) {
   const double sigma = film_sigma(4.8, 9.0, 300.0);
   const RunResult r =
@@ -55,11 +57,10 @@ TEST(SurfaceTension, DropCoreObeysYoungLaplaceWithTheFilmSigma) {
   EXPECT_NEAR(core, sigma, 0.1 * sigma);
 }
 
-// Disabled: not met. physics.md's σ = 0.25 (the paper's Fig. 2) is what fluid.surface_tension
-// (0.258) assumes and what the eq. (6)–(7) estimator gives (tests/physics_long/test_young_laplace.cpp),
-// but the film's σ is 0.10995 (9.13 h film, 4.71 h cell, physics version 6): −56%. σ ∝ K: at
-// fluid.far_attraction 0.0024 the same film gives 0.2714 (484 s), so K ≈ 0.0022 would meet it;
-// that is a recalibration with a physics-version bump (every contact angle and Bond number moves).
-TEST(SurfaceTension, DISABLED_PlanarFilmSigmaIsThePapersWithinTenPercent) {
+// physics.md's σ = 0.25 (the paper's Fig. 2). Physics version 7 recalibrated K to 0.0022 by this
+// film: 0.25048 ± 0.00008 (9.13 h film, 4.71 h cell; the calibration campaign's K = 0.0022 job,
+// every key of which is version 7's default, 385 s). Versions 5–6 (K = 0.00097): 0.10995, −56%
+// (the test was disabled then).
+TEST(SurfaceTension, PlanarFilmSigmaIsThePapersWithinTenPercent) {
   EXPECT_NEAR(film_sigma(4.8, 9.0, 300.0), 0.25, 0.025);
 }

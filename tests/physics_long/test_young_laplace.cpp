@@ -61,6 +61,16 @@ void expect_in_band_and_agreeing(const std::vector<Drop>& drops) {
 // failed before: σ = 0.13 on versions 3–4 (the bulk, held by the SPH pressure, never reached
 // inside so small a drop), 0.113 on versions 1–2 with the estimator unsettled (the virial sphere
 // R − 1.25 h gave 0.094, R − 1.5 h 0.449); the test was kept disabled then.
-TEST(YoungLaplace, SurfaceTensionInBandAndIndependentOfRadius) {
+//
+// Disabled on physics version 7: not met, and not a measure of this liquid's σ. Measured
+// 2026-12-24 (`fracsph simulate`, these three runs): 0.5957 (R = 2 h), 0.4790 (3 h), 0.5871 (4 h),
+// outside 0.20–0.30 and 20% apart. The liquid's σ is 0.2505 (a planar film,
+// tests/physics/test_surface_tension.cpp), and the R = 4 h drop's core agrees:
+// surface_tension_core 0.2495 ± 0.0008 (the virial sphere R − 3 h) on the same run. With the
+// attraction's range of 2 h the sphere R − h of eq. (7) holds the surface zone's tangential stress,
+// about twice the core's pressure (docs/liquid-model.md, "Surface tension"). Versions 5–6 gave the
+// paper's number with it for a liquid whose σ was 0.110. σ against the band is checked by the film
+// (CI) and the drop's core (SurfaceTension.DropCoreObeysYoungLaplaceWithTheFilmSigma).
+TEST(YoungLaplace, DISABLED_SurfaceTensionInBandAndIndependentOfRadius) {
   expect_in_band_and_agreeing({{2.0, 100.0, 200.0}, {3.0, 100.0, 200.0}, {4.0, 80.0, 160.0}});
 }

@@ -676,7 +676,7 @@ TEST(Report, BuildsFromARealCampaignWithOneMarkerPerDoneJob) {
   EXPECT_EQ(svg_markers(svg), 3 + 1);
   EXPECT_EQ(svg_series(svg), 2);
   // σ with error bars from its stored standard error, the paper's 0.25 dashed, σ and R/h >= 0.
-  EXPECT_GT(svg_paths(svg_group(svg, "s_ff = 0.05")), 0);
+  EXPECT_GT(svg_paths(svg_group(svg, "eq. (7), sphere R − h: s_ff = 0.05")), 0);
   EXPECT_NE(svg_group(svg, "paper: σ = 0.25").find("stroke-dasharray"), std::string::npos);
   const auto ticks = svg_tick_values(svg);
   ASSERT_FALSE(ticks.empty());
@@ -990,4 +990,37 @@ TEST(Report, FilmSurfaceTensionSectionFitsSigmaProportionalToKAndGivesTheKOfTheP
   EXPECT_NE(md.find("## Surface tension of planar films"), std::string::npos) << md;
   EXPECT_NE(md.find("over the 2 films: σ = 106 K, so K = 0.00235849 gives σ = 0.25"), std::string::npos) << md;
   EXPECT_TRUE(std::filesystem::exists(dir / "report" / "film_surface_tension.svg"));
+}
+
+TEST(Report, Fig2ShowsTheCoresSurfaceTensionBesideTheEquationSevenEstimator) {
+  // Three zero-gravity drops; the two that have a core (R − core_depth ≥ h/2) store
+  // surface_tension_core. The plot gets one series per estimator, the core's with one marker per
+  // drop that has it (and the key sample), and the table its own column.
+  const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "fig2-core");
+  std::ofstream(dir / "study.yaml")
+      << "study: fig2-core\nscene: zero_gravity_droplet\ngrid:\n  droplet_radius_h: [2, 4, 5]\n";
+  const auto study = campaign::load_study((dir / "study.yaml").string());
+  campaign::Store store((dir / "campaign.db").string());
+  store.add_study_version(study);
+  store.insert_jobs(study);
+  while (auto claim = store.claim_next(60)) {
+    const double r = store.job(claim->id)->params.at("droplet_radius_h").get<double>();
+    nlohmann::json result = {{"status", "ok"},          {"code_version", "synthetic"},    {"dt_limit", "sound_speed"},
+                             {"surface_tension", 0.55}, {"surface_tension_stderr", 1e-3}, {"virial_pressure", 1.1 / r},
+                             {"droplet_radius", r}};
+    if (r > 3.0) {
+      result["surface_tension_core"] = 0.2468;
+      result["surface_tension_core_stderr"] = 2e-4;
+    }
+    EXPECT_TRUE(store.ingest(claim->id, {{"token", claim->token}, {"result", result}, {"wall_seconds", r}}, 1));
+  }
+  const auto out = fracsph::testing::run_fracsph("report " + dir.string());
+  ASSERT_EQ(out.code, 0) << out.output;
+  const auto svg = slurp(dir / "report" / "fig2_surface_tension.svg");
+  EXPECT_EQ(svg_series(svg), 3);  // eq. (7), core, the paper's line
+  EXPECT_EQ(svg_markers(svg_group(svg, "core, sphere R − core_depth: s_ff = 0.05")), 2 + 1);
+  EXPECT_EQ(svg_markers(svg_group(svg, "eq. (7), sphere R − h: s_ff = 0.05")), 3 + 1);
+  const auto md = slurp(dir / "report" / "report.md");
+  EXPECT_NE(md.find("| σ core | σ core s.e. |"), std::string::npos) << md;
+  EXPECT_NE(md.find("0.2468"), std::string::npos) << md;
 }

@@ -158,6 +158,38 @@ TEST(Settle, SessileDropSettlesAndStopsOnlyWhenItsBaseRadiusStopsDriftingToo) {
   }
 }
 
+TEST(Settle, InclinedDropSettlesOnlyWhenItsBaseRadiusStopsDriftingToo) {
+  // Physics version 7: by its height alone an R = 4 h drop at s_fs 0.03 "settled" at t = 251 as an
+  // unspread sphere (static θ 160.8°) and spread under gravity. A base radius that grows by 0.1%
+  // per time unit under a still height keeps gravity off; a still drop settles at the first
+  // sample that closes a window after the set-up.
+  const Scene* scene = find_scene("inclined_wall");
+  ASSERT_NE(scene, nullptr);
+  Params prm;  // defaults: set-up to 150, settle.window 100, settle.tolerance 0.01
+  ASSERT_TRUE(resolve_params(scene_parameters("inclined_wall"), {}, prm).empty());
+  const TimeSeries creeping = sessile_series(0.0, 1e-3), still = sessile_series(0.0, 0.0);
+  for (const bool moving : {true, false}) {
+    SimulationState s;
+    s.scene_state["volume"] = 1.0;
+    for (int k = 250; k <= 400 && !s.scene_state.count("settle.time"); ++k) {
+      s.series.columns = still.columns;
+      s.series.rows = (moving ? creeping : still).rows;
+      s.series.rows.resize(static_cast<std::size_t>(k + 1));
+      s.step = k;
+      s.time = k;
+      scene->update_schedules(prm, s);
+    }
+    if (moving) {
+      EXPECT_EQ(s.scene_state.count("settle.time"), 0u) << "settled while the base radius grew";
+      EXPECT_GT(s.damping, 0.0) << "undamped while settling";
+      EXPECT_EQ(s.model.gravity[0], 0.0);
+      continue;
+    }
+    ASSERT_EQ(s.scene_state.count("settle.time"), 1u);
+    EXPECT_EQ(s.scene_state.at("settle.time"), 250.0);
+  }
+}
+
 TEST(Settle, MaxTimeBringsGravityAnywayAndRecordsNotSettled) {
   // Tolerance 0: a drop never drifts by exactly nothing; gravity at set-up end + max_time = 1.5.
   const RunResult r = run_scene(small_wall_drop("inclined_wall", 0.0, 0.5, 150.0));

@@ -50,7 +50,7 @@ TEST(Walls, SessileSceneBuildsFootprintAndNoFluidBelowTheWall) {
   EXPECT_GT(r.scalars.at("gravity"), 0.0);
   // Eq. (8): Bo = ρ g V^(2/3) / σ with V = N/ρ.
   const double n = r.scalars.at("n_particles"), v = n / 39.2;
-  EXPECT_NEAR(39.2 * r.scalars.at("gravity") * std::cbrt(v * v) / 0.258, 0.5, 1e-9);  // fluid.surface_tension
+  EXPECT_NEAR(39.2 * r.scalars.at("gravity") * std::cbrt(v * v) / 0.2505, 0.5, 1e-9);  // fluid.surface_tension
 }
 
 TEST(Walls, GravityModeByRadiusDerivesTheRadiusFromBond) {
