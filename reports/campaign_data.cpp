@@ -17,6 +17,12 @@ std::optional<double> JobRecord::scalar(const std::string& name) const {
   return it->second;
 }
 
+std::optional<double> JobRecord::contact_angle() const {
+  for (const char* k : {"static_contact_angle_fit_deg", "static_contact_angle_cap_deg", "contact_angle_deg"})
+    if (auto th = scalar(k); th && std::isfinite(*th)) return th;
+  return std::nullopt;
+}
+
 std::optional<std::string> JobRecord::text(const std::string& name) const {
   auto it = texts.find(name);
   if (it == texts.end()) return std::nullopt;

@@ -200,13 +200,6 @@ Table without_empty_columns(const Table& t) {
   return out;
 }
 
-std::optional<double> contact_angle(const JobRecord& j) {
-  if (auto th = j.scalar("static_contact_angle_fit_deg"); th && std::isfinite(*th)) return th;
-  if (auto th = j.scalar("static_contact_angle_cap_deg"); th && std::isfinite(*th)) return th;
-  if (auto th = j.scalar("contact_angle_deg"); th && std::isfinite(*th)) return th;
-  return std::nullopt;
-}
-
 // The standard error of that angle where the scene stores one (a sessile drop's window average
 // of the estimate it used); an inclined-wall drop's static angle has none.
 std::optional<double> contact_angle_stderr(const JobRecord& j) {
@@ -460,7 +453,7 @@ std::optional<Section> contact_angle_section(const CampaignData& c, const std::v
                                              std::vector<Plot>& plots) {
   Table t = contact_angles_table(c);
   bool any = false;
-  for (const auto& j : c.jobs) any = any || (j.state == "done" && contact_angle(j));
+  for (const auto& j : c.jobs) any = any || (j.state == "done" && j.contact_angle());
   if (t.rows.empty() || !any) return std::nullopt;
   Section s;
   s.title = "Static contact angles (paper Fig. 4)";
@@ -478,7 +471,7 @@ std::optional<Section> contact_angle_section(const CampaignData& c, const std::v
       "Paper: 25° at s_fs = 0.05, 60° at 0.03, 120–140° at 0.001 (dashed).";
   auto series = grouped(c, "droplet_radius_h", [](const JobRecord& j, double& x, double& y, double& e) {
     auto sfs = j.number("wall.s_fs");
-    auto th = contact_angle(j);
+    auto th = j.contact_angle();
     if (!sfs || !th) return false;
     x = *sfs, y = *th, e = contact_angle_stderr(j).value_or(-1.0);
     return true;

@@ -192,9 +192,8 @@ std::vector<ScalingFit> fit_scaling_law(const CampaignData& c) {
         ++fit.static_contact_angle_unsettled;
         continue;
       }
-      auto th = j.scalar("static_contact_angle_fit_deg");
-      if (!th || !std::isfinite(*th)) th = j.scalar("contact_angle_deg");
-      if (!th || !std::isfinite(*th)) continue;
+      const auto th = j.contact_angle();
+      if (!th) continue;
       sum += *th;
       sum2 += *th * *th;
       ++n;

@@ -333,10 +333,12 @@ Table contact_angles_table(const CampaignData& c) {
                "fit_deg", "cap_deg", "spread_deg", "settled"};
   for (const auto& j : c.jobs) {
     if (!j.number("wall.s_fs")) continue;
-    const bool inclined = j.scalar("static_contact_angle_fit_deg").has_value();
+    // A drop on an inclined wall stores its static angle (either estimate may be missing: the hull
+    // fit is NaN over the window when it never found the wall's edge).
+    const bool inclined = j.scalar("static_contact_angle_fit_deg") || j.scalar("static_contact_angle_cap_deg");
     auto fit = j.scalar(inclined ? "static_contact_angle_fit_deg" : "contact_angle_fit_deg");
     auto cap = j.scalar(inclined ? "static_contact_angle_cap_deg" : "contact_angle_cap_deg");
-    std::optional<double> theta = inclined ? (fit && std::isfinite(*fit) ? fit : cap) : j.scalar("contact_angle_deg");
+    const std::optional<double> theta = j.contact_angle();
     std::optional<double> spread = j.scalar("contact_angle_spread_deg");
     if (!spread && fit && cap && std::isfinite(*fit) && std::isfinite(*cap)) spread = std::abs(*fit - *cap);
     t.add_row({j.id, j.state, number_cell(j.number("wall.s_fs")), number_cell(j.number("droplet_radius_h")),
@@ -351,9 +353,7 @@ namespace {
 std::optional<double> wenzel_angle(const JobRecord& j) {
   const auto a = j.scalar("static_contact_angle_advancing_deg"), r = j.scalar("static_contact_angle_receding_deg");
   if (a && r && std::isfinite(*a) && std::isfinite(*r)) return 0.5 * (*a + *r);
-  for (const char* k : {"static_contact_angle_fit_deg", "contact_angle_deg"})
-    if (auto v = j.scalar(k); v && std::isfinite(*v)) return v;
-  return std::nullopt;
+  return j.contact_angle();
 }
 // The standard error of the drop's window mean of θ (from its samples; consecutive samples are
 // correlated, so a lower bound).

@@ -58,10 +58,12 @@ TEST(StiffExtreme, EveryCaseGetsItsVerdict) {
 // paper's σ): not met. Measured 2026-12-24 (34 s): 405 of the 515 particles lie deeper than a
 // quarter spacing into the wall's top layer (fluid_in_wall 405; status ok). The wall's attraction
 // (weight w = s_fs/s_ref = 1.74) grows with K, the SPH wall pressure that kept the film out of the
-// layer does not. Counting the wall in the many-body repulsion with the attraction's weight
-// (fluid.far_repulsion_wall_weight 1.74 instead of 1) leaves 2 particles in the wall: not 0
-// either. s_fs ≤ 0.05 (w ≤ 0.87, Fig. 4's range) is not affected: a sessile drop at s_fs 0.05,
-// R = 2 h, to t = 500 has fluid_in_wall 0.
+// layer does not. The film is held only marginally at any K (this case, 2026-12-24): K = 0.00097
+// (versions 5–6) none in the wall; 0.0013 and 0.0016 a particle passes through the whole wall at
+// t ≈ 72 (unstable, as on versions 2–4); 0.0019 114 in the wall; 0.0022 405. Counting the wall in
+// the many-body repulsion with the attraction's weight (fluid.far_repulsion_wall_weight 1.74
+// instead of 1) leaves 2 in the wall at K = 0.0022: not 0 either. s_fs ≤ 0.05 (w ≤ 0.87, Fig. 4's
+// range) is not affected: a sessile drop at s_fs 0.05, R = 2 h, to t = 500 has fluid_in_wall 0.
 TEST(StiffExtreme, DISABLED_FullyWettingWallHoldsItsFilm) {
   const auto dir = fracsph::testing::scratch_dir("fracsph_stiff", "wetting");
   const auto run = fracsph::testing::run_fracsph("simulate " + std::string(FRACSPH_SOURCE_DIR) +

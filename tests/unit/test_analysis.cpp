@@ -1024,3 +1024,36 @@ TEST(Report, Fig2ShowsTheCoresSurfaceTensionBesideTheEquationSevenEstimator) {
   EXPECT_NE(md.find("| σ core | σ core s.e. |"), std::string::npos) << md;
   EXPECT_NE(md.find("0.2468"), std::string::npos) << md;
 }
+
+TEST(Report, InclinedDropWithoutAHullFitShowsItsCapAngle) {
+  // The quick demo on physics version 7: a small drop at s_fs 0.04 whose hull fit never found the
+  // wall's edge over its settle window stores only static_contact_angle_cap_deg (NaN is not
+  // written). Its static θ is the cap's, in the contact-angle table and in the scaling table.
+  const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "cap-only");
+  std::ofstream(dir / "study.yaml") << "study: cap-only\nscene: inclined_wall\nshare_setup: false\nfit: {law: ca_vs_bo_sin_alpha, "
+                                       "group_by: wall.s_fs}\ngrid:\n  wall.s_fs: [0.02, 0.04]\n  bond: [0.5, 1]\n";
+  const auto study = campaign::load_study((dir / "study.yaml").string());
+  campaign::Store store((dir / "campaign.db").string());
+  store.add_study_version(study);
+  store.insert_jobs(study);
+  while (auto claim = store.claim_next(60)) {
+    const auto job = store.job(claim->id);
+    const bool wetting = job->params.at("wall.s_fs").get<double>() > 0.03;
+    const double bo = job->params.at("bond").get<double>();
+    nlohmann::json result = {{"status", "ok"},      {"code_version", "synthetic"}, {"dt_limit", "sound_speed"},
+                             {"settled", 1.0},      {"static_height_drift", 0.005}, {"bond_sin_alpha", 0.64 * bo},
+                             {"steady", 1.0},       {"capillary_number", 0.01 * bo}, {"static_contact_angle_cap_deg", 43.78}};
+    if (!wetting) result["static_contact_angle_fit_deg"] = 105.84;
+    EXPECT_TRUE(store.ingest(claim->id, {{"token", claim->token}, {"result", result}, {"wall_seconds", 1.0}}, 1));
+  }
+  const auto angles = fracsph::testing::run_fracsph("export " + dir.string() + " --what contact-angles --format csv");
+  ASSERT_EQ(angles.code, 0) << angles.output;
+  // job,state,wall.s_fs,droplet_radius_h,bond,contact_angle_deg,fit_deg,cap_deg,...: θ = the cap's 43.78.
+  EXPECT_NE(angles.output.find(",0.04,2,0.5,43.78,,43.78,"), std::string::npos) << angles.output;
+  EXPECT_NE(angles.output.find(",0.02,2,0.5,105.84,105.84,43.78,"), std::string::npos) << angles.output;
+  const auto fits = fracsph::testing::run_fracsph("fit " + dir.string());
+  ASSERT_EQ(fits.code, 0) << fits.output;
+  const auto out = fracsph::testing::run_fracsph("export " + dir.string() + " --what fits --format csv");
+  ASSERT_EQ(out.code, 0) << out.output;
+  EXPECT_NE(out.output.find("43.78"), std::string::npos) << out.output;
+}
