@@ -1030,8 +1030,9 @@ TEST(Report, InclinedDropWithoutAHullFitShowsItsCapAngle) {
   // wall's edge over its settle window stores only static_contact_angle_cap_deg (NaN is not
   // written). Its static θ is the cap's, in the contact-angle table and in the scaling table.
   const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "cap-only");
-  std::ofstream(dir / "study.yaml") << "study: cap-only\nscene: inclined_wall\nshare_setup: false\nfit: {law: ca_vs_bo_sin_alpha, "
-                                       "group_by: wall.s_fs}\ngrid:\n  wall.s_fs: [0.02, 0.04]\n  bond: [0.5, 1]\n";
+  std::ofstream(dir / "study.yaml")
+      << "study: cap-only\nscene: inclined_wall\nshare_setup: false\nfit: {law: ca_vs_bo_sin_alpha, "
+         "group_by: wall.s_fs}\ngrid:\n  wall.s_fs: [0.02, 0.04]\n  bond: [0.5, 1]\n";
   const auto study = campaign::load_study((dir / "study.yaml").string());
   campaign::Store store((dir / "campaign.db").string());
   store.add_study_version(study);
@@ -1040,9 +1041,10 @@ TEST(Report, InclinedDropWithoutAHullFitShowsItsCapAngle) {
     const auto job = store.job(claim->id);
     const bool wetting = job->params.at("wall.s_fs").get<double>() > 0.03;
     const double bo = job->params.at("bond").get<double>();
-    nlohmann::json result = {{"status", "ok"},      {"code_version", "synthetic"}, {"dt_limit", "sound_speed"},
-                             {"settled", 1.0},      {"static_height_drift", 0.005}, {"bond_sin_alpha", 0.64 * bo},
-                             {"steady", 1.0},       {"capillary_number", 0.01 * bo}, {"static_contact_angle_cap_deg", 43.78}};
+    nlohmann::json result = {
+        {"status", "ok"}, {"code_version", "synthetic"},   {"dt_limit", "sound_speed"},
+        {"settled", 1.0}, {"static_height_drift", 0.005},  {"bond_sin_alpha", 0.64 * bo},
+        {"steady", 1.0},  {"capillary_number", 0.01 * bo}, {"static_contact_angle_cap_deg", 43.78}};
     if (!wetting) result["static_contact_angle_fit_deg"] = 105.84;
     EXPECT_TRUE(store.ingest(claim->id, {{"token", claim->token}, {"result", result}, {"wall_seconds", 1.0}}, 1));
   }
