@@ -18,6 +18,7 @@ std::optional<double> JobRecord::scalar(const std::string& name) const {
 }
 
 std::optional<double> JobRecord::contact_angle() const {
+  if (scalar("bridged").value_or(0.0) == 1.0) return std::nullopt;
   for (const char* k : {"static_contact_angle_fit_deg", "static_contact_angle_cap_deg", "contact_angle_deg"})
     if (auto th = scalar(k); th && std::isfinite(*th)) return th;
   return std::nullopt;

@@ -293,8 +293,8 @@ std::optional<Section> surface_tension_section(const CampaignData& c, std::vecto
       "σ should not depend on the drop radius. Paper: σ = 0.25 at s_ff = 0.05 (dashed); physics.md band "
       "0.20–0.30. With the long_range liquid the sphere R − h still holds the surface zone (about 3 h thick), "
       "whose tangential stress is two to three times the core's pressure, so eq. (7) overstates P₀ about twofold; "
-      "the core's Young–Laplace σ (surface_tension_core: the virial over the sphere R − measure.core_depth, 3 h "
-      "by default, only where that sphere exists) is the liquid's σ, as a planar film measures it (liquid_slab; "
+      "the core's Young–Laplace σ (surface_tension_core: the virial over the sphere R − measure.core_depth, "
+      "only where that sphere exists) is the liquid's σ, as a planar film measures it (liquid_slab; "
       "docs/liquid-model.md, \"Surface tension\").";
   auto sigma = grouped(c, "fluid.s_ff", [](const JobRecord& j, double& x, double& y, double& e) {
     auto r = j.number("droplet_radius_h");
@@ -311,9 +311,10 @@ std::optional<Section> surface_tension_section(const CampaignData& c, std::vecto
     x = *r, y = *v, e = j.scalar("surface_tension_core_stderr").value_or(0.0);
     return true;
   });
+  const std::size_t first_core = sigma.size();
   for (std::size_t k = 0; k < core.size(); ++k) {
     core[k].title = "core, sphere R − core_depth: " + core[k].title;
-    core[k].color = series_color(sigma.size() + k);
+    core[k].color = series_color(first_core + k);
     sigma.push_back(std::move(core[k]));
   }
   auto p0 = grouped(c, "fluid.s_ff", [](const JobRecord& j, double& x, double& y, double& e) {
@@ -335,7 +336,7 @@ std::optional<Section> surface_tension_section(const CampaignData& c, std::vecto
                      "virial pressure P₀", false, false, 0.0, 0.0, p0});
     s.plots.push_back("fig2_virial_pressure");
   }
-  s.tables.push_back(std::move(t));
+  s.tables.push_back(without_empty_columns(t));  // campaigns from before surface_tension_core have none
   return s;
 }
 

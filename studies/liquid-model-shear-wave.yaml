@@ -6,8 +6,8 @@
 # pressure; its cases at the paper's viscosity (mu = 0.03, three decay times: 6-30 min each on one
 # core) show what mu = 1 hides: it oscillates there, as plain SPH at the same background pressure
 # does; the many-body repulsion fluid.far_repulsion (the default from physics version 5, with
-# K = 0.0022 from version 7: case long-range) does not (docs/liquid-model.md). Every case names its model's keys, so the study
-# means the same whatever the default is.
+# K = 0.0022 from version 7: case long-range) does not (docs/liquid-model.md). Every case names
+# its model's keys, so the study means the same whatever the default is.
 #   fracsph run studies/liquid-model-shear-wave.yaml -j 2
 #   fracsph export campaigns/liquid-model-shear-wave --what results --format md
 study: liquid-model-shear-wave
@@ -44,5 +44,5 @@ cases:
   - {name: far-repulsion-k0.0011-paper-viscosity, fluid.cohesion: long_range, fluid.far_attraction: 0.0011,
      fluid.far_repulsion: 10, fluid.far_repulsion_wall_weight: 0, fluid.viscosity: 0.03,
      stop.end_time: 2450}
-  - {name: long-range-paper-viscosity, fluid.cohesion: long_range, fluid.far_attraction: 0.0022, fluid.far_repulsion: 10,
-     fluid.far_repulsion_wall_weight: 1, fluid.viscosity: 0.03, stop.end_time: 2450}
+  - {name: long-range-paper-viscosity, fluid.cohesion: long_range, fluid.far_attraction: 0.0022,
+     fluid.far_repulsion: 10, fluid.far_repulsion_wall_weight: 1, fluid.viscosity: 0.03, stop.end_time: 2450}

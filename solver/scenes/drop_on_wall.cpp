@@ -57,11 +57,13 @@ std::vector<ParamDecl> drop_on_wall_parameters() {
       D::real("ramp.s_fs_time", 100.0, 0.0, 1e6, "s_fs rises linearly from 0 over this time (damped)"),
       D::real("relax.time", 150.0, 0.0, 1e8, "set-up with damping: covers the s_fs ramp"),
       D::real("settle.tolerance", 0.01, 0.0, 1.0,
-              "after set-up, the drop settles (damped) until its height drifts by at most this (relative) over "
-              "settle.window; then gravity comes on (sessile_droplet: the measurement begins, gravity being on "
-              "already, and the base radius must not drift either)"),
+              "after set-up, the drop settles (damped) until each of its settle columns (result settle_columns: "
+              "height and base radius, a bridge's height and wetted areas) drifts by at most this (relative to its "
+              "mean) over settle.window; then gravity comes on (sessile_droplet: the measurement begins, gravity "
+              "being on already)"),
       D::real("settle.window", 100.0, 1.0, 1e6,
-              "time over which the height drift is measured (a least-squares line and the means of its thirds): "
+              "time over which the settle columns' drift is measured (a least-squares line and the means of its "
+              "thirds): "
               "longer than the drop's oscillation, ~160 at R = 2 h, s_fs = 0.01"),
       D::real("settle.damping", 0.02, 0.0, 10.0,
               "damping rate of the settling phase (after relax.time, until settled): v <- v(1 - rate dt); "
@@ -584,7 +586,7 @@ void drop_on_wall_settle_results(const Params& prm, const SimulationState& s, Ru
   out.scalars["settle_time"] = *settle;
   out.scalars["settled"] = settled ? 1.0 : 0.0;
   if (drift >= 0.0) out.scalars["settle_height_drift"] = drift;
-  const std::string what = "drift of " + names;
+  const std::string what = "largest drift of " + names + ":";
   const std::string measured = drift >= 0.0 ? what + " " + g3(drift) + " over the last " + g3(window)
                                             : what + " not measurable (fewer than 3 samples in the window)";
   out.texts["settle_reason"] =

@@ -59,16 +59,25 @@ enum class GravityOnset { after_settling, during_setup };
 // The schedule (issue 13: settled drops before gravity). Set-up: s_fs ramped from 0 over
 // ramp.s_fs_time while velocities are damped until relax.time (under during_setup also gravity
 // ramped over ramp.gravity_time); it ends at drop_on_wall_setup_end. Then the drop settles, damped
-// at settle.damping (physics version 4): until its height (the sample droplet_height, or each of
-// the scene's SETTLE_COLUMNS) drifts by at most settle.tolerance over settle.window
+// at settle.damping (physics version 4): until each of the scene's SETTLE_COLUMNS (samples; before
+// physics version 7 inclined_wall's was droplet_height alone) drifts by at most settle.tolerance
+// over settle.window
 // (drop_on_wall_drift), the window lying after set-up, or until settle.max_time after set-up has
 // passed (then settled = 0). That moment, the settle time, is kept in scene_state (so a restarted
 // run continues bit-identically); under after_settling gravity |g| then rises along `direction`
 // (unit vector) over ramp.gravity_time. Nothing damps after the settle time. The check runs when
 // a sample is new, so the settle time is a sample time.
 void drop_on_wall_schedule(const Params& prm, SimulationState& s, double gravity, const double direction[3],
-                           const std::vector<std::string>& settle_columns = {"droplet_height"},
+                           const std::vector<std::string>& settle_columns,
                            GravityOnset onset = GravityOnset::after_settling);
+
+// The samples by which a drop on one wall settles, and a sessile drop is stationary: its height
+// and its base radius (sessile_droplet from physics version 6, inclined_wall from version 7). By
+// its height alone a drop on a non-wetting wall passes as an unspread sphere: an R = 3.5 h sessile
+// drop at s_fs 0.01 (version 5: its base grew from 1.5 to 2.0 h over the settle window while its
+// height drifted by 0.1%) and an R = 4 h inclined one at s_fs 0.03 (version 6: "settled" at t = 251
+// at θ = 160.8°, reports/convergence-sliding-resolution).
+inline const std::vector<std::string> kDropSizeColumns = {"droplet_height", "base_radius"};
 
 // The drift of each of COLUMNS over [t − window, t], relative to its mean there: the larger of
 // the change along a least-squares line through the samples (|slope| · window) and the spread

@@ -70,11 +70,6 @@ class Fracture final : public InclinedWall {
     build_inclined(prm, s, &upper);
   }
 
-  // A bridge's height is the gap: it settles by its wetted area on each wall as well.
-  [[nodiscard]] std::vector<std::string> settle_columns() const override {
-    return {"droplet_height", "wetted_area_lower", "wetted_area_upper"};
-  }
-
   std::vector<std::string> sample_columns() const override {
     auto c = InclinedWall::sample_columns();
     c.insert(c.end(),
@@ -187,6 +182,13 @@ class Fracture final : public InclinedWall {
         "bridge_meridian_curvature (1/r1, positive for a concave meridian) from a least-squares parabola r = r0 + "
         "(k/2) z^2 through the fluid's edge (the mean radius of the outermost tenth of the particles, plus half a "
         "spacing) in slabs two lattice layers thick, more than h from both wall surfaces, in the final state";
+  }
+
+
+ protected:
+  // A bridge's height is the gap: it settles by its wetted area on each wall as well.
+  [[nodiscard]] std::vector<std::string> settle_columns() const override {
+    return {"droplet_height", "wetted_area_lower", "wetted_area_upper"};
   }
 
  private:

@@ -66,11 +66,9 @@ class InclinedWall : public Scene {
   void update_schedules(const Params& prm, SimulationState& s) const override { schedule(prm, s, settle_columns()); }
 
  protected:
-  // The samples by which the drop settles. A drop on a wall: its height and its base radius
-  // (physics version 7, as sessile_droplet from version 6): by its height alone, an R = 4 h drop at
-  // s_fs 0.03 passed the settle rule at t = 251 as an unspread sphere (static θ 160.8°,
-  // reports/convergence-sliding-resolution on version 6).
-  [[nodiscard]] virtual std::vector<std::string> settle_columns() const { return {"droplet_height", "base_radius"}; }
+  // The samples by which the drop settles: a drop on one wall by its height and its base radius
+  // (kDropSizeColumns, drop_on_wall.hpp; physics version 7: by height alone before).
+  [[nodiscard]] virtual std::vector<std::string> settle_columns() const { return kDropSizeColumns; }
 
   // The drop on the periodic wall, with a second wall above it if UPPER is given (fracture).
   void build_inclined(const Params& prm, SimulationState& s, const UpperWall* upper) const {
@@ -179,7 +177,7 @@ class InclinedWall : public Scene {
   }
   bool setup_done(const Params&, const SimulationState& s) const override { return drop_on_wall_setup_done(s); }
   void finish_setup(const Params& prm, const SimulationState& s, RunResult& out) const override {
-    settle_and_static_angle(prm, s, out, settle_columns());
+    settle_and_static_angle(prm, s, out);
     out.scalars["droplet_radius"] = drop_radius_for(prm);
     out.scalars["s_fs"] = prm.real("wall.s_fs");
   }
@@ -233,7 +231,7 @@ class InclinedWall : public Scene {
     out.scalars["droplet_radius"] = drop_radius_for(prm);
     out.scalars["s_fs"] = prm.real("wall.s_fs");
     out.scalars["inclination_deg"] = prm.real("inclination_deg");
-    settle_and_static_angle(prm, s, out, settle_columns());
+    settle_and_static_angle(prm, s, out);
     // Shape at the end (the moving drop).
     out.scalars["droplet_height"] = window_mean(s.series, "droplet_height", s.time - window, s.time);
     out.scalars["base_length"] = window_mean(s.series, "base_length", s.time - window, s.time);
@@ -257,9 +255,8 @@ class InclinedWall : public Scene {
  protected:
   // Settling (settle_time, settled, static_height_drift: the drift over settle.window before
   // gravity) and the static contact angle over that same window, before gravity came on.
-  static void settle_and_static_angle(const Params& prm, const SimulationState& s, RunResult& out,
-                                      const std::vector<std::string>& columns) {
-    drop_on_wall_settle_results(prm, s, out, columns);
+  void settle_and_static_angle(const Params& prm, const SimulationState& s, RunResult& out) const {
+    drop_on_wall_settle_results(prm, s, out, settle_columns());
     drop_on_wall_wall_results(s, out);
     if (out.scalars.count("settle_height_drift"))
       out.scalars["static_height_drift"] = out.scalars["settle_height_drift"];

@@ -14,10 +14,9 @@ namespace {
 
 const double kDown[3] = {0.0, 0.0, -1.0};
 constexpr GravityOnset kOnset = GravityOnset::during_setup;
-// A drop settles, and is stationary, when neither its height nor its base radius drifts: on a
-// non-wetting wall without gravity, an R = 3.5 h drop sat as a sphere (θ ≈ 170°) whose base grew
-// from 1.5 to 2.0 h over the settle window while its height drifted by 0.1% (version 5, s_fs 0.01).
-const std::vector<std::string> kSizeColumns = {"droplet_height", "base_radius"};
+// A drop settles, and is stationary, when neither its height nor its base radius drifts
+// (kDropSizeColumns, drop_on_wall.hpp).
+const std::vector<std::string>& kSizeColumns = kDropSizeColumns;
 
 class SessileDroplet final : public Scene {
  public:

@@ -1,7 +1,8 @@
 // Drops settle before gravity (issue "A liquid that flows like a liquid", deliverable 5): the
 // static angle of an inclined-wall drop, measured at its settle time before gravity acts, agrees
 // within 3° with a sessile drop of the same R on the same wall at Bo = 0. Both settle by the same
-// rule (height drift ≤ settle.tolerance over settle.window; the sessile drop's base radius too);
+// rule (the drift of height and base radius ≤ settle.tolerance over settle.window: the sessile
+// drop from physics version 6, the inclined one from version 7);
 // the inclined wall is a periodic strip, the sessile wall a footprint, so this also checks that
 // the strip does not change the drop.
 //

@@ -18,15 +18,22 @@
 #include <cmath>
 #include <cstdio>
 
+#include "solver/params.hpp"
+#include "solver/scene.hpp"
 #include "solver/simulation.hpp"
 
 using namespace fracsph::solver;
 
 namespace {
 constexpr double kReferenceSigma = 0.25048;
-// The attraction's mean-field pressure on the bulk, K ρ₀²/2 (≈ 1.69 at K = 0.0022): what a
-// missing or wrongly signed attraction or repulsion term would leave in the core's stresses.
-constexpr double kAttractionPressure = 0.0022 * 39.2 * 39.2 / 2.0;
+// The attraction's mean-field pressure on the bulk, K ρ₀²/2 (≈ 1.69 at the default K = 0.0022):
+// what a missing or wrongly signed attraction or repulsion term would leave in the core's stresses.
+double attraction_pressure() {
+  Params prm;
+  EXPECT_TRUE(resolve_params(scene_parameters("liquid_slab"), {}, prm).empty());
+  const double rho = prm.real("fluid.density");
+  return prm.real("fluid.far_attraction") * rho * rho / 2.0;
+}
 }  // namespace
 
 // An 8 h film in the smallest cell the attraction's range allows (box_h 4.4: 4.42 h built; 6075
@@ -51,8 +58,8 @@ TEST(SurfaceTension, PlanarFilmHasAPressureFreeIsotropicCoreAndTheReferenceSigma
       "core density %.3f, thickness %.3f h (%.0f s)\n",
       sigma, r.scalars.at("surface_tension_stderr"), kReferenceSigma, pn, pt, r.scalars.at("core_density"),
       r.scalars.at("film_thickness"), r.scalars.at("wall_seconds"));
-  EXPECT_NEAR(pn, 0.0, 0.0027 * kAttractionPressure);
-  EXPECT_NEAR(pt - pn, 0.0, 0.0027 * kAttractionPressure);
+  EXPECT_NEAR(pn, 0.0, 0.0027 * attraction_pressure());
+  EXPECT_NEAR(pt - pn, 0.0, 0.0027 * attraction_pressure());
   EXPECT_NEAR(sigma, kReferenceSigma, 0.03 * kReferenceSigma);
   // The film keeps its volume: its thickness from the core's density is the lattice's.
   EXPECT_NEAR(r.scalars.at("film_thickness"), r.scalars.at("film_thickness_built"), 0.02 * 8.0);

@@ -61,6 +61,15 @@ TEST(Settle, GravityWaitsForTheWindowAfterSetUpThenRecordsSettled) {
     EXPECT_EQ(r.scalars.at("settled"), 1.0) << scene;
     EXPECT_LE(r.scalars.at("settle_height_drift"), 1.0) << scene;
     EXPECT_EQ(r.texts.at("settle_reason").rfind("settled at t = ", 0), 0u) << r.texts.at("settle_reason");
+    // What it settled by: a drop on one wall by height and base radius (physics version 7), a
+    // fracture's drop by height and its wetted area on each wall.
+    EXPECT_EQ(r.texts.at("settle_columns"), std::string(scene) == "fracture"
+                                                ? "droplet_height, wetted_area_lower, wetted_area_upper"
+                                                : "droplet_height, base_radius")
+        << scene;
+    EXPECT_NE(r.texts.at("settle_reason").find("largest drift of " + r.texts.at("settle_columns") + ": "),
+              std::string::npos)
+        << r.texts.at("settle_reason");
     expect_gravity_off_until(r, t);
   }
 }
