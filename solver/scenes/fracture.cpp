@@ -184,7 +184,6 @@ class Fracture final : public InclinedWall {
         "spacing) in slabs two lattice layers thick, more than h from both wall surfaces, in the final state";
   }
 
-
  protected:
   // A bridge's height is the gap: it settles by its wetted area on each wall as well.
   [[nodiscard]] std::vector<std::string> settle_columns() const override {
