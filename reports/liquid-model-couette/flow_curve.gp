@@ -70,8 +70,23 @@ $d8 << EOD
 0.0009899877969524772 0.0009725416327382862
 EOD
 $d9 << EOD
+0.0009458863289910367 0.000887859753631123
+0.0019376242428014512 0.001878093432284087
+0.003907024900993369 0.0038358729529110527
+0.007729132738913152 0.0075643208925440415
+0.015238391749264757 0.014970890758692883
+0.0301114792169798 0.02947157989171445
+EOD
+$d10 << EOD
+0.015286575503629024 0.014958075492859456
+0.0077410787543875734 0.007543034627824544
+0.003930603489437848 0.003812274124374163
+0.0019406827739129086 0.0019595118130971605
+0.0009812731262794406 0.000938287932139289
+EOD
+$d11 << EOD
 0 0
-0.0300565271677357 0.0300565271677357
+0.0301114792169798 0.0301114792169798
 EOD
 plot $d1 using 1:2 with linespoints lw 2 pt 5 ps 1.2 lc rgb '#0072b2' title 'plain-sph (up)', \
      $d2 using 1:2 with points pt 7 ps 1.2 lc rgb '#0072b2' title 'plain-sph (down)', \
@@ -79,6 +94,8 @@ plot $d1 using 1:2 with linespoints lw 2 pt 5 ps 1.2 lc rgb '#0072b2' title 'pla
      $d4 using 1:2 with points pt 11 ps 1.2 lc rgb '#d55e00' title 'pairwise-spline (down)', \
      $d5 using 1:2 with linespoints lw 2 pt 13 ps 1.2 lc rgb '#009e73' title 'long-range-v4 (up)', \
      $d6 using 1:2 with points pt 5 ps 1.2 lc rgb '#009e73' title 'long-range-v4 (down)', \
-     $d7 using 1:2 with linespoints lw 2 pt 7 ps 1.2 lc rgb '#cc79a7' title 'long-range (up)', \
-     $d8 using 1:2 with points pt 9 ps 1.2 lc rgb '#cc79a7' title 'long-range (down)', \
-     $d9 using 1:2 with lines lw 2 dt 2 lc rgb '#444444' title 'τ = μ γ̇ (μ = 1)'
+     $d7 using 1:2 with linespoints lw 2 pt 7 ps 1.2 lc rgb '#cc79a7' title 'long-range-v6 (up)', \
+     $d8 using 1:2 with points pt 9 ps 1.2 lc rgb '#cc79a7' title 'long-range-v6 (down)', \
+     $d9 using 1:2 with linespoints lw 2 pt 11 ps 1.2 lc rgb '#e69f00' title 'long-range (up)', \
+     $d10 using 1:2 with points pt 13 ps 1.2 lc rgb '#e69f00' title 'long-range (down)', \
+     $d11 using 1:2 with lines lw 2 dt 2 lc rgb '#444444' title 'τ = μ γ̇ (μ = 1)'

@@ -70,6 +70,21 @@ $d8 << EOD
 0.0009725416327382862 0.9823773946831503
 EOD
 $d9 << EOD
+0.000887859753631123 0.9386537540702065
+0.001878093432284087 0.9692763905393269
+0.0038358729529110527 0.981788713948502
+0.0075643208925440415 0.9786765408311145
+0.014970890758692883 0.9824455890770245
+0.02947157989171445 0.9787489906870961
+EOD
+$d10 << EOD
+0.014958075492859456 0.9785105558343278
+0.007543034627824544 0.9744164692226158
+0.003812274124374163 0.9698953696597342
+0.0019595118130971605 1.0097022756306986
+0.000938287932139289 0.9561944651402686
+EOD
+$d11 << EOD
 0.00022695366058359402 1
 0.03695274623310967 1
 EOD
@@ -79,6 +94,8 @@ plot $d1 using 1:2 with linespoints lw 2 pt 5 ps 1.2 lc rgb '#0072b2' title 'pla
      $d4 using 1:2 with points pt 11 ps 1.2 lc rgb '#d55e00' title 'pairwise-spline (down)', \
      $d5 using 1:2 with linespoints lw 2 pt 13 ps 1.2 lc rgb '#009e73' title 'long-range-v4 (up)', \
      $d6 using 1:2 with points pt 5 ps 1.2 lc rgb '#009e73' title 'long-range-v4 (down)', \
-     $d7 using 1:2 with linespoints lw 2 pt 7 ps 1.2 lc rgb '#cc79a7' title 'long-range (up)', \
-     $d8 using 1:2 with points pt 9 ps 1.2 lc rgb '#cc79a7' title 'long-range (down)', \
-     $d9 using 1:2 with lines lw 2 dt 2 lc rgb '#444444' title 'Newtonian: τ / (μ γ̇) = 1'
+     $d7 using 1:2 with linespoints lw 2 pt 7 ps 1.2 lc rgb '#cc79a7' title 'long-range-v6 (up)', \
+     $d8 using 1:2 with points pt 9 ps 1.2 lc rgb '#cc79a7' title 'long-range-v6 (down)', \
+     $d9 using 1:2 with linespoints lw 2 pt 11 ps 1.2 lc rgb '#e69f00' title 'long-range (up)', \
+     $d10 using 1:2 with points pt 13 ps 1.2 lc rgb '#e69f00' title 'long-range (down)', \
+     $d11 using 1:2 with lines lw 2 dt 2 lc rgb '#444444' title 'Newtonian: τ / (μ γ̇) = 1'

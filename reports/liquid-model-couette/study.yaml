@@ -28,5 +28,7 @@ cases:
   - {name: pairwise-spline, fluid.cohesion: pairwise_spline, fluid.s_ff: 0.05, wall.s_fs: 0.05}
   - {name: long-range-v4, fluid.cohesion: long_range, fluid.far_attraction: 0.0011, fluid.far_repulsion: 0,
      wall.s_fs: 0.05}
-  - {name: long-range, fluid.cohesion: long_range, fluid.far_attraction: 0.00097, fluid.far_repulsion: 10,
+  - {name: long-range-v6, fluid.cohesion: long_range, fluid.far_attraction: 0.00097, fluid.far_repulsion: 10,
+     fluid.far_repulsion_wall_weight: 1, wall.s_fs: 0.05}
+  - {name: long-range, fluid.cohesion: long_range, fluid.far_attraction: 0.0022, fluid.far_repulsion: 10,
      fluid.far_repulsion_wall_weight: 1, wall.s_fs: 0.05}
