@@ -30,6 +30,13 @@ void expect_wall_kept(const RunResult& r) {
 // not used here: receding from the puddle of s_fs = 0.05 overshoots and oscillates (measured,
 // R = 2 h, 100 time units a level: 9.5°, 11.9°, 104°, 88°, 114°, 126° for s_fs = 0.05 … 0.005),
 // i.e. this model has contact-angle hysteresis between the advancing and the receding angle.
+//
+// Fails on physics version 7 (K = 0.0022), kept failing: measured 2026-12-24, 147.4°, 131.9°,
+// 101.3°, 73.3°, 8.9° at s_fs = 0.005, 0.01, 0.02, 0.03, 0.05 (every drop stationary by t = 687):
+// monotonic, in the bands at 0.01 and 0.03, but 1.1° below the 10–40° band at 0.05. Version 6:
+// 134.2°, 122.0°, 91.9°, 66.8°, 13.9°. The stronger attraction makes θ(s_fs) steeper, so moving
+// s_ref (fluid.far_wall_s_ref) alone cannot bring 0.05 up without moving 0.03 further from the
+// paper's 60°.
 TEST(ContactAngle, FallsAsSfsRisesAndLiesInTheBands) {
   const double s_fs[5] = {0.005, 0.01, 0.02, 0.03, 0.05};
   double theta[5];
@@ -55,7 +62,8 @@ TEST(ContactAngle, FallsAsSfsRisesAndLiesInTheBands) {
   EXPECT_LE(theta[4], 40.0);
 }
 
-// Resolution: the same Bond number with two drop sizes gives θ within 10%.
+// Resolution: the same Bond number with two drop sizes gives θ within 10%. Physics version 7
+// (2026-12-24): 73.3° and 73.7° (R = 1.5 and 2 h; version 6: 66.8° and 71.4°).
 TEST(ContactAngle, IndependentOfResolutionAtFixedBond) {
   double theta[2];
   const double radii[2] = {1.5, 2.0};
