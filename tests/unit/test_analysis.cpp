@@ -958,31 +958,44 @@ TEST(Convergence, RichardsonRecoversOrderAndLimitOfAKnownSeries) {
   fs::remove_all(dir);
 }
 
-TEST(Report, FilmSurfaceTensionSectionFitsSigmaProportionalToKAndGivesTheKOfThePapersSigma) {
-  // σ = 100 K + 0.01 on two films and a third film failed: the least squares through the origin over
-  // the two done films is Σ Kσ / Σ K² = 106 (a fit with an intercept gives 100, the mean of σ/K
-  // 107.5, either film alone 110 or 105), so K = 0.25/106 = 0.00235849.
-  const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "film");
-  std::ofstream(dir / "study.yaml")
-      << "study: film-check\nscene: liquid_slab\ngrid:\n  fluid.far_attraction: [0.001, 0.002, 0.003]\n";
+namespace {
+// A campaign of STUDY_YAML in DIR whose every job is given the result RESULT_OF(its parameters)
+// and a wall time of 1 s, as a worker would store it.
+template <class F>
+void synthetic_campaign(const fs::path& dir, const std::string& study_yaml, F&& result_of) {
+  std::ofstream(dir / "study.yaml") << study_yaml;
   const auto study = campaign::load_study((dir / "study.yaml").string());
   campaign::Store store((dir / "campaign.db").string());
   store.add_study_version(study);
   store.insert_jobs(study);
   while (auto claim = store.claim_next(60)) {
     const auto job = store.job(claim->id);
-    const double k = job->params.at("fluid.far_attraction").get<double>();
-    nlohmann::json result = {{"status", "ok"}, {"code_version", "synthetic"}, {"dt_limit", "sound_speed"}};
-    if (k > 0.0025) {
-      result["status"] = "failed";
-      result["reason"] = "synthetic failure";
-    } else {
-      result["surface_tension"] = 100.0 * k + 0.01;
-      result["surface_tension_stderr"] = 1e-5;
-      result["cell_length"] = 4.71;
-    }
-    EXPECT_TRUE(store.ingest(claim->id, {{"token", claim->token}, {"result", result}, {"wall_seconds", 1.0}}, 1));
+    EXPECT_TRUE(store.ingest(claim->id,
+                             {{"token", claim->token}, {"result", result_of(job->params)}, {"wall_seconds", 1.0}}, 1));
   }
+}
+}  // namespace
+
+TEST(Report, FilmSurfaceTensionSectionFitsSigmaProportionalToKAndGivesTheKOfThePapersSigma) {
+  // σ = 100 K + 0.01 on two films and a third film failed: the least squares through the origin over
+  // the two done films is Σ Kσ / Σ K² = 106 (a fit with an intercept gives 100, the mean of σ/K
+  // 107.5, either film alone 110 or 105), so K = 0.25/106 = 0.00235849.
+  const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "film");
+  synthetic_campaign(
+      dir, "study: film-check\nscene: liquid_slab\ngrid:\n  fluid.far_attraction: [0.001, 0.002, 0.003]\n",
+      [](const auto& params) {
+        const double k = params.at("fluid.far_attraction").template get<double>();
+        nlohmann::json result = {{"status", "ok"}, {"code_version", "synthetic"}, {"dt_limit", "sound_speed"}};
+        if (k > 0.0025) {
+          result["status"] = "failed";
+          result["reason"] = "synthetic failure";
+        } else {
+          result["surface_tension"] = 100.0 * k + 0.01;
+          result["surface_tension_stderr"] = 1e-5;
+          result["cell_length"] = 4.71;
+        }
+        return result;
+      });
   const auto out = fracsph::testing::run_fracsph("report " + dir.string());
   ASSERT_EQ(out.code, 0) << out.output;
   std::ifstream in(dir / "report" / "report.md");
@@ -997,23 +1010,19 @@ TEST(Report, Fig2ShowsTheCoresSurfaceTensionBesideTheEquationSevenEstimator) {
   // surface_tension_core. The plot gets one series per estimator, the core's with one marker per
   // drop that has it (and the key sample), and the table its own column.
   const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "fig2-core");
-  std::ofstream(dir / "study.yaml")
-      << "study: fig2-core\nscene: zero_gravity_droplet\ngrid:\n  droplet_radius_h: [2, 4, 5]\n";
-  const auto study = campaign::load_study((dir / "study.yaml").string());
-  campaign::Store store((dir / "campaign.db").string());
-  store.add_study_version(study);
-  store.insert_jobs(study);
-  while (auto claim = store.claim_next(60)) {
-    const double r = store.job(claim->id)->params.at("droplet_radius_h").get<double>();
-    nlohmann::json result = {{"status", "ok"},          {"code_version", "synthetic"},    {"dt_limit", "sound_speed"},
-                             {"surface_tension", 0.55}, {"surface_tension_stderr", 1e-3}, {"virial_pressure", 1.1 / r},
-                             {"droplet_radius", r}};
-    if (r > 3.0) {
-      result["surface_tension_core"] = 0.2468;
-      result["surface_tension_core_stderr"] = 2e-4;
-    }
-    EXPECT_TRUE(store.ingest(claim->id, {{"token", claim->token}, {"result", result}, {"wall_seconds", r}}, 1));
-  }
+  synthetic_campaign(dir, "study: fig2-core\nscene: zero_gravity_droplet\ngrid:\n  droplet_radius_h: [2, 4, 5]\n",
+                     [](const auto& params) {
+                       const double r = params.at("droplet_radius_h").template get<double>();
+                       nlohmann::json result = {
+                           {"status", "ok"},          {"code_version", "synthetic"},    {"dt_limit", "sound_speed"},
+                           {"surface_tension", 0.55}, {"surface_tension_stderr", 1e-3}, {"virial_pressure", 1.1 / r},
+                           {"droplet_radius", r}};
+                       if (r > 3.0) {
+                         result["surface_tension_core"] = 0.2468;
+                         result["surface_tension_core_stderr"] = 2e-4;
+                       }
+                       return result;
+                     });
   const auto out = fracsph::testing::run_fracsph("report " + dir.string());
   ASSERT_EQ(out.code, 0) << out.output;
   const auto svg = slurp(dir / "report" / "fig2_surface_tension.svg");
@@ -1030,24 +1039,19 @@ TEST(Report, InclinedDropWithoutAHullFitShowsItsCapAngle) {
   // wall's edge over its settle window stores only static_contact_angle_cap_deg (NaN is not
   // written). Its static θ is the cap's, in the contact-angle table and in the scaling table.
   const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "cap-only");
-  std::ofstream(dir / "study.yaml")
-      << "study: cap-only\nscene: inclined_wall\nshare_setup: false\nfit: {law: ca_vs_bo_sin_alpha, "
-         "group_by: wall.s_fs}\ngrid:\n  wall.s_fs: [0.02, 0.04]\n  bond: [0.5, 1]\n";
-  const auto study = campaign::load_study((dir / "study.yaml").string());
-  campaign::Store store((dir / "campaign.db").string());
-  store.add_study_version(study);
-  store.insert_jobs(study);
-  while (auto claim = store.claim_next(60)) {
-    const auto job = store.job(claim->id);
-    const bool wetting = job->params.at("wall.s_fs").get<double>() > 0.03;
-    const double bo = job->params.at("bond").get<double>();
+  const std::string study =
+      "study: cap-only\nscene: inclined_wall\nshare_setup: false\nfit: {law: ca_vs_bo_sin_alpha, group_by: wall.s_fs}\n"
+      "grid:\n  wall.s_fs: [0.02, 0.04]\n  bond: [0.5, 1]\n";
+  synthetic_campaign(dir, study, [](const auto& params) {
+    const bool wetting = params.at("wall.s_fs").template get<double>() > 0.03;
+    const double bo = params.at("bond").template get<double>();
     nlohmann::json result = {
         {"status", "ok"}, {"code_version", "synthetic"},   {"dt_limit", "sound_speed"},
         {"settled", 1.0}, {"static_height_drift", 0.005},  {"bond_sin_alpha", 0.64 * bo},
         {"steady", 1.0},  {"capillary_number", 0.01 * bo}, {"static_contact_angle_cap_deg", 43.78}};
     if (!wetting) result["static_contact_angle_fit_deg"] = 105.84;
-    EXPECT_TRUE(store.ingest(claim->id, {{"token", claim->token}, {"result", result}, {"wall_seconds", 1.0}}, 1));
-  }
+    return result;
+  });
   const auto angles = fracsph::testing::run_fracsph("export " + dir.string() + " --what contact-angles --format csv");
   ASSERT_EQ(angles.code, 0) << angles.output;
   // job,state,wall.s_fs,droplet_radius_h,bond,contact_angle_deg,fit_deg,cap_deg,...: θ = the cap's 43.78.
