@@ -92,6 +92,12 @@ TEST(ContactAngle, IndependentOfResolutionAtFixedBond) {
 // intercept: no pinning, the slow drops relatively fast), largest residual 0.0004 (2.1% of the
 // largest Ca); v_last / v∞ = 0.901, 0.939, 0.958 (the first just steady). Version 4:
 // Ca/(Bo sin α) 0.0273, 0.0221, 0.0161 on the same drops.
+//
+// Fails on physics version 7 (K = 0.0022, σ = 0.2505: the labels are the true Bo), kept failing:
+// measured 2026-12-24 (545 s), v_last = 0.0493, 0.1344, 0.1894 (v_last / v∞ 0.90, 0.95, 0.97, all
+// steady and settled at t = 456), Ca = 0.00591, 0.01609, 0.02269, Ca/(Bo sin α) = 0.0244, 0.0221,
+// 0.0175: Ca bends below the line at large Bo sin α, the line γ = 0.01575, −Δθ = +0.00298 misses the
+// middle drop by 0.00165 (7.3% of the largest Ca; 5% allowed).
 namespace {
 struct SlidingRun {
   double bo_sin_alpha, ca;
