@@ -30,8 +30,10 @@ struct JobRecord {
   // The drop's contact angle: a drop on an inclined wall (or on one wall of a fracture) its static
   // angle before gravity, the window mean of the hull fit where the fit found the wall's edge in
   // any sample of it, else of the spherical cap; a sessile drop its contact_angle_deg (the
-  // estimate it used). Nullopt if none is finite, and for a capillary bridge (bridged = 1), whose
-  // shape on the lower wall is not a contact angle.
+  // estimate it used). Nullopt if none is finite, and for a capillary bridge, whose shape on the
+  // lower wall is not a contact angle. Bridged is judged over the run's last window, the static
+  // angle before gravity: a drop that bridged only late loses its angle, a bridge that broke keeps
+  // one.
   [[nodiscard]] std::optional<double> contact_angle() const;
   [[nodiscard]] std::optional<std::string> text(const std::string& name) const;
   // A parameter as a number (Real, Integer, Boolean); nullopt for choices or unknown keys.

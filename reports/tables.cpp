@@ -302,7 +302,8 @@ Table results_table(const CampaignData& c) {
 
 namespace {
 // "yes" / "no (drift 4.8%)" for a drop on an inclined wall (empty without a static drift; the drift
-// of its settle_columns: height, and from physics version 7 base radius).
+// of its settle_columns: height, and from physics version 7 base radius; a fracture's drop: height
+// and wetted areas).
 // A sessile drop (physics version 6: settled under gravity, then measured undamped until
 // stationary): "yes" once it settled and stopped at rest, else what it lacked; a sweep's levels
 // are timed, not checked for rest.

@@ -56,11 +56,12 @@ std::vector<ParamDecl> drop_on_wall_parameters() {
                 "Poiseuille channel)"),
       D::real("ramp.s_fs_time", 100.0, 0.0, 1e6, "s_fs rises linearly from 0 over this time (damped)"),
       D::real("relax.time", 150.0, 0.0, 1e8, "set-up with damping: covers the s_fs ramp"),
-      D::real("settle.tolerance", 0.01, 0.0, 1.0,
-              "after set-up, the drop settles (damped) until each of its settle columns (result settle_columns: "
-              "height and base radius, a bridge's height and wetted areas) drifts by at most this (relative to its "
-              "mean) over settle.window; then gravity comes on (sessile_droplet: the measurement begins, gravity "
-              "being on already)"),
+      D::real(
+          "settle.tolerance", 0.01, 0.0, 1.0,
+          "after set-up, the drop settles (damped) until each of its settle columns (result settle_columns: "
+          "height and base radius; a fracture's drop: height and wetted areas) drifts by at most this (relative to its "
+          "mean) over settle.window; then gravity comes on (sessile_droplet: the measurement begins, gravity "
+          "being on already)"),
       D::real("settle.window", 100.0, 1.0, 1e6,
               "time over which the settle columns' drift is measured (a least-squares line and the means of its "
               "thirds): "

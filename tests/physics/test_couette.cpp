@@ -71,7 +71,7 @@ TEST(Couette, LiquidViscosityWithinFivePercentAtWallStress1e2) {
 // at 1e-3, 100 time units each (ramp.levels 2), from rest. A Newtonian liquid has τ / (μ γ̇) = 1
 // at every level both ways; a yield stress or an elastic packing does not. Measured on physics
 // version 5 (one thread; ~110 s on an idle core): 0.9735, 0.9859, 0.9866 (the 11-level flow curve
-// of reports/liquid-model-couette/: 0.974–0.991); version 4's liquid gave 0.81 and 0.93 on the way
+// of reports/liquid-model-couette/ on version 5: 0.974–0.991); version 4's liquid gave 0.81 and 0.93 on the way
 // up and 1.08 down in that flow curve (it would fail here), the pair force of eq. (3) −0.59
 // (sheared backwards).
 //

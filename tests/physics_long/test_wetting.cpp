@@ -150,7 +150,8 @@ TEST(SlidingDrop, CapillaryNumberLinearInBondSinAlpha) {
 
 // Known deviation, kept failing rather than loosened (README, "Known deviations"): the paper's
 // drops slide at Ca/(Bo sin α) ≈ 0.002–0.003 (Re_max = 302 at v = 0.038 model units for Bo sin α up
-// to 1.5; physics.md); these R = 2 h drops at 0.016–0.026, 6–10× faster (measured above). The
+// to 1.5; physics.md); these R = 2 h drops at 0.016–0.026, 6–10× faster (measured above; physics
+// version 7: 0.0175–0.0244, 7–10×). The
 // liquid's elasticity is not the cause (docs/liquid-model.md, "Sliding drops"); the paper's drops
 // are larger (R = 5.85 h at fixed g).
 TEST(SlidingDrop, DISABLED_CapillaryNumberOverBondSinAlphaInThePapersBand) {

@@ -1063,3 +1063,17 @@ TEST(Report, InclinedDropWithoutAHullFitShowsItsCapAngle) {
   ASSERT_EQ(out.code, 0) << out.output;
   EXPECT_NE(out.output.find("43.78"), std::string::npos) << out.output;
 }
+
+TEST(Report, ContactAngleFallsBackToTheCapAndABridgeHasNone) {
+  JobRecord j;
+  j.scalars = {{"static_contact_angle_fit_deg", 80.0}, {"static_contact_angle_cap_deg", 75.0}};
+  ASSERT_TRUE(j.contact_angle());
+  EXPECT_EQ(*j.contact_angle(), 80.0);
+  j.scalars["static_contact_angle_fit_deg"] = std::nan("");  // the hull fit never found the edge
+  EXPECT_EQ(j.contact_angle().value_or(-1.0), 75.0);
+  j.scalars["bridged"] = 1.0;
+  EXPECT_FALSE(j.contact_angle()) << "a bridge's shape on the lower wall is not a contact angle";
+  JobRecord sessile;
+  sessile.scalars = {{"contact_angle_deg", 66.8}};
+  EXPECT_EQ(sessile.contact_angle().value_or(-1.0), 66.8);
+}
