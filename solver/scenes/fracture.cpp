@@ -186,8 +186,9 @@ class Fracture final : public InclinedWall {
 
  protected:
   // A bridge's height is the gap: it settles by its wetted area on each wall as well.
-  [[nodiscard]] std::vector<std::string> settle_columns() const override {
-    return {"droplet_height", "wetted_area_lower", "wetted_area_upper"};
+  [[nodiscard]] const std::vector<std::string>& settle_columns() const override {
+    static const std::vector<std::string> columns = {"droplet_height", "wetted_area_lower", "wetted_area_upper"};
+    return columns;
   }
 
  private:

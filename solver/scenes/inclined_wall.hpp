@@ -68,7 +68,8 @@ class InclinedWall : public Scene {
  protected:
   // The samples by which the drop settles: a drop on one wall by its height and its base radius
   // (kDropSizeColumns, drop_on_wall.hpp; physics version 7: by height alone before).
-  [[nodiscard]] virtual std::vector<std::string> settle_columns() const { return kDropSizeColumns; }
+  // (A reference to a constant list: update_schedules asks for it every step.)
+  [[nodiscard]] virtual const std::vector<std::string>& settle_columns() const { return kDropSizeColumns; }
 
   // The drop on the periodic wall, with a second wall above it if UPPER is given (fracture).
   void build_inclined(const Params& prm, SimulationState& s, const UpperWall* upper) const {

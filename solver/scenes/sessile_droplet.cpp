@@ -14,9 +14,6 @@ namespace {
 
 const double kDown[3] = {0.0, 0.0, -1.0};
 constexpr GravityOnset kOnset = GravityOnset::during_setup;
-// A drop settles, and is stationary, when neither its height nor its base radius drifts
-// (kDropSizeColumns, drop_on_wall.hpp).
-const std::vector<std::string>& kSizeColumns = kDropSizeColumns;
 
 class SessileDroplet final : public Scene {
  public:
@@ -56,7 +53,7 @@ class SessileDroplet final : public Scene {
   std::vector<ParamError> check(const Params& prm) const override { return drop_on_wall_check(prm); }
 
   void update_schedules(const Params& prm, SimulationState& s) const override {
-    drop_on_wall_schedule(prm, s, drop_on_wall_gravity(prm, s), kDown, kSizeColumns, kOnset);
+    drop_on_wall_schedule(prm, s, drop_on_wall_gravity(prm, s), kDown, kDropSizeColumns, kOnset);
     // The sweep begins once set-up (the s_fs and gravity ramps from 0) and settling are over.
     const double up = drop_on_wall_gravity_up_time(prm, s, kOnset);
     if (sweeping(prm) && s.time >= up) s.model.s_fs = swept_s_fs(prm, up, s.time);
@@ -86,7 +83,7 @@ class SessileDroplet final : public Scene {
     if (tol <= 0.0 || s.time < drop_on_wall_gravity_up_time(prm, s, kOnset) + window || s.series.rows.empty())
       return std::nullopt;
     if (s.series.rows.back()[1] != static_cast<double>(s.step)) return std::nullopt;  // nothing new since the last sample
-    const double drift = drop_on_wall_drift(s.series, s.time, window, kSizeColumns);
+    const double drift = drop_on_wall_drift(s.series, s.time, window, kDropSizeColumns);
     if (drift >= 0.0 && drift <= tol) return "stationary";
     return std::nullopt;
   }
@@ -126,7 +123,7 @@ class SessileDroplet final : public Scene {
     out.scalars["droplet_radius"] = drop_radius_for(prm);
     out.scalars["s_fs"] = prm.real("wall.s_fs");
     if (std::isfinite(from)) out.scalars["measure_from_time"] = from;
-    drop_on_wall_settle_results(prm, s, out, kSizeColumns, kOnset);
+    drop_on_wall_settle_results(prm, s, out, kDropSizeColumns, kOnset);
     drop_on_wall_wall_results(s, out);
     const DropShape now = sessile_drop_shape(s.particles, s.particles.x, s.scene_state.at("wall_surface"), s.time_step.spacing);
     out.scalars["fluid_below_wall"] = static_cast<double>(now.below_wall);
