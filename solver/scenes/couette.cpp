@@ -3,7 +3,10 @@
 // surface half a spacing beyond the inner wall layer, H between the surfaces). The walls are
 // Adami-style wall particles moving rigidly (SimulationState::moving_walls): advected by the
 // integrator, counted by the neighbour upkeep, seen by the viscous term at their own velocity
-// (zero model) or at 2 u_w − ṽ (extrapolated).
+// (zero model) or at 2 u_w − ṽ (extrapolated). The fluid starts on the lattice displaced by up
+// to ±initial.jitter spacings per axis (physics version 8): started from the perfect lattice, the
+// liquid of version 7 slides in layers across the 3 h gap and its wall stress swings by ±3.5%
+// around 0.965 μ γ̇ with a period of ≈ 0.27 in strain (docs/liquid-model.md, "Physics version 8").
 //
 // Measured: τ from the force of the fluid on each wall per area (wall_stress.hpp), the shear rate
 // from the velocity profile's slope in the bulk, their ratio (the viscosity) against
@@ -44,12 +47,19 @@ class CouetteFlow : public Scene {
                 "relative speed U of the walls (top +U/2, bottom -U/2 along x); flow curve: the top level"),
         D::choice("initial.profile", "rest", {"rest", "linear"},
                   "initial fluid velocity: at rest, or the linear Couette profile of the first level"),
+        D::real("initial.jitter", 0.2, 0.0, 0.3,
+                "random displacement of each fluid lattice site, per axis, uniform in +-jitter spacings (seeded hash; "
+                "z stays inside the gap): the liquid starts disordered; from the perfect lattice (0) a thin gap's "
+                "layers slide with a stress that swings +-4% with the strain"),
+        D::integer("initial.seed", 1, 0, 1e9, "seed of the jitter"),
         D::real("fluid.viscosity", 1.0, 1e-6, 1e4, "dynamic viscosity mu: high, so the flow develops quickly"),
         D::real("wall.s_fs", 0.05, 0.0, 1.0, "fluid-solid strength s_fs of eq. (3)"),
         D::integer("wall.layers", 5, 1, 40, "wall thickness in lattice layers"),
         D::choice("wall.velocity_model", "extrapolated", {"zero", "extrapolated"},
                   "wall velocity in the viscous term: the wall's own (zero), or Adami's 2 u_w minus the fluid's"),
-        D::real("relax.time", 0.0, 0.0, 1e8, "set-up damping (none needed: the lattice fills the gap)"),
+        D::real("relax.time", 0.0, 0.0, 1e8,
+                "set-up damping (none needed: the jittered lattice fills the gap, and at the scene's viscosity "
+                "its fluctuations die out within a few time units)"),
         D::real("stop.end_time", 150.0, 0.0, 1e8,
                 "simulated time; the flow settles in a few H^2/(4 pi^2 nu); flow curve: (2 ramp.levels - 1) "
                 "ramp.level_time"),
@@ -74,11 +84,18 @@ class CouetteFlow : public Scene {
     const double gap = static_cast<double>(layers) * dx;
     const double u0 = level_speed(prm, 0);
     const bool linear = prm.choice("initial.profile") == "linear";
+    const double jitter = prm.real("initial.jitter") * dx;
+    const auto seed = static_cast<std::uint64_t>(prm.integer("initial.seed"));
+    std::uint64_t site = 0;
+    s.neighbors.box.set(0, 0.0, period);
+    s.neighbors.box.set(1, 0.0, period);
     for (long k = 0; k < layers; ++k)
       for (long i = 0; i < n; ++i)
-        for (long j = 0; j < n; ++j) {
-          const double z = (k + 0.5) * dx;
-          s.particles.add(ParticleKind::Fluid, (i + 0.5) * dx, (j + 0.5) * dx, z);
+        for (long j = 0; j < n; ++j, ++site) {
+          const double z = (k + 0.5) * dx + jitter * lattice_jitter(seed, site, 2);
+          s.particles.add(ParticleKind::Fluid,
+                          s.neighbors.box.wrap(0, (i + 0.5) * dx + jitter * lattice_jitter(seed, site, 0)),
+                          s.neighbors.box.wrap(1, (j + 0.5) * dx + jitter * lattice_jitter(seed, site, 1)), z);
           if (linear) s.particles.vx.back() = u0 * (z / gap - 0.5);
         }
     FlatWall bottom;
@@ -91,8 +108,6 @@ class CouetteFlow : public Scene {
     FlatWall top = bottom;
     top.z_top = gap + 0.5 * dx + (top.layers - 1) * dx;  // lowest layer half a spacing above z = gap
     add_flat_wall(s.particles, top);
-    s.neighbors.box.set(0, 0.0, period);
-    s.neighbors.box.set(1, 0.0, period);
     // The two walls move oppositely: their fixed wall–wall densities hold only if they share no
     // pair within h (gap + Δ ≥ h between the inner layers, which gap_h ≥ 1.5 guarantees).
     if (!walls_apart_across(s.particles, s.neighbors.box, 0.5 * gap))

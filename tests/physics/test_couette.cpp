@@ -4,8 +4,9 @@
 // 5%, and walls that travelled exactly ∫U dt. Started from rest, the flow develops from the wall
 // motion alone (the deviation is antisymmetric about the mid-plane: it decays at 4π²ν/H², time
 // constant 8.9 at H = 2.9 h; averaged from t = 49); a wall not moved, or moved at another speed,
-// or a stress measure off by a factor, fails. Measured: viscosity +0.05% (profile slope) and
-// −0.25% (U/H), profile 0.18%, slip 0.004 h; 942 steps, 20 s on one core of the shared machine.
+// or a stress measure off by a factor, fails. Measured on physics version 8 (the jittered start):
+// viscosity +1.6% (profile slope) and +1.2% (U/H), profile 0.40%, slip 0.006 h; from the lattice
+// (version 7): +0.05% and −0.25%, profile 0.18%, slip 0.004 h; 942 steps, 20 s on one core.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -54,7 +55,9 @@ TEST(Couette, PlainSphViscosityAndProfileWithinFivePercent) {
 // The default liquid (long_range cohesion, walls of weight s_fs/s_ref = 0.87) ten times above the
 // issue's lowest wall stress, μ U/H = 1e-2 (U = 0.02944): where the pairwise-force liquid was
 // a plug (yield stress ~0.008), this one must shear with the viscosity μ within 5%. Measured on
-// physics version 5: μ 0.997 from the profile's slope, 0.995 from U/H, profile linear within
+// physics version 8 (the jittered start): μ 1.006 from the profile's slope, 1.011 from U/H,
+// profile linear within 1.4%, slip −0.007 h; version 7 (from the lattice): 0.989, 0.990, 0.8%;
+// version 5: μ 0.997 from the profile's slope, 0.995 from U/H, profile linear within
 // 0.4%, slip 0.003 h (26 s). Version 3: 0.997, 0.998, 0.4%, slip −0.002 h (and at 3e-2: 1.000,
 // 1.000).
 TEST(Couette, LiquidViscosityWithinFivePercentAtWallStress1e2) {
@@ -68,23 +71,19 @@ TEST(Couette, LiquidViscosityWithinFivePercentAtWallStress1e2) {
 // loaded core): tests/physics_long/test_couette_low_stress.cpp.
 
 // A short flow curve of the default liquid: the wall stress μ U/H at 1e-3, then 2e-3, then back
-// at 1e-3, 100 time units each (ramp.levels 2), from rest. A Newtonian liquid has τ / (μ γ̇) = 1
-// at every level both ways; a yield stress or an elastic packing does not. Measured on physics
-// version 5 (one thread; ~110 s on an idle core): 0.9735, 0.9859, 0.9866 (the 11-level flow curve
-// of reports/liquid-model-couette/ on version 5: 0.974–0.991); version 4's liquid gave 0.81 and 0.93 on the way
-// up and 1.08 down in that flow curve (it would fail here), the pair force of eq. (3) −0.59
-// (sheared backwards).
+// at 1e-3, 100 time units each (ramp.levels 2), from rest on the jittered lattice (the scene's
+// default initial.jitter 0.2). A Newtonian liquid has τ / (μ γ̇) = 1 at every level both ways; a
+// yield stress or an elastic packing does not. Measured on physics version 8 (2026-12-24, one
+// thread, ~110 s): 0.988, 0.993, 1.010. The same start and protocol fail version 4's elastic
+// liquid (K 0.0011, no repulsion): 0.934, 0.974, 1.038; and the pair force of eq. (3): 3.2, 4.8,
+// 8.9 (a yield stress).
 //
-// Disabled on physics version 7 (K = fluid.far_attraction 0.0022, σ = 0.25): not met at the first
-// level. Measured 2026-12-24 (119 s): 0.9387, 0.9689, 0.9767. The liquid is sheared from the
-// lattice at t = 0; its shear rate reaches 0.00095 by t = 45, but the wall stress lags (0.00088 at
-// t = 60–100) and recovers only slowly (0.00095 by t = 180): with 200 time units a level the same
-// curve gives 0.980, 0.986, 1.006. The 2.27-times stronger cohesion of version 7 makes the
-// lattice's start-up slower than version 5–6's. Lengthening the levels would pass it, but would
-// also pass version 4's elastic liquid (0.81 at t = 80, 0.997 at t = 160–200 at a wall stress of
-// 1e-3), so the test keeps its protocol and stays disabled until the model meets it
-// (docs/liquid-model.md, "Physics version 7").
-TEST(Couette, DISABLED_LiquidFlowCurveUpAndDownWithinFivePercentOfMu) {
+// Disabled on physics version 7, which started from the perfect lattice: 0.9387, 0.9689, 0.9767.
+// Started so, the version-7 liquid slides in layers across the 3 h gap, and its wall stress
+// swings around 0.965 μ γ̇ by ±3.5% with a period of ≈ 0.27 in strain (levels of 300: 0.936 →
+// 0.995 → 0.929 over the first); from the jittered lattice it stays within 0.985–1.006 over the
+// same level, and two seeds agree within 0.4% (docs/liquid-model.md, "Physics version 8").
+TEST(Couette, LiquidFlowCurveUpAndDownWithinFivePercentOfMu) {
   SceneSpec spec{"couette_flow",
                  {{"fluid.viscosity", 1.0},
                   {"gap_h", 3.0},

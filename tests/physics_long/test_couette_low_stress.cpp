@@ -3,6 +3,9 @@
 // the pairwise-force liquid had a yield stress (~0.008), this one must shear with the viscosity
 // μ within 5% and a linear profile.
 //
+// Measured on physics version 8 (the jittered start, 2026-12-24): over t = 160–200 μ +0.5% from the
+// profile's slope and +2.6% from U/H, profile linear within 2.0%, slip −0.03 h.
+//
 // Measured on physics version 5 (the many-body repulsion, walls counted in its smoothed density;
 // one thread, 68 s): over t = 160–200 μ 0.994 from the profile's slope and 0.969 from U/H,
 // profile linear within 1.6%, slip 0.04 h; the stress / (μ U/H) of the same liquid before it
