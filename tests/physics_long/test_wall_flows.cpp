@@ -2,6 +2,10 @@
 // body-force Poiseuille flow between two walls and a Nusselt film on an inclined wall. The
 // Poiseuille flow at g = 1e-4 runs in CI (tests/physics/test_poiseuille.cpp).
 //
+// Measured on physics version 8 (2026-12-24; these scenes have version 7's bits): Poiseuille at
+// g = 1.6e-3 mean −0.3%, profile 1.4%, slip 0.016 h (169 s); the Nusselt film (μ = 3, t = 500)
+// mean +3.3%, profile 3.7%, slip 0.016 h (228 s).
+//
 // Measured on physics version 5 (extrapolated walls, gap 4 h, μ = 1, t = 300, one thread):
 // Poiseuille at g = 1e-4 mean −0.4%, profile within 1.1%, slip 0.011 h; at g = 1.6e-3 mean −0.3%,
 // profile 1.1%, slip 0.013 h. Version 3 (4078 steps, 4046 fluid particles): g = 1e-4 −0.07%,
