@@ -80,6 +80,9 @@ find_package(Threads REQUIRED)
 #    planar film; 0.110 at versions 5-6's 0.00097), fluid.surface_tension 0.2505 (the film's sigma;
 #    0.258 before, from eq. 6-7's sphere R - h); inclined_wall settles by its base radius as well
 #    as its height (versions <= 6: an R = 4 h drop settled unspread before gravity, at 161 deg).
+# 8: couette_flow starts from the lattice jittered by up to +-0.2 spacings (initial.jitter,
+#    initial.seed): from the perfect lattice the 3 h gap slid in layers and its wall stress swung
+#    +-3.5% with the strain. Every other scene keeps version 7's bits.
 set(FRACSPH_PHYSICS_VERSION 8)
 configure_file(solver/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/version.hpp @ONLY)
 # The commit is read at every build, not at configure time (cmake/code_version.cmake).

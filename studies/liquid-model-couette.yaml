@@ -12,7 +12,8 @@
 #   fracsph run studies/liquid-model-couette.yaml -j 2
 #   fracsph export campaigns/liquid-model-couette --what results --format md
 # About 15 000 steps of 4 500 particles per case, 2-10 min each on one core of the shared 2-core
-# machine (report: reports/liquid-model-couette/, physics version 7, 1796 s for 5 cases).
+# machine (report: reports/liquid-model-couette/, physics version 8, 2252 s for 5 cases). From
+# physics version 8 every case starts from the jittered lattice (couette_flow's initial.jitter 0.2).
 study: liquid-model-couette
 scene: couette_flow
 threads: 1

@@ -50,7 +50,7 @@ class CouetteFlow : public Scene {
         D::real("initial.jitter", 0.2, 0.0, 0.3,
                 "random displacement of each fluid lattice site, per axis, uniform in +-jitter spacings (seeded hash; "
                 "z stays inside the gap): the liquid starts disordered; from the perfect lattice (0) a thin gap's "
-                "layers slide with a stress that swings +-4% with the strain"),
+                "layers slide with a stress that swings +-3.5% with the strain"),
         D::integer("initial.seed", 1, 0, 1e9, "seed of the jitter"),
         D::real("fluid.viscosity", 1.0, 1e-6, 1e4, "dynamic viscosity mu: high, so the flow develops quickly"),
         D::real("wall.s_fs", 0.05, 0.0, 1.0, "fluid-solid strength s_fs of eq. (3)"),
