@@ -4,6 +4,8 @@
 # relative to the smallest C. Until physics version 7 this study converged eq. (6)-(7)'s
 # estimator on a zero-gravity drop of R = 3 h, which is not this liquid's sigma (0.48 there on
 # version 7 against the film's 0.25) and has no core at that radius.
+# The film's sigma has a window standard error of ~0.00008 (0.03%; surface_tension_stderr):
+# differences between time steps below that are noise, not a time-step error.
 #   fracsph run studies/convergence-surface-tension-cfl.yaml -j 2 && fracsph report campaigns/convergence-surface-tension-cfl
 study: convergence-surface-tension-cfl
 scene: liquid_slab
