@@ -34,8 +34,8 @@ double film_sigma(double cell_h, double film_h, double end_time) {
 // (9.13 h film, 4.71 h cell (box_h 4.8), 7936 particles, 473 s) and 0.11180 (12.07 h film, 6.48 h
 // cell (box_h 6.5), 19 844 particles, 1093 s): +1.7%. Within 3%, the tolerance of the CI test (σ
 // still falls by ~1% over t = 100–300 as the disordered film ages, and each film has its own
-// disorder). Version 7 (K = 0.0022): the 9.13 h film gives 0.25048 (the calibration campaign); the
-// 12 h film has not been run on it.
+// disorder). Version 8 (K = 0.0022, version 7's bits; 2026-12-24, beside campaigns): 0.25048 ±
+// 0.00008 (9.13 h film, 386 s) and 0.25043 ± 0.00008 (12 h film, 1041 s): −0.02%.
 TEST(SurfaceTension, PlanarFilmIndependentOfThicknessAndCell) {
   const double thin = film_sigma(4.8, 9.0, 300.0), thick = film_sigma(6.5, 12.0, 300.0);
   EXPECT_NEAR(thick, thin, 0.03 * thin);
