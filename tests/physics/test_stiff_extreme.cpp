@@ -62,7 +62,8 @@ TEST(StiffExtreme, EveryCaseGetsItsVerdict) {
 // (versions 5–6) none in the wall; 0.0013 and 0.0016 a particle passes through the whole wall at
 // t ≈ 72 (unstable, as on versions 2–4); 0.0019 114 in the wall; 0.0022 405. Counting the wall in
 // the many-body repulsion with the attraction's weight (fluid.far_repulsion_wall_weight 1.74
-// instead of 1) leaves 2 in the wall at K = 0.0022: not 0 either. s_fs ≤ 0.05 (w ≤ 0.87, Fig. 4's
+// instead of 1) leaves 2 in the wall at K = 0.0022: not 0 either (this scene file to t = 300: 4;
+// weight 2.5: 4; 1.4 and 3.5: unstable; wall.layers 8 instead of 5: all 515). s_fs ≤ 0.05 (w ≤ 0.87, Fig. 4's
 // range) is not affected: a sessile drop at s_fs 0.05, R = 2 h, to t = 500 has fluid_in_wall 0.
 TEST(StiffExtreme, DISABLED_FullyWettingWallHoldsItsFilm) {
   const auto dir = fracsph::testing::scratch_dir("fracsph_stiff", "wetting");
