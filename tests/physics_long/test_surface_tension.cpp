@@ -43,7 +43,9 @@ TEST(SurfaceTension, PlanarFilmIndependentOfThicknessAndCell) {
 
 // Measured 2026-12-23 (physics version 6): R = 5 h to t = 250 (664 s), surface_tension_core
 // 0.1157 ± 0.0002 (P_core 0.04648 over the sphere of 1.98 h) against the film's 0.10995: +5.3%;
-// eq. (6)–(7)'s sphere R − h gives 0.2333 on the same run. Not yet run on version 7.
+// eq. (6)–(7)'s sphere R − h gives 0.2333 on the same run. Version 8 (K = 0.0022, version 7's
+// bits; 2026-12-24, 893 s with the film, beside campaigns): R = 4.975 h, P_core 0.09846 ± 0.00009,
+// surface_tension_core 0.24491 against the film's 0.25048: −2.2%; eq. (6)–(7) 0.515.
 TEST(SurfaceTension, DropCoreObeysYoungLaplaceWithTheFilmSigma) {
   const double sigma = film_sigma(4.8, 9.0, 300.0);
   const RunResult r =
