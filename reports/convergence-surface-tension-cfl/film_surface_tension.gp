@@ -1,0 +1,24 @@
+# Surface tension of planar films against the attraction's strength (fracsph report; rerun with: gnuplot film_surface_tension.gp)
+set terminal svg size 720,480 dynamic enhanced font 'sans,13' background '#ffffff'
+set encoding utf8
+set output 'film_surface_tension.svg'
+set title 'Surface tension of planar films against the attraction''s strength' noenhanced
+set xlabel 'fluid.far_attraction K' noenhanced
+set ylabel 'surface tension σ' noenhanced
+set grid
+set key below noenhanced
+set offsets graph 0.04, graph 0.04, graph 0.06, graph 0.06
+set xrange [0<*:*]
+set yrange [0<*:*]
+$d1 << EOD
+0.0022 0.2504967696741625 7.820366522102454e-05
+0.0022 0.25047891374268655 8.434551698755848e-05
+0.0022 0.25048143695232755 8.414006616666842e-05
+0.0022 0.2504800547895718 8.253261432601846e-05
+EOD
+$d2 << EOD
+-0.4978 0.25
+0.5022 0.25
+EOD
+plot $d1 using 1:2:3 with yerrorbars pt 5 ps 1.2 lc rgb '#0072b2' title 'film_h = 9', \
+     $d2 using 1:2 with lines lw 2 dt 2 lc rgb '#444444' title 'paper: σ = 0.25'
