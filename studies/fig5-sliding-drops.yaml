@@ -1,10 +1,10 @@
 # Paper Fig. 5: sliding drops, 9 Bond numbers x 9 inclinations x 5 fluid-solid strengths = 405
 # jobs. Bo is reached through g at R = 2 h (physics.md, "Cost"), the wall is periodic along the
 # slope, and every run stops once its terminal velocity (exponential fit) is known to 2%.
-# Physics version 3, estimated from two of its drops (README "Performance"): ~7 h on 2 cores with
-# its 5 shared set-ups, ~16-17 min on 64 Slurm cores; resume across sessions, or run it on Slurm.
-# Its drops did not settle within settle.max_time on version 3 (settled = 0, excluded by
-# require_settled); version 4 settles them damped (settle.damping).
+# Physics version 7, estimated from the reduced study's 36 drops (README "Performance"; mean
+# 346 s of job time a drop beside CI runs): ~19.5 h on 2 cores with its 5 shared set-ups, ~55 min
+# on 64 Slurm cores; resume across sessions, or run it on Slurm. (Version 3's estimate was ~7 h:
+# its drops were shorter and did not settle; version 4 settles them damped, settle.damping.)
 # studies/fig5-sliding-drops-reduced.yaml is its 36-job subset.
 study: fig5-sliding-drops
 scene: inclined_wall
