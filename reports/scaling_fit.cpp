@@ -96,6 +96,14 @@ std::optional<std::string> exclusion_reason(const JobRecord& j, const campaign::
            (p.velocity_terminal ? " = " + solver::format_number(*p.velocity_terminal) : std::string()) + " is " +
            solver::format_number(*mach) + " of the sound speed > max_terminal_mach " +
            solver::format_number(r.max_terminal_mach) + " (an extrapolation beyond weakly compressible flow)";
+  // The measured velocity itself beyond the limit (a run stopped by stop.max_mach, whose fit may
+  // not have converged). Results before that key have no velocity_last_mach and are not judged here.
+  if (auto mach = j.scalar("velocity_last_mach"); mach && *mach > r.max_terminal_mach)
+    return "supersonic: the measured velocity_last" +
+           (p.velocity_last ? " = " + solver::format_number(*p.velocity_last) : std::string()) + " is " +
+           solver::format_number(*mach) + " of the sound speed > max_terminal_mach " +
+           solver::format_number(r.max_terminal_mach) +
+           " (beyond weakly compressible flow; stop: " + j.text("stop_reason").value_or("?") + ")";
   if (r.require_steady) {
     if (auto steady = j.scalar("steady"); steady && *steady == 0.0) {
       const auto why = j.text("steady_reason");

@@ -47,6 +47,10 @@ class InclinedWall : public Scene {
                 "stop once the fitted terminal velocity is known to this relative tolerance and the drop is steady "
                 "(velocity_last within 0.9 of it) (0 = off)"));
     d.push_back(
+        D::real("stop.max_mach", 0.0, 0.0, 1.0,
+                "stop once the measured front velocity (over a full measure.last_velocity_window at full "
+                "gravity) exceeds this fraction of the sound speed: beyond weakly compressible flow (0 = off)"));
+    d.push_back(
         D::real("measure.front_quantile", 0.99, 0.5, 1.0,
                 "front = this quantile of the fluid positions along the slope (one stray particle does not move it)"));
     d.push_back(D::real("measure.min_fit_time", 300.0, 10.0, 1e6,
@@ -151,10 +155,21 @@ class InclinedWall : public Scene {
   }
 
   std::optional<std::string> stop_reason(const Params& prm, const SimulationState& s) const override {
+    if (s.series.rows.empty() || s.series.rows.back()[1] != static_cast<double>(s.step)) return std::nullopt;
+    // Right after each sample: a drop whose measured velocity has left weakly compressible flow
+    // is excluded from the law anyway (its v∞ is higher still), and is the longest to run.
+    if (const double max_mach = prm.real("stop.max_mach"); max_mach > 0.0) {
+      const double t0 = sliding_start(prm, s), window = prm.real("measure.last_velocity_window");
+      if (std::isfinite(t0) && s.time - window >= t0) {
+        const LineFit last = fit_line(column(s.series, "time", s.time - window, s.time),
+                                      column(s.series, "front_x", s.time - window, s.time));
+        if (last.ok && std::abs(last.slope) > max_mach * sound_speed(s)) return "front_velocity_above_max_mach";
+      }
+    }
     const double tol = prm.real("stop.terminal_velocity_rel_tol");
-    if (tol <= 0.0 || s.series.rows.empty()) return std::nullopt;
+    if (tol <= 0.0) return std::nullopt;
     // Refit only right after every fifth sample: the fits are cheap, but not per step.
-    if (s.series.rows.back()[1] != static_cast<double>(s.step) || s.series.rows.size() % 5 != 0) return std::nullopt;
+    if (s.series.rows.size() % 5 != 0) return std::nullopt;
     // The fit must have converged and the drop be steady by the measured velocity (not only by v∞).
     if (converged(prm, s, s.time) && measure(prm, s, s.series).steady) return "terminal_velocity_converged";
     return std::nullopt;
@@ -172,8 +187,8 @@ class InclinedWall : public Scene {
   // measure.front_quantile is a set-up key: the series of the set-up samples the front.
   std::vector<std::string> after_setup_keys(const Params& prm) const override {
     auto keys = drop_on_wall_after_setup_keys(prm);
-    keys.insert(keys.end(), {"inclination_deg", "stop.terminal_velocity_rel_tol", "measure.min_fit_time",
-                             "measure.convergence_lag", "measure.last_velocity_window"});
+    keys.insert(keys.end(), {"inclination_deg", "stop.terminal_velocity_rel_tol", "stop.max_mach",
+                             "measure.min_fit_time", "measure.convergence_lag", "measure.last_velocity_window"});
     return keys;
   }
   bool setup_done(const Params&, const SimulationState& s) const override { return drop_on_wall_setup_done(s); }
@@ -200,6 +215,7 @@ class InclinedWall : public Scene {
     out.scalars["velocity_last"] = sv.velocity_last;
     out.scalars["velocity_last_stderr"] = sv.last.slope_stderr;
     out.scalars["velocity_last_points"] = sv.last.points;
+    if (c > 0.0) out.scalars["velocity_last_mach"] = std::abs(sv.velocity_last) / c;
     if (fit.ok) {
       out.scalars["velocity_terminal"] = fit.v_inf;
       out.scalars["velocity_terminal_stderr"] = fit.v_inf_stderr;

@@ -423,6 +423,30 @@ TEST(ScalingFit, ExcludesSupersonicUnsteadyAndUnsettledDropsWithTheReason) {
   fs::remove_all(dir);
 }
 
+// A drop stopped by stop.max_mach: its measured velocity is beyond the limit while its fit did not
+// converge (no v∞). It is excluded by the measured Mach number, with the stop named; one below the
+// limit and results without velocity_last_mach (before the key) are not judged by it.
+TEST(ScalingFit, ExcludesADropWhoseMeasuredVelocityLeftWeaklyCompressibleFlow) {
+  const auto dir = synthetic_sliding_campaign("measured-mach", 0.0);
+  auto c = load_campaign(dir.string());
+  for (auto& j : c.jobs) j.scalars["settled"] = 1.0;
+  c.jobs[0].scalars["velocity_last"] = 0.12;
+  c.jobs[0].scalars["velocity_last_mach"] = 0.123;
+  c.jobs[0].scalars.erase("velocity_terminal_mach");
+  c.jobs[0].texts["stop_reason"] = "front_velocity_above_max_mach";
+  c.jobs[1].scalars["velocity_last_mach"] = 0.099;
+  const auto fits = fit_scaling_law(c);
+  std::map<std::string, std::string> reasons;
+  for (const auto& f : fits)
+    for (const auto& e : f.excluded) reasons[e.job] = e.reason;
+  EXPECT_EQ(reasons[c.jobs[0].id],
+            "supersonic: the measured velocity_last = 0.12 is 0.123 of the sound speed > max_terminal_mach 0.1 "
+            "(beyond weakly compressible flow; stop: front_velocity_above_max_mach)");
+  EXPECT_EQ(reasons.count(c.jobs[1].id), 0u) << reasons[c.jobs[1].id];
+  EXPECT_EQ(reasons.size(), 3u);  // with the unstable job and the one that never moved
+  fs::remove_all(dir);
+}
+
 TEST(Export, CsvJsonAndMarkdownParseBackToTheSameNumbers) {
   const auto dir = synthetic_sliding_campaign("export", 2e-4);
   const auto c = load_campaign(dir.string());

@@ -1,0 +1,60 @@
+// stop.max_mach (issue 15): a sliding drop whose measured front velocity has left weakly
+// compressible flow stops at the first sample where it is seen, and says so; it is excluded from
+// the law anyway (its v∞ is higher still), and such drops are the longest runs of Fig. 5. The stop
+// changes nothing before it: the stopped run's series is the unstopped run's, row for row.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "solver/simulation.hpp"
+
+using namespace fracsph::solver;
+
+namespace {
+// A small drop pulled hard down a vertical wall, sampled every step, from rest on the wall
+// (no settling), with a short velocity window.
+SceneSpec fast_drop(double max_mach, double max_steps) {
+  return SceneSpec{"inclined_wall",
+                   {{"droplet_radius_h", 1.2},
+                    {"wall.length_h", 4.6},
+                    {"wall.velocity_model", std::string("extrapolated")},
+                    {"ramp.s_fs_time", 0.5},
+                    {"relax.time", 1.0},
+                    {"settle.max_time", 0.0},
+                    {"ramp.gravity_time", 0.5},
+                    {"bond", 3.0},
+                    {"inclination_deg", 90.0},
+                    {"measure.last_velocity_window", 1.0},
+                    {"stop.max_mach", max_mach},
+                    {"stop.end_time", 1e6},
+                    {"stop.max_steps", max_steps},
+                    {"output.sample_every", 1.0},
+                    {"neighbors.skin", 0.05}}};
+}
+}  // namespace
+
+TEST(MaxMachStop, AFastDropStopsWhenItsMeasuredVelocityPassesTheLimitAndNothingBeforeChanges) {
+  constexpr double kLimit = 0.01;
+  const RunResult stopped = run_scene(fast_drop(kLimit, 400.0));
+  ASSERT_EQ(stopped.status, "ok") << stopped.reason;
+  ASSERT_EQ(stopped.texts.at("stop_reason"), "front_velocity_above_max_mach");
+  const double steps = stopped.scalars.at("steps"), c = stopped.scalars.at("sound_speed");
+  std::printf("stopped at step %.0f, t = %.2f, measured Mach %.4f\n", steps, stopped.scalars.at("simulated_time"),
+              stopped.scalars.at("velocity_last_mach"));
+  EXPECT_LT(steps, 400.0);
+  // What it reports is the measured velocity over the full window, beyond the limit.
+  EXPECT_GT(stopped.scalars.at("velocity_last_mach"), kLimit);
+  EXPECT_NEAR(stopped.scalars.at("velocity_last_mach"), std::abs(stopped.scalars.at("velocity_last")) / c, 1e-15);
+  // Off, the same drop runs on; its series holds the stopped run's rows bit for bit, and one
+  // sample before the stop its velocity over the window was still within the limit.
+  const RunResult on = run_scene(fast_drop(0.0, steps + 3.0));
+  ASSERT_EQ(on.status, "ok") << on.reason;
+  EXPECT_EQ(on.texts.at("stop_reason"), "max_steps");
+  ASSERT_GT(on.series.rows.size(), stopped.series.rows.size());
+  for (std::size_t k = 0; k < stopped.series.rows.size(); ++k)
+    ASSERT_EQ(on.series.rows[k], stopped.series.rows[k]) << "row " << k;
+  const RunResult before = run_scene(fast_drop(0.0, steps - 1.0));
+  ASSERT_EQ(before.status, "ok") << before.reason;
+  EXPECT_LE(before.scalars.at("velocity_last_mach"), kLimit);
+}
