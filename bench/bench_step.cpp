@@ -153,6 +153,93 @@ void BM_ForcePass(benchmark::State& state) {
   report(state, s);
 }
 
+// The arithmetic a half neighbour list would keep (issue 15), without what it would add: each
+// candidate list cut to its j > i entries (the pairs a half list holds), then the same passes.
+// The results are not the physics (each pair counted once, on one side); the time is a lower
+// bound on a half-list pass, whose scattered writes a[j] −= f_ij and deterministic reduction come
+// on top. Compare with BM_DensityPass / BM_ForcePass of the same size and threads.
+void keep_upper_half(SimulationState& s) {
+  NeighborList& nl = s.neighbors;
+  const std::size_t n = s.particles.size();
+  std::vector<std::uint64_t> off(n + 1, 0);
+  std::vector<std::uint32_t> idx;
+  idx.reserve(nl.offsets[n] / 2 + 64);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint64_t k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k)
+      if (nl.index[k] > i) idx.push_back(nl.index[k]);
+    off[i + 1] = idx.size();
+  }
+  idx.resize(idx.size() + kPairLanes, 0u);  // the padding the pair loops may read
+  nl.offsets = std::move(off);
+  nl.index = std::move(idx);
+  nl.within.assign(nl.index.size(), 0u);
+  compute_density(s.particles, nl, s.model.eos, s.threads);  // the within-h lists of the half
+}
+
+void BM_DensityPassHalfArithmetic(benchmark::State& state) {
+  SimulationState s;
+  periodic_liquid(s, side_for(state.range(0)), static_cast<int>(state.range(1)));
+  keep_upper_half(s);
+  for (auto _ : state) {
+    compute_density(s.particles, s.neighbors, s.model.eos, s.threads);
+    benchmark::DoNotOptimize(s.particles.rho.data());
+  }
+  report(state, s);
+}
+
+void BM_ForcePassHalfArithmetic(benchmark::State& state) {
+  SimulationState s;
+  periodic_liquid(s, side_for(state.range(0)), static_cast<int>(state.range(1)));
+  keep_upper_half(s);
+  for (auto _ : state) {
+    compute_accelerations(s.particles, s.neighbors, s.model, s.threads);
+    benchmark::DoNotOptimize(s.particles.ax.data());
+  }
+  report(state, s);
+}
+
+// What a half list adds to that: for each listed pair j > i, j's position read and a[j] −= f
+// written back (three scattered read-modify-writes per pair, lanes of 8 as the passes walk them;
+// the 8 j of one chunk are distinct, so the lanes do not collide), with a trivial f. Serial, in i
+// order: the order a deterministic half list would keep. Its time plus BM_ForcePassHalfArithmetic's
+// bounds a half-list force pass from above (both read the positions).
+void BM_HalfListScatter(benchmark::State& state) {
+  SimulationState s;
+  periodic_liquid(s, side_for(state.range(0)), 1);
+  keep_upper_half(s);
+  const NeighborList& nl = s.neighbors;
+  const std::size_t n = s.particles.size();
+  std::vector<double> ax(n, 0.0), ay(n, 0.0), az(n, 0.0);
+  const PackedParticle* __restrict q = nl.packed.data();
+  const std::uint32_t* __restrict idx = nl.within.data();
+  double* __restrict px = ax.data();
+  double* __restrict py = ay.data();
+  double* __restrict pz = az.data();
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double xi = q[i].x, yi = q[i].y, zi = q[i].z;
+      const std::uint64_t b = nl.offsets[i], e = b + nl.within_count[i];
+      double fx = 0.0, fy = 0.0, fz = 0.0;
+#pragma omp simd reduction(+ : fx, fy, fz)
+      for (std::uint64_t k = b; k < e; ++k) {
+        const std::uint32_t j = idx[k];
+        const double dx = xi - q[j].x, dy = yi - q[j].y, dz = zi - q[j].z;
+        fx += dx;
+        fy += dy;
+        fz += dz;
+        px[j] -= dx;
+        py[j] -= dy;
+        pz[j] -= dz;
+      }
+      px[i] += fx;
+      py[i] += fy;
+      pz[i] += fz;
+    }
+    benchmark::DoNotOptimize(px);
+  }
+  report(state, s);
+}
+
 // Neighbour upkeep alone: x_ref := x, reorder by cell, the lists (what a step pays when due).
 void BM_NeighbourBuild(benchmark::State& state) {
   SimulationState s;
@@ -318,6 +405,9 @@ void sizes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_DensityPass)->Apply(sizes);
 BENCHMARK(BM_ForcePass)->Apply(sizes);
+BENCHMARK(BM_DensityPassHalfArithmetic)->Apply(sizes);
+BENCHMARK(BM_ForcePassHalfArithmetic)->Apply(sizes);
+BENCHMARK(BM_HalfListScatter)->Arg(10648)->Arg(97336)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_NeighbourBuild)->Apply(sizes);
 BENCHMARK(BM_WholeStep)->Apply(sizes);
 BENCHMARK(BM_WholeStepPeerSkin)->Apply(sizes);
