@@ -515,8 +515,13 @@ std::optional<Section> wenzel_section(const CampaignData& c) {
   // The static angle is the set-up's: the drops of one shared set-up (other Bo and α) are one row.
   Table t = group_identical_rows(wenzel_table(c), {}, {"wall.s_fs", "droplet_radius_h"});
   if (t.rows.empty()) return std::nullopt;
-  int within = 0;
-  for (const auto& row : t.rows) within += std::get<std::string>(row.back()) == "yes" ? 1 : 0;
+  int within = 0, unsettled = 0;
+  const auto settled_col =
+      static_cast<std::size_t>(std::find(t.columns.begin(), t.columns.end(), "settled") - t.columns.begin());
+  for (const auto& row : t.rows) {
+    within += std::get<std::string>(row.back()) == "yes" ? 1 : 0;
+    unsettled += std::get<std::string>(row[settled_col]).rfind("no", 0) == 0 ? 1 : 0;
+  }
   Section s;
   s.title = "Wenzel's law on rough walls";
   s.text =
@@ -529,7 +534,12 @@ std::optional<Section> wenzel_section(const CampaignData& c) {
       "bound); at least 1°. "
       "Drops whose static angle is one shared set-up's (they differ only in Bo and α) are one row (jobs: "
       "how many). " +
-      std::to_string(within) + " of " + std::to_string(t.rows.size()) + " rough-wall set-ups agree within it.";
+      std::to_string(within) + " of " + std::to_string(t.rows.size()) + " rough-wall set-ups agree within it." +
+      (unsettled > 0 ? " " + std::to_string(unsettled) +
+                           " of them had not settled (settled: no, a height drift above 1% over the settle window, "
+                           "of the rough drop or of a flat one): their angles are of drops still changing shape, "
+                           "not static ones."
+                     : std::string());
   s.tables.push_back(std::move(t));
   return s;
 }

@@ -387,19 +387,22 @@ Table wenzel_table(const CampaignData& c) {
   t.title = "Wenzel's law on rough walls: cos θ* = r cos θ_flat";
   t.columns = {
       "job",        "wall.s_fs",       "droplet_radius_h", "roughness_ratio", "theta_deg",     "theta_flat_deg",
-      "flat_drops", "flat_spread_deg", "theta_wenzel_deg", "difference_deg",  "tolerance_deg", "within"};
+      "flat_drops", "flat_spread_deg", "theta_wenzel_deg", "difference_deg",  "tolerance_deg", "settled",
+      "within"};
   for (const auto& j : c.jobs) {
     const auto r = j.scalar("wall_roughness_ratio");
     const auto theta = wenzel_angle(j);
     if (j.state != "done" || !r || !theta) continue;
     std::vector<double> flat;
     std::optional<double> one_stderr;
+    double flat_drift = 0.0;  // the largest height drift of the flat drops before gravity
     for (const auto& f : c.jobs)
       if (f.state == "done" && !f.scalar("wall_roughness_ratio") && f.value_text("wall.surface") == "flat" &&
           same_but_the_surface(f, j))
         if (auto th = wenzel_angle(f)) {
           flat.push_back(*th);
           one_stderr = wenzel_sample_stderr(f);
+          flat_drift = std::max(flat_drift, f.scalar("static_height_drift").value_or(0.0));
         }
     if (flat.empty()) continue;
     double mean = 0.0, var = 0.0;
@@ -421,9 +424,17 @@ Table wenzel_table(const CampaignData& c) {
     const double deg = std::numbers::pi / 180.0;
     const double wenzel = std::acos(std::clamp(*r * std::cos(mean * deg), -1.0, 1.0)) / deg;
     const double diff = *theta - wenzel;
+    // Settled: this drop and its flat drops had stopped changing shape over the settle window
+    // (static_height_drift ≤ 1%), so θ* and θ_flat are static angles.
+    Cell settled = settled_cell(j);
+    if (std::get<std::string>(settled) == "yes" && flat_drift > kSettledHeightDrift) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "no (a flat drop: drift %.1f%%)", 100.0 * flat_drift);
+      settled = Cell{std::string(buf)};
+    }
     t.add_row({j.id, number_cell(j.number("wall.s_fs")), number_cell(j.number("droplet_radius_h")), Cell{*r},
                Cell{*theta}, Cell{mean}, Cell{static_cast<double>(flat.size())}, number_cell(spread), Cell{wenzel},
-               Cell{diff}, Cell{tol}, Cell{std::string(std::abs(diff) <= tol ? "yes" : "no")}});
+               Cell{diff}, Cell{tol}, settled, Cell{std::string(std::abs(diff) <= tol ? "yes" : "no")}});
   }
   return t;
 }

@@ -738,6 +738,12 @@ TEST(Report, WenzelTableSetsRoughWallAnglesBesideArccosRCosThetaFlat) {
     const bool rough = job->params.contains("wall.surface") && job->params.at("wall.surface") == "self_affine";
     const int seed = job->params.at("wall.roughness_seed").get<int>();
     nlohmann::json result = {{"status", "ok"}, {"code_version", "synthetic"}, {"dt_limit", "sound_speed"}};
+    // Settled but for two: the rough drop of seed 2 on the wetting wall, and a flat drop of the
+    // hydrophobic one (which leaves both of its rough drops without a static flat angle).
+    const bool wetting = job->params.at("wall.s_fs").get<double>() > 0.02;
+    result["static_height_drift"] = rough && seed == 2 && wetting     ? 0.05
+                                    : !rough && seed == 2 && !wetting ? 0.03
+                                                                      : 0.002;
     if (rough) {
       const double theta = wenzel(flat) + (seed == 1 ? 0.5 : 3.0);
       result["wall_roughness_ratio"] = r;
@@ -770,11 +776,13 @@ TEST(Report, WenzelTableSetsRoughWallAnglesBesideArccosRCosThetaFlat) {
     EXPECT_TRUE(std::abs(diff - 0.5) < 1e-9 || std::abs(diff - 3.0) < 1e-9) << diff;
     EXPECT_EQ(row[col("within")], std::abs(diff - 0.5) < 1e-9 ? "yes" : "no");
     within += row[col("within")] == "yes";
+    const bool seed2 = std::abs(diff - 3.0) < 1e-9;
+    EXPECT_EQ(row[col("settled")], flat > 100.0 ? "no (a flat drop: drift 3.0%)" : seed2 ? "no (drift 5.0%)" : "yes");
   }
   EXPECT_EQ(within, 2);
   ASSERT_EQ(fracsph::testing::run_fracsph("report " + dir.string()).code, 0);
   const auto md = slurp(dir / "report" / "report.md");
-  EXPECT_NE(md.find("2 of 4 rough-wall set-ups agree within it."), std::string::npos) << md;
+  EXPECT_NE(md.find("2 of 4 rough-wall set-ups agree within it. 3 of them had not settled"), std::string::npos) << md;
   // The header names the runs' physics version; a campaign of this one resumes with this fracsph.
   EXPECT_NE(md.find("`synthetic` (physics version " + std::to_string(fracsph::physics_version) + ")"),
             std::string::npos)
