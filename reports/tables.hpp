@@ -50,7 +50,10 @@ Table contact_angles_table(const CampaignData& c);   // wall scenes
 // advancing/receding_deg, before gravity), else the static (or sessile) fit; θ_flat the mean over
 // the flat drops. The tolerance is twice the chance difference of one drop against that mean:
 // with n ≥ 2 flat drops of spread s (their standard deviation) s √(1 + 1/n); with one, the
-// standard errors of both drops' window means combined; at least 1°. Empty without rough drops.
+// standard errors of both drops' window means combined; at least 1°. `settled`: the rough drop's
+// settle verdict (static_height_drift ≤ 1%), "no (a flat drop: …)" when it settled but one of its
+// flat drops drifted more (a flat drop without a recorded drift counts as settled). Empty without
+// rough drops.
 Table wenzel_table(const CampaignData& c);
 Table surface_tension_table(const CampaignData& c);  // zero-gravity droplets
 Table film_surface_tension_table(const CampaignData& c);  // liquid_slab films (Kirkwood–Buff)

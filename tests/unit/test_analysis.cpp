@@ -432,9 +432,11 @@ TEST(ScalingFit, ExcludesADropWhoseMeasuredVelocityLeftWeaklyCompressibleFlow) {
   for (auto& j : c.jobs) j.scalars["settled"] = 1.0;
   c.jobs[0].scalars["velocity_last"] = 0.12;
   c.jobs[0].scalars["velocity_last_mach"] = 0.123;
-  c.jobs[0].scalars.erase("velocity_terminal_mach");
   c.jobs[0].texts["stop_reason"] = "front_velocity_above_max_mach";
   c.jobs[1].scalars["velocity_last_mach"] = 0.099;
+  // Both above the limit: the fit's v∞ is named first (as for results before the key).
+  c.jobs[2].scalars["velocity_last_mach"] = 0.12;
+  c.jobs[2].scalars["velocity_terminal_mach"] = 0.15;
   const auto fits = fit_scaling_law(c);
   std::map<std::string, std::string> reasons;
   for (const auto& f : fits)
@@ -443,7 +445,8 @@ TEST(ScalingFit, ExcludesADropWhoseMeasuredVelocityLeftWeaklyCompressibleFlow) {
             "supersonic: the measured velocity_last = 0.12 is 0.123 of the sound speed > max_terminal_mach 0.1 "
             "(beyond weakly compressible flow; stop: front_velocity_above_max_mach)");
   EXPECT_EQ(reasons.count(c.jobs[1].id), 0u) << reasons[c.jobs[1].id];
-  EXPECT_EQ(reasons.size(), 3u);  // with the unstable job and the one that never moved
+  EXPECT_EQ(reasons[c.jobs[2].id].rfind("supersonic_fit: velocity_terminal", 0), 0u) << reasons[c.jobs[2].id];
+  EXPECT_EQ(reasons.size(), 4u);  // with the unstable job and the one that never moved
   fs::remove_all(dir);
 }
 

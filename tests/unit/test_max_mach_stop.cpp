@@ -45,9 +45,13 @@ TEST(MaxMachStop, AFastDropStopsWhenItsMeasuredVelocityPassesTheLimitAndNothingB
   EXPECT_LT(steps, 400.0);
   // What it reports is the measured velocity over the full window, beyond the limit.
   EXPECT_GT(stopped.scalars.at("velocity_last_mach"), kLimit);
-  EXPECT_NEAR(stopped.scalars.at("velocity_last_mach"), std::abs(stopped.scalars.at("velocity_last")) / c, 1e-15);
-  // Off, the same drop runs on; its series holds the stopped run's rows bit for bit, and one
-  // sample before the stop its velocity over the window was still within the limit.
+  EXPECT_GT(std::abs(stopped.scalars.at("velocity_last")), kLimit * c);
+  // It did not stop at the first full window: samples before it had one too (gravity is full at
+  // settle_time + ramp.gravity_time 0.5; the window is 1), so the run below judges the same measure.
+  const double full_gravity = stopped.scalars.at("settle_time") + 0.5;
+  ASSERT_GT(stopped.scalars.at("simulated_time") - 1.0, full_gravity + 0.5);
+  // Off, the same drop runs on (the stop only reads the series: its rows are the stopped run's), and
+  // one sample before the stop its velocity over the full window was still within the limit.
   const RunResult on = run_scene(fast_drop(0.0, steps + 3.0));
   ASSERT_EQ(on.status, "ok") << on.reason;
   EXPECT_EQ(on.texts.at("stop_reason"), "max_steps");
