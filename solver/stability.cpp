@@ -33,8 +33,14 @@ std::optional<Instability> check_stability(const SimulationState& s) {
       return make(s, "acceleration", id, p.ax[i], "acceleration is not finite");
     const double pos[3] = {p.x[i], p.y[i], p.z[i]};
     for (int d = 0; d < 3; ++d)
-      if (pos[d] < s.domain.lo[d] || pos[d] > s.domain.hi[d])
-        return make(s, "domain", id, pos[d], "fluid particle left the domain");
+      if (pos[d] < s.domain.lo[d] || pos[d] > s.domain.hi[d]) {
+        // Which face: a drop steered off a strip's side (y), lifted off or through its wall (z).
+        std::ostringstream m;
+        m << "fluid particle left the domain through its " << (pos[d] < s.domain.lo[d] ? "lower" : "upper") << ' '
+          << "xyz"[d] << " face ("
+          << "xyz"[d] << " in [" << s.domain.lo[d] << ", " << s.domain.hi[d] << "])";
+        return make(s, "domain", id, pos[d], m.str());
+      }
   }
   // A fixed time step is not chosen by the stability limits, so check it against the acoustic one
   // on the particle spacing, Δ/(c_max + |v|_max) (a Courant number above 1; the adaptive step

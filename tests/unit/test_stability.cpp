@@ -56,7 +56,14 @@ TEST(Stability, LeavingTheDomainAndDtCollapse) {
   ASSERT_TRUE(u);
   EXPECT_EQ(u->quantity, "domain");
   EXPECT_EQ(u->particle, 1);
+  EXPECT_EQ(u->detail, "fluid particle left the domain through its upper x face (x in [-1e+09, 0.4])");
   s.domain.hi[0] = 10.0;
+  s.domain.lo[2] = 0.1;  // both below it: the first particle is named
+  u = check_stability(s);
+  ASSERT_TRUE(u);
+  EXPECT_EQ(u->particle, 0);
+  EXPECT_EQ(u->detail, "fluid particle left the domain through its lower z face (z in [0.1, 1e+09])");
+  s.domain.lo[2] = -1e9;
   s.dt = 1e-9;
   u = check_stability(s);
   ASSERT_TRUE(u);
