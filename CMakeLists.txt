@@ -86,7 +86,7 @@ find_package(Threads REQUIRED)
 # 9: a wall core (solver/wall_core.hpp, Monaghan's Lennard-Jones boundary force) for walls of
 #    weight above 0.87 (s_fs > 0.05), which drew fluid into their top layer; every wall of the
 #    paper's range skips it and keeps version 8's bits.
-set(FRACSPH_PHYSICS_VERSION 9)
+set(FRACSPH_PHYSICS_VERSION 10)
 configure_file(solver/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/version.hpp @ONLY)
 # The commit is read at every build, not at configure time (cmake/code_version.cmake).
 set(FRACSPH_CODE_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/code_version.cpp)

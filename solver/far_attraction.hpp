@@ -31,12 +31,19 @@ struct FarAttraction {
   double repulsion_density = 0.0;   // n_ref
   double repulsion_wall_weight = 0.0;  // w_r of wall particles in ñ (0: walls not counted)
   double range = 2.0;        // H
-  double wall_weight = 0.0;  // w towards walls (s_fs/s_fs_ref, or fixed_wall_weight when ≥ 0)
+  double wall_weight = 0.0;  // w towards walls (weight_at(s_fs), or fixed_wall_weight when ≥ 0)
   double fixed_wall_weight = -1.0;
-  double s_fs_ref = 0.0575;  // the s_fs at which a wall attracts like the liquid (w = 1)
-  // w at this s_fs (which may ramp).
+  double s_fs_ref = 0.0575;  // the s_fs at which the line s_fs/s_fs_ref reaches w = 1
+  // Above s_fs_knee, w grows at knee_slope of 1/s_fs_ref (physics version 10: the static angle at
+  // s_fs 0.05 calibrated to the paper's 25°; below the knee, the map of versions 5–9 unchanged).
+  double s_fs_knee = 0.04;
+  double knee_slope = 0.43;
+  // w at this s_fs (which may ramp): the calibration of the paper's s_fs to this model's wall.
   [[nodiscard]] double weight_at(double s_fs) const {
-    return fixed_wall_weight >= 0.0 ? fixed_wall_weight : s_fs_ref > 0.0 ? s_fs / s_fs_ref : 0.0;
+    if (fixed_wall_weight >= 0.0) return fixed_wall_weight;
+    if (!(s_fs_ref > 0.0)) return 0.0;
+    if (s_fs <= s_fs_knee) return s_fs / s_fs_ref;
+    return s_fs_knee / s_fs_ref + knee_slope * (s_fs - s_fs_knee) / s_fs_ref;
   }
   [[nodiscard]] bool on() const { return strength > 0.0; }
   [[nodiscard]] bool many_body() const { return on() && repulsion_exponent > 0.0 && repulsion_density > 0.0; }

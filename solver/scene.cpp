@@ -45,20 +45,28 @@ std::vector<ParamDecl> common_parameters() {
               "long_range: n_ref of fluid.far_repulsion, the smoothed density at which the bulk is pressure-free; "
               "0 = the equation of state's zero-pressure density"),
       D::real("fluid.far_wall_weight", -1.0, -1.0, 10.0,
-              "long_range: weight w of wall particles in the attraction; -1 = s_fs / fluid.far_wall_s_ref (follows "
+              "long_range: weight w of wall particles in the attraction; -1 = from s_fs by fluid.far_wall_s_ref and "
+              "fluid.far_wall_s_knee (follows "
               "the s_fs ramp)"),
       D::real("fluid.far_wall_s_ref", 0.0575, 1e-4, 1.0,
-              "long_range: the s_fs at which a wall attracts like the liquid (w = 1); calibrated so that the static "
-              "angles follow the paper's Fig. 4 (docs/liquid-model.md)"),
+              "long_range: up to fluid.far_wall_s_knee the wall weight is w = s_fs / this (w = 1 at it on that "
+              "line); calibrated so that the static angles follow the paper's Fig. 4 (docs/liquid-model.md)"),
+      D::real("fluid.far_wall_s_knee", 0.04, 0.0, 1.0,
+              "long_range: the s_fs above which w grows at fluid.far_wall_knee_slope of 1 / fluid.far_wall_s_ref "
+              "(from physics version 10)"),
+      D::real("fluid.far_wall_knee_slope", 0.43, 0.0, 10.0,
+              "long_range: w's slope above fluid.far_wall_s_knee as a fraction of its slope below; 0.43 puts the "
+              "static angle at s_fs 0.05 near the paper's 25 deg (docs/liquid-model.md, version 10; 1 = the map "
+              "of versions 5-9)"),
       D::real("fluid.wall_core", 0.01, 0.0, 100.0,
               "long_range: D0 of a short-range wall core (Monaghan 1994's Lennard-Jones boundary force, "
-              "solver/wall_core.hpp) of strength D0 (w - w_c) for walls of weight w = wall.s_fs / "
-              "fluid.far_wall_s_ref above fluid.wall_core_onset, which otherwise draw fluid into the wall's top "
+              "solver/wall_core.hpp) of strength D0 (w - w_c) for walls of weight w (fluid.far_wall_s_ref, "
+              "fluid.far_wall_s_knee) above fluid.wall_core_onset, which otherwise draw fluid into the wall's top "
               "layer (from physics version 9; 0 = off)"),
       D::real("fluid.wall_core_range", 1.0, 0.25, 3.0, "long_range: range r0 of fluid.wall_core, in lattice spacings"),
       D::real("fluid.wall_core_onset", 0.87, 0.0, 10.0,
-              "long_range: the wall weight w_c above which fluid.wall_core acts, D = D0 (w - w_c); 0.87 = s_fs "
-              "0.05 at the default s_ref, so that no wall of the paper's range feels it"),
+              "long_range: the wall weight w_c above which fluid.wall_core acts, D = D0 (w - w_c); 0.87 lies above "
+              "every wall of the paper's range (s_fs <= 0.05: w <= 0.77 from physics version 10, 0.8696 before)"),
       D::choice("fluid.attraction_kernel", "poly6", {"poly6", "wendland_c2", "quartic2"},
                 "vdw_pair: kernel psi of the attraction (wider kernels give a larger surface tension)"),
       D::real("fluid.viscosity", 0.03, 1e-6, 1e4, "dynamic viscosity mu, eq. (2)"),
@@ -95,11 +103,17 @@ void require_periodic_length(const Params& prm, const std::string& key, double l
   throw InvalidParameters({ParamError{key, m.str()}});
 }
 
+void set_wall_weight_map(const Params& prm, FarAttraction& a) {
+  a.fixed_wall_weight = prm.real("fluid.far_wall_weight");
+  a.s_fs_ref = prm.real("fluid.far_wall_s_ref");
+  a.s_fs_knee = prm.real("fluid.far_wall_s_knee");
+  a.knee_slope = prm.real("fluid.far_wall_knee_slope");
+}
+
 double wall_attraction_ratio(const Params& prm, double s_fs) {
   if (prm.choice("fluid.cohesion") == "long_range") {
     FarAttraction a;
-    a.fixed_wall_weight = prm.real("fluid.far_wall_weight");
-    a.s_fs_ref = prm.real("fluid.far_wall_s_ref");
+    set_wall_weight_map(prm, a);
     return a.weight_at(s_fs);
   }
   return prm.real("fluid.s_ff") > 0.0 ? s_fs / prm.real("fluid.s_ff") : 0.0;

@@ -79,6 +79,9 @@ void require_periodic_length(const Params& prm, const std::string& key, double l
 // alike; Young–Dupré cos θ ≈ 2 w − 1): s_fs/s_ff under the pairwise force, the long_range
 // cohesion's wall weight otherwise.
 double wall_attraction_ratio(const Params& prm, double s_fs);
+// The long_range cohesion's map from s_fs to its wall weight w (FarAttraction::weight_at), from
+// the fluid.far_wall_* keys: the one place both the run and the checks above read it.
+void set_wall_weight_map(const Params& prm, FarAttraction& a);
 
 // The wall core's D (wall_core.hpp: wall_core_strength) on a scene's walls, from the long_range
 // attraction's weight at wall.s_fs (or a fixed fluid.far_wall_weight); 0 for a scene without

@@ -75,8 +75,7 @@ void configure_model(const Params& prm, SimulationState& s) {
   s.far_attraction.strength =
       s.model.cohesion.kind == CohesionKind::LongRange ? prm.real("fluid.far_attraction") : 0.0;
   s.far_attraction.range = prm.real("fluid.far_range");
-  s.far_attraction.fixed_wall_weight = prm.real("fluid.far_wall_weight");
-  s.far_attraction.s_fs_ref = prm.real("fluid.far_wall_s_ref");
+  set_wall_weight_map(prm, s.far_attraction);
   s.far_attraction.repulsion_exponent = prm.real("fluid.far_repulsion");
   s.far_attraction.repulsion_wall_weight = prm.real("fluid.far_repulsion_wall_weight");
   s.far_attraction.repulsion_density =

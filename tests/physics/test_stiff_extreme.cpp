@@ -47,7 +47,8 @@ TEST(StiffExtreme, EveryCaseGetsItsVerdict) {
   fs::remove_all(dir);
 }
 
-// s_fs = 0.1 > s_ff (the wall attracts more than the liquid): the drop spreads to a film one
+// A wall of weight w = 1.74 (it attracts 1.74 times as strongly as the liquid; s_fs = 0.18 under
+// physics version 10's map, 0.1 on versions 5–9; the scene file says so): the drop spreads to a film one
 // particle layer thick and stays on the wall; the run ends ok. Physics versions 2–4 lost fluid
 // through the wall at t = 78–94 (a particle leaving the domain: unstable). Version 5: ok, all 515
 // particles in the hollows of the wall's top layer, none deeper than a quarter spacing. Versions
@@ -61,6 +62,11 @@ TEST(StiffExtreme, EveryCaseGetsItsVerdict) {
 // So "one layer" is droplet_height < 1.5 spacings (0.44 h): a second layer would stand a spacing
 // higher, at ≥ 0.5 h (the test asked < 1 spacing while the layer lay in the hollows, at 0.12 h).
 // Without the core at s_fs 0.0525, 0.055, 0.06 (w = 0.91–1.04): 1, 14, 28 in the wall; with it 0.
+// Version 10 (the knee of w above s_fs 0.04), measured 2026-12-24: at s_fs 0.18 (w = 1.743)
+// fluid_in_wall 0, base_length 7.96 h, droplet_height 0.340 h; the same scene at s_fs 0.1 (w = 1.144,
+// fully wetting still, w > 0.82 where cos θ reaches 1) is a one-layer film by t = 137 (height 0.38 h)
+// but only 6.22 h long at t = 300, so it would fail the spreading check below; it slides out to
+// 10.6 h by t = 700, none of it in the wall.
 TEST(StiffExtreme, FullyWettingWallHoldsItsFilm) {
   const auto dir = fracsph::testing::scratch_dir("fracsph_stiff", "wetting");
   const auto run = fracsph::testing::run_fracsph("simulate " + std::string(FRACSPH_SOURCE_DIR) +

@@ -5,8 +5,11 @@
 
 #include <cmath>
 
+#include "solver/far_attraction.hpp"
 #include "solver/forces.hpp"
 #include "solver/neighbors.hpp"
+#include "solver/params.hpp"
+#include "solver/scene.hpp"
 #include "solver/simulation.hpp"
 #include "solver/wall_core.hpp"
 #include "solver/walls.hpp"
@@ -63,29 +66,33 @@ TEST(WallCore, ForceIsMinusTheGradientOfItsEnergyRepulsiveInsideItsRangeOnly) {
 }
 
 TEST(WallCore, StrengthGrowsFromTheOnsetAndIsZeroBelowIt) {
-  // s_fs 0.05, the paper's most wetting wall: 0.8696 < 0.87.
+  // s_fs 0.05, the paper's most wetting wall, under the map of versions 5–9: 0.8696 < 0.87.
   EXPECT_EQ(wall_core_strength(0.01, 0.05 / 0.0575, 0.87), 0.0);
   EXPECT_NEAR(wall_core_strength(0.01, 0.1 / 0.0575, 0.87), 0.01 * (0.1 / 0.0575 - 0.87), 1e-15);
 }
 
 // A wall below the onset (s_fs 0.03) gives the same bits with the core's strength at its default
-// and at 0 (D = 0 there); above it (s_fs 0.1) the core acts. That other scenes keep the bits of
+// and at 0 (D = 0 there); above it (s_fs 0.18, w = 1.74: s_fs 0.1 on versions 9, whose w is
+// 1.14 from version 10, where this fast set-up drives a particle through the wall with the core's
+// D = 0.0027 as it would have on version 9 at the same w) the core acts. That other scenes keep the bits of
 // the version before the core was measured between builds (docs/liquid-model.md, "Physics
 // version 9").
 TEST(WallCore, AWallBelowTheOnsetKeepsItsBits) {
-  auto spec = [](double s_fs, double core) {
+  auto spec = [](double s_fs, double core, double steps = 500.0) {
     return SceneSpec{"sessile_droplet",
                      {{"droplet_radius_h", 1.2},
                       {"wall.s_fs", s_fs},
                       {"relax.time", 5.0},
                       {"ramp.s_fs_time", 5.0},
                       {"stop.end_time", 1e6},
-                      {"stop.max_steps", 500.0},
+                      {"stop.max_steps", steps},
                       {"output.sample_every", 50.0},
                       {"fluid.wall_core", core}}};
   };
   fracsph::testing::expect_identical(run_scene(spec(0.03, 0.01)), run_scene(spec(0.03, 0.0)));
-  const RunResult on = run_scene(spec(0.1, 0.01)), off = run_scene(spec(0.1, 0.0));
+  // 250 steps: the core acts from step ~60 (w passes 0.87 during the s_fs ramp); without it this
+  // fast set-up loses a particle through the wall at step 338.
+  const RunResult on = run_scene(spec(0.18, 0.01, 250.0)), off = run_scene(spec(0.18, 0.0, 250.0));
   ASSERT_EQ(on.status, "ok") << on.reason;
   ASSERT_EQ(off.status, "ok") << off.reason;
   EXPECT_NE(on.series.rows.back(), off.series.rows.back());
@@ -114,4 +121,28 @@ TEST(WallCore, RefusesARangeBeyondHAndTheScenesThatCannotCountIt) {
       refused_key(SceneSpec{"couette_flow", {{"wall.s_fs", 0.1}, {"fluid.wall_core", 0.0}, {"stop.max_steps", 1.0}}}),
       "(accepted)");
   EXPECT_EQ(refused_key(SceneSpec{"couette_flow", {{"wall.s_fs", 0.05}, {"stop.max_steps", 1.0}}}), "(accepted)");
+}
+
+// Physics version 10's map from the paper's s_fs to the wall weight w (FarAttraction::weight_at):
+// s_fs / s_ref up to the knee (the bits of versions 5–9), then knee_slope of that slope, so that
+// w(0.05) = 0.04/0.0575 + 0.43 · 0.01/0.0575 = 0.7704 (θ near the paper's 25°, docs/liquid-model.md);
+// a fixed weight overrides it. The scene keys reach it (wall_attraction_ratio).
+TEST(WallWeight, LinearUpToTheKneeThenAtItsSlopeFraction) {
+  FarAttraction a;
+  for (double s : {0.0, 0.001, 0.01, 0.03, 0.032, 0.04}) EXPECT_EQ(a.weight_at(s), s / 0.0575) << s;
+  EXPECT_NEAR(a.weight_at(0.05), 0.04 / 0.0575 + 0.43 * 0.01 / 0.0575, 1e-15);
+  EXPECT_NEAR(a.weight_at(0.05), 0.770435, 1e-6);
+  EXPECT_NEAR(a.weight_at(0.040001) - a.weight_at(0.04), 0.43 * 1e-6 / 0.0575, 1e-12);  // continuous
+  // Every wall of the paper's range lies below the wall core's onset; its fully wetting case above.
+  EXPECT_LT(a.weight_at(0.05), 0.87);
+  EXPECT_GT(a.weight_at(0.18), 1.74);
+  a.knee_slope = 1.0;  // versions 5–9
+  EXPECT_NEAR(a.weight_at(0.05), 0.05 / 0.0575, 1e-15);
+  a.fixed_wall_weight = 0.3;
+  EXPECT_EQ(a.weight_at(0.05), 0.3);
+  Params prm;
+  ASSERT_TRUE(resolve_params(scene_parameters("sessile_droplet"),
+                             {{"fluid.far_wall_s_knee", 0.03}, {"fluid.far_wall_knee_slope", 2.0}}, prm)
+                  .empty());
+  EXPECT_NEAR(wall_attraction_ratio(prm, 0.05), 0.03 / 0.0575 + 2.0 * 0.02 / 0.0575, 1e-15);
 }
