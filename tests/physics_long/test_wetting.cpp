@@ -31,7 +31,10 @@ void expect_wall_kept(const RunResult& r) {
 // R = 2 h, 100 time units a level: 9.5°, 11.9°, 104°, 88°, 114°, 126° for s_fs = 0.05 … 0.005),
 // i.e. this model has contact-angle hysteresis between the advancing and the receding angle.
 //
-// Fails on physics version 7 (K = 0.0022), kept failing: measured 2026-12-24, 147.4°, 131.9°,
+// Passes on physics version 10 (measured 2026-12-24): 147.4°, 131.9°, 101.3°, 73.3° (the bits of
+// version 7 up to s_fs 0.04) and 22.7° at 0.05 (spherical cap; stationary at t = 482), the wall
+// weight at 0.05 being 0.770 instead of 0.870 (docs/liquid-model.md, "Physics version 10").
+// Failed on physics version 7 (K = 0.0022), kept failing: measured 2026-12-24, 147.4°, 131.9°,
 // 101.3°, 73.3°, 8.9° at s_fs = 0.005, 0.01, 0.02, 0.03, 0.05 (every drop stationary by t = 687):
 // monotonic, in the bands at 0.01 and 0.03, but 1.1° below the 10–40° band at 0.05. Version 6:
 // 134.2°, 122.0°, 91.9°, 66.8°, 13.9°. The stronger attraction makes θ(s_fs) steeper, so moving
