@@ -28,7 +28,8 @@ cases:
   - {name: vertical-bo3, inclination_deg: 90, bond: 3.0, expect: {status: ok}}
   # Super-hydrophobic (the drop may bounce or detach) and beyond s_ff (spreading to a film).
   - {name: superhydrophobic, wall.s_fs: 0.001, expect: {status: ok}}
-  - {name: fully-wetting, wall.s_fs: 0.1, expect: {status: ok}}
+  # (w = 1.74: s_fs 0.18 under physics version 10's map of s_fs to the wall weight, 0.1 before.)
+  - {name: fully-wetting, wall.s_fs: 0.18, expect: {status: ok}}
   # Must be caught: the EOS exactly as printed (rho b / m > 1 at the liquid density), and a
   # fixed time step ten times the stable one (~0.054 here, sound-speed limit). The version-3
   # liquid runs that step to the end without diverging, so the guard compares a fixed step with
