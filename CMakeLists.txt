@@ -86,6 +86,10 @@ find_package(Threads REQUIRED)
 # 9: a wall core (solver/wall_core.hpp, Monaghan's Lennard-Jones boundary force) for walls of
 #    weight above 0.87 (s_fs > 0.05), which drew fluid into their top layer; every wall of the
 #    paper's range skips it and keeps version 8's bits.
+# 10: the wall weight w grows at 0.43 of its slope above s_fs 0.04 (fluid.far_wall_s_knee,
+#    fluid.far_wall_knee_slope): w(0.05) = 0.770 instead of 0.870, theta at 0.05 near the paper's
+#    25 deg instead of 7-10 deg; walls up to s_fs 0.04 keep version 9's bits. The flow scenes'
+#    default walls (s_fs 0.05) change with it; the wall core now starts at s_fs 0.0633.
 set(FRACSPH_PHYSICS_VERSION 10)
 configure_file(solver/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/version.hpp @ONLY)
 # The commit is read at every build, not at configure time (cmake/code_version.cmake).

@@ -7,12 +7,12 @@
 //  long_range (the default from physics version 3; docs/liquid-model.md): no pair force of
 //    eq. (3); cohesion is a smooth attraction φ_ij = −w_ij K ψ_H(r), poly6 of support H = 2 h
 //    (fluid.far_attraction = K, fluid.far_range = H; far_attraction.hpp), walls weighted by
-//    w = s_fs/s_ref, on the EOS of physics.md (cut at P = 0 below ρ₀). From physics version 5 its
-//    bulk pressure is carried by a many-body repulsion on the same kernel (fluid.far_repulsion),
-//    not by the SPH pressure, and walls count in the fluid's smoothed density. Measured: a liquid
-//    (Poiseuille within 1.5% at g = 1e-4 and 1.6e-3; the shear wave decays without oscillating,
-//    also at μ = 0.03 from version 5; Couette within 5% down to a wall stress of 1e-3 on versions
-//    5–6; from version 7, K = 0.0022 for the paper's σ, its first 100 time units at 1e-3 are 6% low).
+//    w(s_fs) (FarAttraction::weight_at: s_fs/s_ref up to s_fs 0.04), on the EOS of physics.md (cut at P = 0 below ρ₀).
+//    From physics version 5 its bulk pressure is carried by a many-body repulsion on the same kernel
+//    (fluid.far_repulsion), not by the SPH pressure, and walls count in the fluid's smoothed density. Measured: a
+//    liquid (Poiseuille within 1.5% at g = 1e-4 and 1.6e-3; the shear wave decays without oscillating, also at μ = 0.03
+//    from version 5; Couette within 5% down to a wall stress of 1e-3 on versions 5–6; from version 7, K = 0.0022 for
+//    the paper's σ, its first 100 time units at 1e-3 are 6% low).
 //
 //  pairwise_spline (the default of physics versions 1–2): eq. (3) as in ../shared/physics.md, the
 //    two-spline force s_ij (8/π)[A f(r/h₁) + B f(r/h₂)] (repulsive core, attractive well at

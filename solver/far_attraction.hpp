@@ -3,7 +3,8 @@
 // attraction of eq. 3): a pair potential φ_ij = −w_ij K ψ_H(r) over the normalised poly6 kernel
 // ψ_H = 315/(64π H³) (1 − r²/H²)³ of support H (up to 3 h), on a neighbour list of its own (built
 // from the same reference positions as the main one, so valid as long as it is). w_ij = 1
-// between fluid particles, s_fs/s_fs_ref towards walls. Off (K = 0) under the other cohesion models.
+// between fluid particles, w = weight_at(s_fs) towards walls (s_fs/s_fs_ref up to the knee). Off (K = 0) under the
+// other cohesion models.
 #include <array>
 #include <cmath>
 #include <vector>

@@ -45,8 +45,8 @@ std::vector<ParamDecl> common_parameters() {
               "long_range: n_ref of fluid.far_repulsion, the smoothed density at which the bulk is pressure-free; "
               "0 = the equation of state's zero-pressure density"),
       D::real("fluid.far_wall_weight", -1.0, -1.0, 10.0,
-              "long_range: weight w of wall particles in the attraction; -1 = from s_fs by fluid.far_wall_s_ref and "
-              "fluid.far_wall_s_knee (follows "
+              "long_range: weight w of wall particles in the attraction; -1 = from s_fs by fluid.far_wall_s_ref, "
+              "fluid.far_wall_s_knee and fluid.far_wall_knee_slope (follows "
               "the s_fs ramp)"),
       D::real("fluid.far_wall_s_ref", 0.0575, 1e-4, 1.0,
               "long_range: up to fluid.far_wall_s_knee the wall weight is w = s_fs / this (w = 1 at it on that "

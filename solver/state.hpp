@@ -32,7 +32,7 @@ struct SimulationState {
   ForceModel model;
   FarAttraction far_attraction;  // a candidate cohesion term (off by default)
   NeighborList far_neighbors;    // its lists (built from the same x_ref as neighbors)
-  WallCore wall_core;            // walls more wetting than s_fs 0.05 (weight above 0.87) only
+  WallCore wall_core;            // walls of weight above 0.87 only (s_fs above 0.0633 from version 10)
   Domain domain;
   TimeStepControl time_step;
   int threads = 1;

@@ -1,9 +1,9 @@
 #pragma once
 // A short-range wall core for walls that attract nearly as much as the liquid or more (the
-// long_range model's wall weight w = s_fs/s_fs_ref above w_c = 0.87, i.e. s_fs > 0.05 at the
-// default s_ref). The quintic kernel's SPH repulsion is bounded (W′(0) = 0), so a fluid particle
-// pulled by such a wall sinks into the hollows of its top layer: measured without the core
-// (studies/scenes/fully-wetting.yaml, R = 1.5 h, to t = 300), 0 particles deeper than a quarter
+// long_range model's wall weight w above w_c = 0.87, i.e. s_fs > 0.05 at the default s_ref on
+// version 9, s_fs > 0.0633 under version 10's knee; FarAttraction::weight_at). The quintic kernel's SPH repulsion is
+// bounded (W′(0) = 0), so a fluid particle pulled by such a wall sinks into the hollows of its top layer: measured
+// without the core (studies/scenes/fully-wetting.yaml, R = 1.5 h, to t = 300), 0 particles deeper than a quarter
 // spacing at s_fs 0.05, 1 at 0.0525, 14 at 0.055, 28 at 0.06, 405 of 515 at 0.1
 // (docs/liquid-model.md, "Physics version 9"). This term is the Lennard-Jones boundary force of
 // Monaghan (1994, J. Comput. Phys. 110, 399–406), per unit mass on fluid particle i from each

@@ -1,7 +1,7 @@
 # The liquid models in the Poiseuille channel (docs/liquid-model.md): gap 4 h, period 4.8 h,
 # mu = 1, Adami walls, body forces 1e-4 and 1.6e-3 (the issue's acceptance points). The pair
 # force of eq. (3) does not flow at 1e-4; the liquid of physics versions 3-4 (long_range without
-# repulsion, walls of weight s_fs/s_ref) comes within 5% of the parabola at both, and so must the
+# repulsion, walls of weight w(s_fs): 0.87 at 0.05 to version 9, 0.77 from version 10) comes within 5% of the parabola at both, and so must the
 # default of version 7 (case long-range, K = 0.0022; versions 5-6: 0.00097; WallFlows tests).
 # Every case names its model's keys.
 #   fracsph run studies/liquid-model-poiseuille.yaml -j 2

@@ -29,7 +29,7 @@ std::vector<ParamDecl> drop_on_wall_parameters() {
               "still holds the long_range liquid's surface zone, for a liquid whose planar sigma was 0.110"),
       D::real("wall.s_fs", 0.03, 0.0, 1.0,
               "fluid-solid strength s_fs: of the pairwise force, eq. (3), or (long_range) the wall weight "
-              "w from it (fluid.far_wall_s_ref, fluid.far_wall_s_knee)"),
+              "w from it (fluid.far_wall_s_ref, fluid.far_wall_s_knee, fluid.far_wall_knee_slope)"),
       D::integer("wall.layers", 5, 1, 40, "wall thickness in lattice layers (5 layers = 1.18 h >= support)"),
       D::choice("wall.surface", "flat", {"flat", "self_affine", "height_map"},
                 "the wall's top: flat, a Gaussian self-affine surface (solver/rough_surface.hpp), periodic on "

@@ -52,7 +52,8 @@ TEST(Couette, PlainSphViscosityAndProfileWithinFivePercent) {
   EXPECT_LT(s.at("profile_max_rel_error"), 0.05);
 }
 
-// The default liquid (long_range cohesion, walls of weight s_fs/s_ref = 0.87) ten times above the
+// The default liquid (long_range cohesion, walls of weight 0.77 at s_fs 0.05 from physics version 10,
+// 0.87 before; version 10: μ 1.005 / 1.009, profile 1.0%, slip −0.006 h) ten times above the
 // issue's lowest wall stress, μ U/H = 1e-2 (U = 0.02944): where the pairwise-force liquid was
 // a plug (yield stress ~0.008), this one must shear with the viscosity μ within 5%. Measured on
 // physics version 8 (the jittered start): μ 1.006 from the profile's slope, 1.011 from U/H,

@@ -1,7 +1,7 @@
-// Plane Couette flow of the default liquid (long_range cohesion, walls of weight s_fs/s_ref =
-// 0.87, μ = 1, gap 3 h) at the lowest wall stress, μ U/H = 1e-3 (U = 0.002944): where
-// the pairwise-force liquid had a yield stress (~0.008), this one must shear with the viscosity
-// μ within 5% and a linear profile.
+// Plane Couette flow of the default liquid (long_range cohesion, walls of weight 0.77 at s_fs 0.05
+// from physics version 10, 0.87 before; not yet rerun on 10), μ = 1, gap 3 h) at the lowest wall stress, μ U/H
+// = 1e-3 (U = 0.002944): where the pairwise-force liquid had a yield stress (~0.008), this one must shear with the
+// viscosity μ within 5% and a linear profile.
 //
 // Measured on physics version 8 (the jittered start, 2026-12-24): over t = 160–200 μ +0.5% from the
 // profile's slope and +2.6% from U/H, profile linear within 2.0%, slip −0.03 h.

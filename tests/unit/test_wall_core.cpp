@@ -90,8 +90,8 @@ TEST(WallCore, AWallBelowTheOnsetKeepsItsBits) {
                       {"fluid.wall_core", core}}};
   };
   fracsph::testing::expect_identical(run_scene(spec(0.03, 0.01)), run_scene(spec(0.03, 0.0)));
-  // 250 steps: the core acts from step ~60 (w passes 0.87 during the s_fs ramp); without it this
-  // fast set-up loses a particle through the wall at step 338.
+  // 250 steps: the core's D is fixed from the start by the target s_fs (not by the ramp); without
+  // it this fast set-up loses a particle through the wall at step 338.
   const RunResult on = run_scene(spec(0.18, 0.01, 250.0)), off = run_scene(spec(0.18, 0.0, 250.0));
   ASSERT_EQ(on.status, "ok") << on.reason;
   ASSERT_EQ(off.status, "ok") << off.reason;
