@@ -133,26 +133,6 @@ void report(benchmark::State& state, const SimulationState& s) {
   state.counters["bytes_per_particle"] = bytes_per_particle(s);
 }
 
-void BM_DensityPass(benchmark::State& state) {
-  SimulationState s;
-  periodic_liquid(s, side_for(state.range(0)), static_cast<int>(state.range(1)));
-  for (auto _ : state) {
-    compute_density(s.particles, s.neighbors, s.model.eos, s.threads);
-    benchmark::DoNotOptimize(s.particles.rho.data());
-  }
-  report(state, s);
-}
-
-void BM_ForcePass(benchmark::State& state) {
-  SimulationState s;
-  periodic_liquid(s, side_for(state.range(0)), static_cast<int>(state.range(1)));
-  for (auto _ : state) {
-    compute_accelerations(s.particles, s.neighbors, s.model, s.threads);
-    benchmark::DoNotOptimize(s.particles.ax.data());
-  }
-  report(state, s);
-}
-
 // The arithmetic a half neighbour list would keep (issue 15), without what it would add: each
 // candidate list cut to its j > i entries (the pairs a half list holds), then the same passes.
 // The results are not the physics (each pair counted once, on one side); the time is a lower
@@ -176,10 +156,11 @@ void keep_upper_half(SimulationState& s) {
   compute_density(s.particles, nl, s.model.eos, s.threads);  // the within-h lists of the half
 }
 
-void BM_DensityPassHalfArithmetic(benchmark::State& state) {
+// The density pass alone, over the full lists or (HALF) their j > i halves.
+void density_pass(benchmark::State& state, bool half) {
   SimulationState s;
   periodic_liquid(s, side_for(state.range(0)), static_cast<int>(state.range(1)));
-  keep_upper_half(s);
+  if (half) keep_upper_half(s);
   for (auto _ : state) {
     compute_density(s.particles, s.neighbors, s.model.eos, s.threads);
     benchmark::DoNotOptimize(s.particles.rho.data());
@@ -187,16 +168,22 @@ void BM_DensityPassHalfArithmetic(benchmark::State& state) {
   report(state, s);
 }
 
-void BM_ForcePassHalfArithmetic(benchmark::State& state) {
+// The force pass alone, likewise.
+void force_pass(benchmark::State& state, bool half) {
   SimulationState s;
   periodic_liquid(s, side_for(state.range(0)), static_cast<int>(state.range(1)));
-  keep_upper_half(s);
+  if (half) keep_upper_half(s);
   for (auto _ : state) {
     compute_accelerations(s.particles, s.neighbors, s.model, s.threads);
     benchmark::DoNotOptimize(s.particles.ax.data());
   }
   report(state, s);
 }
+
+void BM_DensityPass(benchmark::State& state) { density_pass(state, false); }
+void BM_ForcePass(benchmark::State& state) { force_pass(state, false); }
+void BM_DensityPassHalfArithmetic(benchmark::State& state) { density_pass(state, true); }
+void BM_ForcePassHalfArithmetic(benchmark::State& state) { force_pass(state, true); }
 
 // What a half list adds to that: for each listed pair j > i, j's position read and a[j] −= f
 // written back (three scattered read-modify-writes per pair, lanes of 8 as the passes walk them;

@@ -91,19 +91,19 @@ std::optional<std::string> exclusion_reason(const JobRecord& j, const campaign::
   if (*ca < r.min_capillary_number)
     return "never moved (below onset): Ca = " + solver::format_number(*ca) + " < min_capillary_number " +
            solver::format_number(r.min_capillary_number);
+  // "LABEL = v is M of the sound speed > max_terminal_mach L (WHY)".
+  auto beyond = [&](const std::string& label, const std::optional<double>& v, double mach, const std::string& why) {
+    return label + (v ? " = " + solver::format_number(*v) : std::string()) + " is " + solver::format_number(mach) +
+           " of the sound speed > max_terminal_mach " + solver::format_number(r.max_terminal_mach) + " (" + why + ")";
+  };
   if (auto mach = j.scalar("velocity_terminal_mach"); mach && *mach > r.max_terminal_mach)
-    return "supersonic_fit: velocity_terminal" +
-           (p.velocity_terminal ? " = " + solver::format_number(*p.velocity_terminal) : std::string()) + " is " +
-           solver::format_number(*mach) + " of the sound speed > max_terminal_mach " +
-           solver::format_number(r.max_terminal_mach) + " (an extrapolation beyond weakly compressible flow)";
+    return beyond("supersonic_fit: velocity_terminal", p.velocity_terminal, *mach,
+                  "an extrapolation beyond weakly compressible flow");
   // The measured velocity itself beyond the limit (a run stopped by stop.max_mach, whose fit may
   // not have converged). Results before that key have no velocity_last_mach and are not judged here.
   if (auto mach = j.scalar("velocity_last_mach"); mach && *mach > r.max_terminal_mach)
-    return "supersonic: the measured velocity_last" +
-           (p.velocity_last ? " = " + solver::format_number(*p.velocity_last) : std::string()) + " is " +
-           solver::format_number(*mach) + " of the sound speed > max_terminal_mach " +
-           solver::format_number(r.max_terminal_mach) +
-           " (beyond weakly compressible flow; stop: " + j.text("stop_reason").value_or("?") + ")";
+    return beyond("supersonic: the measured velocity_last", p.velocity_last, *mach,
+                  "beyond weakly compressible flow; stop: " + j.text("stop_reason").value_or("?"));
   if (r.require_steady) {
     if (auto steady = j.scalar("steady"); steady && *steady == 0.0) {
       const auto why = j.text("steady_reason");

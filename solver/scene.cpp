@@ -56,8 +56,8 @@ std::vector<ParamDecl> common_parameters() {
               "(from physics version 10)"),
       D::real("fluid.far_wall_knee_slope", 0.43, 0.0, 10.0,
               "long_range: w's slope above fluid.far_wall_s_knee as a fraction of its slope below; 0.43 puts the "
-              "static angle at s_fs 0.05 near the paper's 25 deg (docs/liquid-model.md, version 10; 1 = the map "
-              "of versions 5-9)"),
+              "static angle at s_fs 0.05 near the paper's 25 deg (docs/liquid-model.md, version 10; 1 = the line "
+              "of versions 5-9, up to rounding above the knee)"),
       D::real("fluid.wall_core", 0.01, 0.0, 100.0,
               "long_range: D0 of a short-range wall core (Monaghan 1994's Lennard-Jones boundary force, "
               "solver/wall_core.hpp) of strength D0 (w - w_c) for walls of weight w (fluid.far_wall_s_ref, "
