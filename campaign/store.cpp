@@ -595,19 +595,16 @@ StageSummary Store::stage_summary() {
     auto s = db_.prepare("SELECT COUNT(*) FROM jobs WHERE needs IS NOT NULL");
     if (s.step()) out.dependants = s.int64(0);
   }
-  // Simulated time of the set-ups that dependants started from, once per dependant that did
-  // (what running each from the start would have cost) less once per set-up (what it cost).
+  // Per set-up that runs started from: (runs − 1) × its simulated time, what running each of
+  // them from the start would have repeated.
   auto s = db_.prepare(
-      "SELECT COALESCE(SUM(t.value), 0), COUNT(*) FROM results f JOIN results t ON t.job = f.text AND "
-      "t.name = 'simulated_time' WHERE f.name = 'started_from_setup'");
+      "SELECT COALESCE(SUM((u.n - 1) * t.value), 0), COALESCE(SUM(u.n), 0) FROM (SELECT text AS setup, COUNT(*) AS n "
+      "FROM results WHERE name = 'started_from_setup' GROUP BY text) u JOIN results t ON t.job = u.setup AND "
+      "t.name = 'simulated_time'");
   if (s.step()) {
-    out.setup_time_reused = s.real(0);
+    out.saved_time = s.real(0);
     out.started_from_setup = s.int64(1);
   }
-  auto once = db_.prepare(
-      "SELECT COALESCE(SUM(t.value), 0) FROM results t WHERE t.name = 'simulated_time' AND t.job IN "
-      "(SELECT DISTINCT f.text FROM results f WHERE f.name = 'started_from_setup')");
-  if (once.step()) out.setup_time_run = once.real(0);
   auto all = db_.prepare(
       "SELECT COALESCE(SUM(r.value), 0) FROM results r JOIN jobs j ON j.id = r.job WHERE r.name = 'simulated_time' "
       "AND j.stage = 'run'");

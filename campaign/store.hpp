@@ -42,10 +42,12 @@ struct JobRow {
 struct StageSummary {
   std::int64_t setups = 0, dependants = 0, started_from_setup = 0;
   std::map<std::string, std::int64_t> setups_by_state;
-  double setup_time_reused = 0;  // Σ over the runs started from a set-up of its simulated time
-  double setup_time_run = 0;     // Σ over those set-ups of their simulated time (run once each)
-  double run_time = 0;           // Σ of the runs' simulated time (each from t = 0, set-up included)
-  [[nodiscard]] double saved() const { return setup_time_reused - setup_time_run; }
+  // Σ over the set-ups that n ≥ 1 runs started from of (n − 1) × its simulated time: what running
+  // each from t = 0 would have repeated (a product per set-up, not a difference of two sums, so
+  // one run per set-up saves exactly 0, as the report's stage section says).
+  double saved_time = 0;
+  double run_time = 0;  // Σ of the runs' simulated time (each from t = 0, set-up included)
+  [[nodiscard]] double saved() const { return saved_time; }
 };
 // "stages: 5 set-up jobs (5 done) shared by 405 jobs; 405 started from a set-up's output, which
 // saved X of Y simulated time (Z%)": Y is what the runs would have simulated each from t = 0.

@@ -119,7 +119,7 @@ std::optional<int> run_analysis_command(const AnalysisCommands& a) {
                 : a.what == "results"         ? results_table(c)
                 : a.what == "series"          ? series_table(c)
                 : a.what == "contact-angles"  ? contact_angles_table(c)
-                : a.what == "wenzel"          ? wenzel_table(c)
+                : a.what == "wenzel"          ? wenzel_setups_table(c)
                 : a.what == "flow-curve"      ? flow_curve_table(c)
                 : a.what == "flow-curve-fits" ? flow_curve_summary_table(c)
                                               : surface_tension_table(c);

@@ -95,98 +95,13 @@ std::string inline_html(const std::string& md) {
   return out;
 }
 
-bool is_number(const Cell& c) { return std::holds_alternative<double>(c); }
-
-std::string cell_text(const Cell& c) {
-  if (std::holds_alternative<double>(c)) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", std::get<double>(c));
-    return buf;
-  }
-  if (std::holds_alternative<std::string>(c)) return std::get<std::string>(c);
-  return "";
-}
-
-// Rows that repeat one set-up, shown once: rows equal in every column except `job` and the
-// `merged` ones (parameters that the row's results do not depend on) become one row with a
-// column `jobs` (how many), the first job, and the distinct values of the merged columns. Only
-// rows holding a measured number (in a column not among `parameters`) are merged: jobs without
-// a result stay one per row.
-Table group_identical_rows(const Table& t, const std::set<std::string>& merged,
-                           const std::set<std::string>& parameters) {
-  std::vector<std::size_t> key_cols, merged_cols;
-  std::size_t job_col = t.columns.size();
-  for (std::size_t k = 0; k < t.columns.size(); ++k) {
-    if (t.columns[k] == "job")
-      job_col = k;
-    else if (merged.count(t.columns[k]))
-      merged_cols.push_back(k);
-    else
-      key_cols.push_back(k);
-  }
-  Table out;
-  out.title = t.title;
-  out.columns = t.columns;
-  out.columns.insert(out.columns.begin() + static_cast<std::ptrdiff_t>(job_col < t.columns.size() ? job_col + 1 : 0),
-                     "jobs");
-  std::vector<std::vector<std::string>> group_keys;
-  std::vector<std::vector<std::vector<std::string>>> merged_values;  // per group, per merged column
-  std::vector<std::vector<Cell>> first_rows;
-  std::vector<int> counts;
-  for (const auto& r : t.rows) {
-    std::vector<std::string> key;
-    bool measured = false;
-    for (std::size_t k : key_cols) {
-      // Exact text of numbers (17 digits): only bit-identical results group.
-      if (is_number(r[k])) {
-        char buf[40];
-        std::snprintf(buf, sizeof buf, "%.17g", std::get<double>(r[k]));
-        key.emplace_back(buf);
-      } else {
-        key.push_back((std::holds_alternative<std::string>(r[k]) ? "s:" : "-:") + cell_text(r[k]));
-      }
-    }
-    for (std::size_t k : key_cols)
-      if (is_number(r[k]) && !parameters.count(t.columns[k])) measured = true;
-    std::size_t g = group_keys.size();
-    if (measured)
-      for (std::size_t i = 0; i < group_keys.size(); ++i)
-        if (group_keys[i] == key) g = i;
-    if (g == group_keys.size()) {
-      group_keys.push_back(measured ? key : std::vector<std::string>{"unmerged " + std::to_string(g)});
-      merged_values.emplace_back(merged_cols.size());
-      first_rows.push_back(r);
-      counts.push_back(0);
-    }
-    ++counts[g];
-    for (std::size_t m = 0; m < merged_cols.size(); ++m) {
-      auto& vals = merged_values[g][m];
-      const std::string v = cell_text(r[merged_cols[m]]);
-      if (std::find(vals.begin(), vals.end(), v) == vals.end()) vals.push_back(v);
-    }
-  }
-  for (std::size_t g = 0; g < first_rows.size(); ++g) {
-    std::vector<Cell> row = first_rows[g];
-    for (std::size_t m = 0; m < merged_cols.size(); ++m) {
-      if (merged_values[g][m].size() < 2) continue;
-      std::string joined;
-      for (const auto& v : merged_values[g][m]) joined += (joined.empty() ? "" : ", ") + v;
-      row[merged_cols[m]] = joined;
-    }
-    row.insert(row.begin() + static_cast<std::ptrdiff_t>(job_col < t.columns.size() ? job_col + 1 : 0),
-               Cell{static_cast<double>(counts[g])});
-    out.add_row(std::move(row));
-  }
-  return out;
-}
-
 // Drops the columns that are empty in every row but job, state and reason (a study without cases
 // states no expectations, a scene may not measure the energy drift).
 Table without_empty_columns(const Table& t) {
   std::vector<std::size_t> keep;
   for (std::size_t k = 0; k < t.columns.size(); ++k) {
     bool any = false;
-    for (const auto& r : t.rows) any = any || !cell_text(r[k]).empty();
+    for (const auto& r : t.rows) any = any || !short_text(r[k]).empty();
     if (any || t.columns[k] == "job" || t.columns[k] == "state" || t.columns[k] == "reason") keep.push_back(k);
   }
   Table out;
@@ -512,8 +427,7 @@ std::optional<Section> contact_angle_section(const CampaignData& c, const std::v
 }
 
 std::optional<Section> wenzel_section(const CampaignData& c) {
-  // The static angle is the set-up's: the drops of one shared set-up (other Bo and α) are one row.
-  Table t = group_identical_rows(wenzel_table(c), {}, {"wall.s_fs", "droplet_radius_h"});
+  Table t = wenzel_setups_table(c);
   if (t.rows.empty()) return std::nullopt;
   int within = 0, unsettled = 0;
   const auto settled_col =

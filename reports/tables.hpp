@@ -4,6 +4,7 @@
 // numbers to 6 significant digits). The exported tables of a campaign are built here too.
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <variant>
 #include <vector>
@@ -28,8 +29,14 @@ struct Table {
 };
 
 Cell number_cell(const std::optional<double>& v);     // empty for nullopt and non-finite
+// Rows that repeat one set-up, shown once: rows equal (to the bit) in every column except `job` and
+// the `merged` ones become one row with a column `jobs` (how many), the first job, and the
+// distinct values of the merged columns. Only rows holding a measured number (a number in a
+// column not among `parameters`) are merged: jobs without a result stay one per row.
+Table group_identical_rows(const Table& t, const std::set<std::string>& merged, const std::set<std::string>& parameters);
 std::optional<double> median(std::vector<double> v);  // nullopt for none
 std::string escape_html(const std::string& s);        // <, >, & and " as entities
+std::string short_text(const Cell& c);                // numbers to 6 significant digits, empty for none
 
 // Exported tables (`fracsph export DIR --what ...`).
 Table fits_table(const std::vector<ScalingFit>& fits);
@@ -55,6 +62,10 @@ Table contact_angles_table(const CampaignData& c);   // wall scenes
 // flat drops drifted more (a flat drop without a recorded drift counts as settled). Empty without
 // rough drops.
 Table wenzel_table(const CampaignData& c);
+// The same, one row per set-up: drops of one shared set-up (they differ only in Bo and α, so their
+// static angles are the same bits) are one row, with a column `jobs` (how many). The report's
+// Wenzel section and `export --what wenzel`.
+Table wenzel_setups_table(const CampaignData& c);
 Table surface_tension_table(const CampaignData& c);  // zero-gravity droplets
 Table film_surface_tension_table(const CampaignData& c);  // liquid_slab films (Kirkwood–Buff)
 // The flow curve of couette_flow jobs in ramp mode (issue 13): one row per job and level reached,

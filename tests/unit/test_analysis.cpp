@@ -718,13 +718,14 @@ TEST(Report, BuildsFromARealCampaignWithOneMarkerPerDoneJob) {
 // spread s = 0.566, tolerance 2 s sqrt(1 + 1/2) = 1.39 deg) and two rough ones on r = 1.26: one at
 // Wenzel's angle + 0.5 deg (within), one 3 deg off (not); the hydrophobic wall the same about
 // 110 deg. The flat cases differ only in a surface key (synthetic results: real flat drops
-// differing so would be the same bits).
+// differing so would be the same bits). Each drop runs at two Bo with the same results, as the
+// drops of one shared set-up have: the table lists each set-up once, with its two jobs.
 TEST(Report, WenzelTableSetsRoughWallAnglesBesideArccosRCosThetaFlat) {
   const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "wenzel");
   {
     std::ofstream(dir / "study.yaml")
-        << "study: wenzel-check\nscene: inclined_wall\nbond: 0\nshare_setup: false\n"
-           "grid:\n  wall.s_fs: [0.019, 0.032]\n"
+        << "study: wenzel-check\nscene: inclined_wall\nshare_setup: false\n"
+           "grid:\n  wall.s_fs: [0.019, 0.032]\n  bond: [0.1, 0.2]\n"
            "cases:\n  - {name: flat-1, wall.roughness_seed: 1}\n  - {name: flat-2, wall.roughness_seed: 2}\n"
            "  - {name: rough-1, wall.surface: self_affine, wall.roughness_seed: 1}\n"
            "  - {name: rough-2, wall.surface: self_affine, wall.roughness_seed: 2}\n";
@@ -761,7 +762,7 @@ TEST(Report, WenzelTableSetsRoughWallAnglesBesideArccosRCosThetaFlat) {
   const auto out = fracsph::testing::run_fracsph("export " + dir.string() + " --what wenzel --format csv");
   ASSERT_EQ(out.code, 0) << out.output;
   const auto rows = parse_csv(out.output);
-  ASSERT_EQ(rows.size(), 5u) << out.output;  // header + the four rough drops
+  ASSERT_EQ(rows.size(), 5u) << out.output;  // header + the four rough set-ups, of two drops each
   const auto& h = rows[0];
   auto col = [&h](const std::string& name) {
     return static_cast<std::size_t>(std::find(h.begin(), h.end(), name) - h.begin());
@@ -772,6 +773,7 @@ TEST(Report, WenzelTableSetsRoughWallAnglesBesideArccosRCosThetaFlat) {
     const double flat = std::stod(row[col("wall.s_fs")]) < 0.02 ? 110.0 : 75.0;
     EXPECT_NEAR(std::stod(row[col("theta_flat_deg")]), flat, 1e-9);
     EXPECT_EQ(row[col("flat_drops")], "2");
+    EXPECT_EQ(row[col("jobs")], "2");
     EXPECT_NEAR(std::stod(row[col("flat_spread_deg")]), 0.8 / std::sqrt(2.0), 1e-9);
     EXPECT_NEAR(std::stod(row[col("tolerance_deg")]), 1.6 / std::sqrt(2.0) * std::sqrt(1.5), 1e-9);
     EXPECT_NEAR(std::stod(row[col("theta_wenzel_deg")]), wenzel(flat), 1e-9);
