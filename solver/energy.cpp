@@ -48,14 +48,18 @@ EnergyBudget energy_budget(const SimulationState& s) {
   // The table of the last cohesion model seen (one per run in practice).
   thread_local Cohesion cached{};
   thread_local std::vector<double> table;
+  thread_local bool table_zero = false;
   const Cohesion& c = s.model.cohesion;
   if (table.empty() || cached.kind != c.kind || cached.kernel != c.kernel ||
       !std::equal(std::begin(c.c), std::end(c.c), std::begin(cached.c))) {
     table = potential_table(c);
+    table_zero = std::all_of(table.begin(), table.end(), [](double v) { return v == 0.0; });
     cached = c;
   }
+  // A model without a pair potential on the kernel (long_range, density_difference: their table
+  // is all +0): every term would add +0 (s ≥ 0), so the sum is +0 without walking the list.
   double pair = 0.0;
-  for (std::size_t i = 0; i < nf; ++i)
+  for (std::size_t i = 0; i < nf && !table_zero; ++i)
     for (std::uint64_t k = nl.begin(i); k < nl.end(i); ++k) {
       const std::uint32_t j = nl.index[k];
       double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];

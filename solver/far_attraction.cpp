@@ -260,14 +260,21 @@ double far_attraction_energy(const Particles& p, const NeighborList& far, const 
   if (!a.on() || !far_list_ready(p, far)) return 0.0;
   const std::size_t nf = p.n_fluid();
   const double h2 = a.range * a.range, norm = poly6_norm(a.range);
+  const bool many_body = a.many_body();
+  // One walk of the far list for the attraction's energy and for the ñ_i of the repulsion (the
+  // sums of repulsion_weights, term for term in the same order: the same bits, one walk fewer).
+  std::vector<double> g(many_body ? nf : 0);
   double e = 0.0;
-  for (std::size_t i = 0; i < nf; ++i)
+  for (std::size_t i = 0; i < nf; ++i) {
+    double sum = 1.0;
     for_each_far_pair(p, far, h2, i, [&](std::uint32_t j, double, double, double, double r2) {
       const double t = 1.0 - r2 / h2;
       e -= (j < nf ? 0.5 : a.wall_weight) * a.strength * norm * t * t * t;  // fluid pairs are listed twice
+      if (many_body) sum += (j < nf ? 1.0 : a.repulsion_wall_weight) * t * t * t;
     });
+    if (many_body) g[i] = a.repulsion_weight(norm * sum);
+  }
   // The many-body repulsion Σ e(ñ_i), e = (K/2) n_ref/(γ+1) (ñ/n_ref)^(γ+1) = K g ñ/(γ+1).
-  const std::vector<double> g = repulsion_weights(p, far, a);
   for (std::size_t i = 0; i < g.size(); ++i)
     e += a.strength * g[i] * a.repulsion_density * std::pow(2.0 * g[i], 1.0 / a.repulsion_exponent) /
          (a.repulsion_exponent + 1.0);
