@@ -164,7 +164,7 @@ int campaign_status(const std::string& dir, bool as_json) {
                        {"setups_by_state", st.setups_by_state},
                        {"dependants", st.dependants},
                        {"started_from_setup", st.started_from_setup},
-                       {"simulated_time_saved", st.saved()},
+                       {"simulated_time_saved", st.saved_time},
                        {"simulated_time_unstaged", st.run_time}};
       if (auto sl = slurm::status_json(store)) j["slurm"] = *sl;
       std::cout << j.dump(2) << "\n";

@@ -576,8 +576,8 @@ std::string describe(const StageSummary& st) {
                 "saved %.6g of %.6g simulated time (%.1f%%)",
                 static_cast<long long>(st.setups),
                 static_cast<long long>(st.setups_by_state.count("done") ? st.setups_by_state.at("done") : 0),
-                static_cast<long long>(st.dependants), static_cast<long long>(st.started_from_setup), st.saved(),
-                unstaged, unstaged > 0 ? 100.0 * st.saved() / unstaged : 0.0);
+                static_cast<long long>(st.dependants), static_cast<long long>(st.started_from_setup), st.saved_time,
+                unstaged, unstaged > 0 ? 100.0 * st.saved_time / unstaged : 0.0);
   return b;
 }
 

@@ -47,7 +47,6 @@ struct StageSummary {
   // one run per set-up saves exactly 0, as the report's stage section says).
   double saved_time = 0;
   double run_time = 0;  // Σ of the runs' simulated time (each from t = 0, set-up included)
-  [[nodiscard]] double saved() const { return saved_time; }
 };
 // "stages: 5 set-up jobs (5 done) shared by 405 jobs; 405 started from a set-up's output, which
 // saved X of Y simulated time (Z%)": Y is what the runs would have simulated each from t = 0.

@@ -439,15 +439,7 @@ Table wenzel_table(const CampaignData& c) {
   return t;
 }
 
-std::string short_text(const Cell& c) {
-  if (std::holds_alternative<double>(c)) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", std::get<double>(c));
-    return buf;
-  }
-  if (std::holds_alternative<std::string>(c)) return std::get<std::string>(c);
-  return "";
-}
+std::string short_text(const Cell& c) { return display(c); }
 
 // (tables.hpp)
 Table group_identical_rows(const Table& t, const std::set<std::string>& merged,

@@ -28,12 +28,13 @@ struct Table {
   [[nodiscard]] std::string html() const;
 };
 
-Cell number_cell(const std::optional<double>& v);     // empty for nullopt and non-finite
+Cell number_cell(const std::optional<double>& v);  // empty for nullopt and non-finite
 // Rows that repeat one set-up, shown once: rows equal (to the bit) in every column except `job` and
 // the `merged` ones become one row with a column `jobs` (how many), the first job, and the
 // distinct values of the merged columns. Only rows holding a measured number (a number in a
 // column not among `parameters`) are merged: jobs without a result stay one per row.
-Table group_identical_rows(const Table& t, const std::set<std::string>& merged, const std::set<std::string>& parameters);
+Table group_identical_rows(const Table& t, const std::set<std::string>& merged,
+                           const std::set<std::string>& parameters);
 std::optional<double> median(std::vector<double> v);  // nullopt for none
 std::string escape_html(const std::string& s);        // <, >, & and " as entities
 std::string short_text(const Cell& c);                // numbers to 6 significant digits, empty for none
@@ -49,8 +50,8 @@ Table exclusions_table(const std::vector<ScalingFit>& fits);
 Table velocities_table(const CampaignData& c, const std::vector<ScalingFit>& fits);
 // The paper's maximum Reynolds number of its drops at this fluid-solid strength, if it gives one.
 std::optional<double> paper_reynolds_max(const std::string& group_key, const std::string& group_value);
-Table results_table(const CampaignData& c);          // one row per job, every scalar and text
-Table contact_angles_table(const CampaignData& c);   // wall scenes
+Table results_table(const CampaignData& c);         // one row per job, every scalar and text
+Table contact_angles_table(const CampaignData& c);  // wall scenes
 // Wenzel's law cos θ* = r cos θ_flat (issue 16): one row per done drop on a rough wall (one
 // with wall_roughness_ratio r) that has flat-wall drops differing from it only in the wall's
 // surface keys. θ is the mean of the static front and rear angles (static_contact_angle_
@@ -66,7 +67,7 @@ Table wenzel_table(const CampaignData& c);
 // static angles are the same bits) are one row, with a column `jobs` (how many). The report's
 // Wenzel section and `export --what wenzel`.
 Table wenzel_setups_table(const CampaignData& c);
-Table surface_tension_table(const CampaignData& c);  // zero-gravity droplets
+Table surface_tension_table(const CampaignData& c);       // zero-gravity droplets
 Table film_surface_tension_table(const CampaignData& c);  // liquid_slab films (Kirkwood–Buff)
 // The flow curve of couette_flow jobs in ramp mode (issue 13): one row per job and level reached,
 // in level order (up, top, down), with wall stress, shear rate and their ratio over μ

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <iterator>
 #include <cmath>
+#include <iterator>
 #include <vector>
 
 #include "solver/diagnostics.hpp"
@@ -25,7 +25,7 @@ std::vector<double> potential_table(const Cohesion& c) {
 
 double pair_potential(const std::vector<double>& t, double r) {
   const double q = r / kernel_support * kPotentialTable;
-  if (q >= kPotentialTable) return 0.0;
+  if (!(q < kPotentialTable)) return 0.0;  // beyond the support, or NaN (a position gone bad)
   const int k = static_cast<int>(q);
   const double f = q - k;
   return t[k] * (1.0 - f) + t[k + 1] * f;
@@ -57,7 +57,8 @@ EnergyBudget energy_budget(const SimulationState& s) {
     cached = c;
   }
   // A model without a pair potential on the kernel (long_range, density_difference: their table
-  // is all +0): every term would add +0 (s ≥ 0), so the sum is +0 without walking the list.
+  // is all zero): every term would be ±0 (s is finite) and +0 + ±0 = +0, so the sum is +0
+  // without walking the list.
   double pair = 0.0;
   for (std::size_t i = 0; i < nf && !table_zero; ++i)
     for (std::uint64_t k = nl.begin(i); k < nl.end(i); ++k) {

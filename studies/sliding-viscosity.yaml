@@ -14,7 +14,9 @@ droplet_radius_h: 2.0
 bond: 1.0
 inclination_deg: 60
 wall: {s_fs: 0.03}
-stop: {terminal_velocity_rel_tol: 0.02, end_time: 3000, max_mach: 0.1}
+# No Mach stop: at mu = 0.03 this drop passes 0.1 c (v_last 0.15 c on version 7), and its value is
+# the reference.
+stop: {terminal_velocity_rel_tol: 0.02, end_time: 3000}
 grid:
   fluid.viscosity: [0.03, 0.1, 0.3, 1.0]
 fit: {law: ca_vs_bo_sin_alpha, group_by: fluid.viscosity}

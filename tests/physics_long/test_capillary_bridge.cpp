@@ -9,13 +9,19 @@
 
 using namespace fracsph::solver;
 
-// Disabled: not met (−13%, from one snapshot). Young–Laplace is taken with the model's own σ, the
+// Met on physics version 10 (−7.6%); it was not on version 6 (−13%). Young–Laplace is taken with the model's own σ, the
 // planar film's (liquid_slab, Kirkwood–Buff; tests/physics_long/test_surface_tension.cpp), and the
 // waist's own curvature (bridge_laplace_pressure_meridian / fluid.surface_tension = 1/w − k); the
 // pressure is the core's (bridge_pressure_core: the virial sphere at mid-gap of radius
 // min(w, b/2) − 3 h, beyond the surface zone). The gap is wide enough to hold a bulk (b = 9.13 h > 4 H).
 //
 // What was measured (docs/liquid-model.md, "Surface tension"; README, "Fractures"):
+//  - Physics version 9 (= 10 for this wall, s_fs 0.03 below the wall weight's knee), the run of
+//    this test (`fracsph simulate`, one thread, 13 730 s beside other runs, 2026-12-24): bridged,
+//    settled, waist 4.141 h, meridian curvature 0.0407 per h, b = 9.126 h; core pressure
+//    0.04647 ± 0.00008 against Young–Laplace with the film's σ 0.25048 (liquid_slab, t = 300):
+//    0.25048 × (1/4.141 − 0.0407) = 0.05030, so −7.6%, within 10%. The mid-plane force balance
+//    gives σ = 0.234 (−6.4%); the energy drift 8.1e-7.
 //  - Physics version 6, R = 5 h, b = 9.13 h, s_fs = 0.03, Bo 0, t = 1400 (`fracsph simulate`, one
 //    thread, 6942 s; waist 4.16 h, meridian curvature 0.042 per h). Within 1.5 h of the axis the
 //    bridge is an isotropic bulk (final state): normal stresses across planes normal to z and to
@@ -30,7 +36,7 @@ using namespace fracsph::solver;
 //    surface zone, where the stress tangential to the surface is first far above the core's
 //    (+0.09 at 1.5–2 h inside the edge) and then below it (−0.1 in the outer 1 h). The narrow
 //    bridge (R = 3 h, b = 5.3 h, waist 2.44 h) has no core at all.
-TEST(CapillaryBridge, DISABLED_StaticBridgeCorePressureWithinTenPercentOfYoungLaplace) {
+TEST(CapillaryBridge, StaticBridgeCorePressureWithinTenPercentOfYoungLaplace) {
   const RunResult film = run_scene({"liquid_slab", {{"stop.end_time", 300.0}, {"threads", 1.0}}});
   ASSERT_EQ(film.status, "ok") << film.reason;
   const double sigma = film.scalars.at("surface_tension");
