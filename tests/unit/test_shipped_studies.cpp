@@ -18,6 +18,7 @@ TEST(ShippedStudies, AllValidWithTheirJobCounts) {
                                                        {"roughness.yaml", 36},
                                                        {"wenzel.yaml", 8},
                                                        {"sliding-viscosity.yaml", 4},
+                                                       {"convergence-sliding-fixed-oh.yaml", 4},
                                                        {"convergence-sliding-resolution.yaml", 5}};
   std::size_t seen = 0;
   for (const auto& e : fs::directory_iterator(fs::path(FRACSPH_SOURCE_DIR) / "studies")) {
