@@ -67,9 +67,10 @@ TEST(ShearWave, LiquidDecaysAtNuKSquaredWithoutOscillating) {
 // (+16.6%, the control's own error at this viscosity and resolution, outside 5% too). The liquid
 // of version 4 oscillated here (5 sign changes, +139%), as plain SPH filled at its interior
 // density 40.13 does: the elasticity was the SPH background pressure's. docs/liquid-model.md.
-// Physics version 10 (session 20): +17.10%, no sign change. The excess is an additive viscosity,
-// not a fraction of μ: +0.46%, +1.79%, +5.15% at μ = 1, 0.3, 0.1, i.e. ε + Δμ/μ with Δμ ≈ 0.0052
-// (the same at half the time step; 0.0039 at U = 0.003), which is 17% of the paper's μ.
+// Physics version 10 (session 20): +17.10%, no sign change. The excess is additive in μ, not a
+// fraction of it (though not a true viscosity: it grows with U and falls as k^1.4): +0.46%, +1.79%, +5.15% at μ = 1,
+// 0.3, 0.1, i.e. ε + Δμ/μ with Δμ ≈ 0.0052 (the same at half the time step; 0.0039 at U = 0.003), which is 17% of the
+// paper's μ.
 TEST(ShearWave, DISABLED_LiquidDecaysAtNuKSquaredAtThePapersViscosity) {
   // μ = 0.03 (the paper's): ν k² = 1.35e-3 in the 4.8 h box, three decay times ≈ 2340 time units,
   // too long for the test suite (~20 min on one core); the study liquid-model-shear-wave runs it.
