@@ -441,7 +441,6 @@ Table wenzel_table(const CampaignData& c) {
 
 std::string short_text(const Cell& c) { return display(c); }
 
-// (tables.hpp)
 Table group_identical_rows(const Table& t, const std::set<std::string>& merged,
                            const std::set<std::string>& parameters) {
   std::vector<std::size_t> key_cols, merged_cols;
@@ -466,16 +465,12 @@ Table group_identical_rows(const Table& t, const std::set<std::string>& merged,
   for (const auto& r : t.rows) {
     std::vector<std::string> key;
     bool measured = false;
-    for (std::size_t k : key_cols) {
-      // Exact text of numbers (17 digits): only bit-identical results group.
-      if (std::holds_alternative<double>(r[k])) {
-        char buf[40];
-        std::snprintf(buf, sizeof buf, "%.17g", std::get<double>(r[k]));
-        key.emplace_back(buf);
-      } else {
-        key.push_back((std::holds_alternative<std::string>(r[k]) ? "s:" : "-:") + short_text(r[k]));
-      }
-    }
+    // The exact (round-trip) text of every cell, tagged by kind: only bit-identical results group.
+    for (std::size_t k : key_cols)
+      key.push_back((std::holds_alternative<double>(r[k])        ? "n:"
+                     : std::holds_alternative<std::string>(r[k]) ? "s:"
+                                                                 : "-:") +
+                    exact(r[k]));
     for (std::size_t k : key_cols)
       if (std::holds_alternative<double>(r[k]) && !parameters.count(t.columns[k])) measured = true;
     std::size_t g = group_keys.size();
