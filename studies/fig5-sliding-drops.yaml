@@ -4,6 +4,11 @@
 # A drop stops once its measured front velocity passes 0.1 of the sound speed (stop.max_mach):
 # such a drop is excluded from the law anyway (exclude.max_terminal_mach 0.1; its v∞ is higher
 # still), and on version 7 25 of the reduced study's 36 drops were, the longest runs among them.
+# It also stops once its fitted v∞ has converged (the 2% test) above 0.1 c (stop.max_terminal_mach,
+# session 21): the slow, nearly non-wetting s_fs = 0.01 drops (θ ≈ 148°, τ ≈ 3800) would otherwise
+# run to end_time still accelerating below 0.1 c, to be excluded by the same rule; replayed on the
+# first three of them, the stop comes at t = 1617–1753 instead of 3000, with v∞ within 7% of the
+# end's (README "Performance").
 # Estimated from the reduced study's drops on version 7 (README "Performance"; their job times
 # beside CI runs, each drop's sliding steps cut where its measured velocity first passed 0.1 c):
 # ~8 h on 2 cores with its 5 shared set-ups (~16 h without the stop); resume across sessions, or
@@ -15,7 +20,7 @@ scene: inclined_wall
 droplet_radius_h: 2.0
 fluid: {s_ff: 0.05, viscosity: 0.03}
 wall: {velocity_model: extrapolated}
-stop: {terminal_velocity_rel_tol: 0.02, end_time: 3000, max_mach: 0.1}
+stop: {terminal_velocity_rel_tol: 0.02, end_time: 3000, max_mach: 0.1, max_terminal_mach: 0.1}
 grid:
   bond: [0.14, 0.28, 0.42, 0.56, 0.70, 0.84, 0.98, 1.22, 1.50]
   inclination_deg: {from: 10, to: 90, count: 9}

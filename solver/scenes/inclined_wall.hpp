@@ -50,6 +50,10 @@ class InclinedWall : public Scene {
         D::real("stop.max_mach", 0.0, 0.0, 1.0,
                 "stop once the measured front velocity (over a full measure.last_velocity_window at full "
                 "gravity) exceeds this fraction of the sound speed: beyond weakly compressible flow (0 = off)"));
+    d.push_back(D::real("stop.max_terminal_mach", 0.0, 0.0, 1.0,
+                        "stop once the fitted terminal velocity has converged (the test of "
+                        "stop.terminal_velocity_rel_tol, which must be > 0) above this fraction of the sound speed, "
+                        "steady or not: the fit's rule excludes such a drop (0 = off)"));
     d.push_back(
         D::real("measure.front_quantile", 0.99, 0.5, 1.0,
                 "front = this quantile of the fluid positions along the slope (one stray particle does not move it)"));
@@ -65,7 +69,14 @@ class InclinedWall : public Scene {
 
   void build(const Params& prm, SimulationState& s) const override { build_inclined(prm, s, nullptr); }
 
-  std::vector<ParamError> check(const Params& prm) const override { return drop_on_wall_check(prm, wall_length(prm)); }
+  std::vector<ParamError> check(const Params& prm) const override {
+    auto errors = drop_on_wall_check(prm, wall_length(prm));
+    if (prm.real("stop.max_terminal_mach") > 0.0 && prm.real("stop.terminal_velocity_rel_tol") <= 0.0)
+      errors.push_back({"stop.max_terminal_mach",
+                        "needs stop.terminal_velocity_rel_tol > 0: its convergence test is that key's (got " +
+                            format_number(prm.real("stop.terminal_velocity_rel_tol")) + ")"});
+    return errors;
+  }
 
   void update_schedules(const Params& prm, SimulationState& s) const override { schedule(prm, s, settle_columns()); }
 
@@ -170,8 +181,16 @@ class InclinedWall : public Scene {
     if (tol <= 0.0) return std::nullopt;
     // Refit only right after every fifth sample: the fits are cheap, but not per step.
     if (s.series.rows.size() % 5 != 0) return std::nullopt;
-    // The fit must have converged and the drop be steady by the measured velocity (not only by v∞).
-    if (converged(prm, s, s.time) && measure(prm, s, s.series).steady) return "terminal_velocity_converged";
+    const std::optional<TerminalVelocityFit> fit = converged_fit(prm, s, s.time);
+    if (!fit) return std::nullopt;
+    // A converged v∞ beyond weakly compressible flow: the fit's rule excludes the drop whatever it
+    // does next (slow drops of θ ≈ 150° would otherwise run to end_time, τ ≈ 3800, still accelerating).
+    // Not a fit whose τ ran into its bound: its v∞ is then a free parameter, not a limit seen.
+    if (const double m = prm.real("stop.max_terminal_mach");
+        m > 0.0 && !fit->tau_at_bound && fit->v_inf > m * sound_speed(s))
+      return "terminal_velocity_above_max_terminal_mach";
+    // The drop must also be steady by the measured velocity (not only by v∞).
+    if (measure(prm, s, s.series).steady) return "terminal_velocity_converged";
     return std::nullopt;
   }
 
@@ -187,8 +206,9 @@ class InclinedWall : public Scene {
   // measure.front_quantile is a set-up key: the series of the set-up samples the front.
   std::vector<std::string> after_setup_keys(const Params& prm) const override {
     auto keys = drop_on_wall_after_setup_keys(prm);
-    keys.insert(keys.end(), {"inclination_deg", "stop.terminal_velocity_rel_tol", "stop.max_mach",
-                             "measure.min_fit_time", "measure.convergence_lag", "measure.last_velocity_window"});
+    keys.insert(keys.end(),
+                {"inclination_deg", "stop.terminal_velocity_rel_tol", "stop.max_mach", "stop.max_terminal_mach",
+                 "measure.min_fit_time", "measure.convergence_lag", "measure.last_velocity_window"});
     return keys;
   }
   bool setup_done(const Params&, const SimulationState& s) const override { return drop_on_wall_setup_done(s); }
@@ -231,7 +251,7 @@ class InclinedWall : public Scene {
     out.scalars["velocity_fit_points"] = fit.points;
     out.scalars["velocity_fit_rms"] = fit.rms;
     out.scalars["velocity_fit_tau_at_bound"] = fit.tau_at_bound ? 1.0 : 0.0;
-    out.scalars["velocity_fit_converged"] = converged(prm, s, s.time) ? 1.0 : 0.0;
+    out.scalars["velocity_fit_converged"] = converged_fit(prm, s, s.time) ? 1.0 : 0.0;
     out.scalars["sound_speed"] = c;
     out.scalars["steady"] = sv.steady ? 1.0 : 0.0;
     out.scalars["supersonic_fit"] = sv.supersonic_fit ? 1.0 : 0.0;
@@ -344,15 +364,16 @@ class InclinedWall : public Scene {
   }
 
   // Converged: the fit over the sliding phase now and the one that ended convergence_lag earlier
-  // agree within the tolerance, and the standard error is within it too.
-  static bool converged(const Params& prm, const SimulationState& st, double now) {
+  // agree within the tolerance, and the standard error is within it too. Returns the fit now.
+  static std::optional<TerminalVelocityFit> converged_fit(const Params& prm, const SimulationState& st, double now) {
     const TimeSeries& s = st.series;
     const double t0 = sliding_start(prm, st), tol = prm.real("stop.terminal_velocity_rel_tol");
     const double lag = prm.real("measure.convergence_lag");
-    if (tol <= 0.0 || !std::isfinite(t0) || now - lag < t0 + prm.real("measure.min_fit_time")) return false;
+    if (tol <= 0.0 || !std::isfinite(t0) || now - lag < t0 + prm.real("measure.min_fit_time")) return std::nullopt;
     const TerminalVelocityFit a = fit_front(s, t0, now), b = fit_front(s, t0, now - lag);
-    if (!a.ok || !b.ok || a.v_inf <= 0.0) return false;
-    return std::abs(a.v_inf - b.v_inf) <= tol * a.v_inf && a.v_inf_stderr <= tol * a.v_inf;
+    if (!a.ok || !b.ok || a.v_inf <= 0.0) return std::nullopt;
+    if (std::abs(a.v_inf - b.v_inf) <= tol * a.v_inf && a.v_inf_stderr <= tol * a.v_inf) return a;
+    return std::nullopt;
   }
 };
 

@@ -4,8 +4,12 @@
 // changes nothing before it: the stopped run's series is the unstopped run's, row for row.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <vector>
 
 #include "solver/simulation.hpp"
 
@@ -31,6 +35,13 @@ SceneSpec fast_drop(double max_mach, double max_steps) {
                     {"stop.max_steps", max_steps},
                     {"output.sample_every", 1.0},
                     {"neighbors.skin", 0.05}}};
+}
+
+// Row equality bit for bit (the rows hold NaN for angles not measured).
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](double x, double y) {
+           return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+         });
 }
 }  // namespace
 
@@ -61,4 +72,60 @@ TEST(MaxMachStop, AFastDropStopsWhenItsMeasuredVelocityPassesTheLimitAndNothingB
   const RunResult before = run_scene(fast_drop(0.0, steps - 1.0));
   ASSERT_EQ(before.status, "ok") << before.reason;
   EXPECT_LE(before.scalars.at("velocity_last_mach"), kLimit);
+}
+
+// stop.max_terminal_mach: a drop whose fitted v∞ has converged (stop.terminal_velocity_rel_tol's
+// test) above the limit stops at that refit, steady or not, and says so; nothing before changes.
+TEST(MaxMachStop, ADropStopsWhenItsConvergedTerminalVelocityIsAboveTheLimit) {
+  constexpr double kLimit = 0.1;
+  auto spec = [](double limit, double max_steps) {
+    SceneSpec s = fast_drop(0.0, max_steps);
+    s.values["stop.max_terminal_mach"] = limit;
+    s.values["stop.terminal_velocity_rel_tol"] = 0.2;
+    s.values["measure.min_fit_time"] = 10.0;
+    s.values["measure.convergence_lag"] = 2.0;
+    s.values["fluid.viscosity"] = 1.0;
+    return s;
+  };
+  const RunResult stopped = run_scene(spec(kLimit, 4000.0));
+  ASSERT_EQ(stopped.status, "ok") << stopped.reason;
+  ASSERT_EQ(stopped.texts.at("stop_reason"), "terminal_velocity_above_max_terminal_mach");
+  const double steps = stopped.scalars.at("steps");
+  std::printf("stopped at step %.0f, t = %.2f, fitted Mach %.4f (tau %.3g), measured %.4f\n", steps,
+              stopped.scalars.at("simulated_time"), stopped.scalars.at("velocity_terminal_mach"),
+              stopped.scalars.at("velocity_time_constant"), stopped.scalars.at("velocity_last_mach"));
+  EXPECT_EQ(stopped.scalars.at("velocity_fit_converged"), 1.0);
+  EXPECT_GT(stopped.scalars.at("velocity_terminal_mach"), kLimit);
+  EXPECT_EQ(stopped.scalars.at("velocity_fit_tau_at_bound"), 0.0);
+  // Before the measured velocity got there (stop.max_mach would have run on).
+  EXPECT_LT(stopped.scalars.at("velocity_last_mach"), kLimit);
+  // Not before the fit had a full min_fit_time + convergence_lag at full gravity.
+  EXPECT_GE(stopped.scalars.at("simulated_time"), stopped.scalars.at("settle_time") + 0.5 + 10.0 + 2.0);
+  // Off, the same drop runs on through the same rows; five samples earlier (the previous refit)
+  // its fit had not converged above the limit.
+  const RunResult on = run_scene(spec(0.0, steps + 3.0));
+  ASSERT_EQ(on.status, "ok") << on.reason;
+  EXPECT_EQ(on.texts.at("stop_reason"), "max_steps");
+  ASSERT_GT(on.series.rows.size(), stopped.series.rows.size());
+  for (std::size_t k = 0; k < stopped.series.rows.size(); ++k)
+    ASSERT_TRUE(same_bits(on.series.rows[k], stopped.series.rows[k])) << "row " << k;
+  const RunResult before = run_scene(spec(0.0, steps - 5.0));
+  ASSERT_EQ(before.status, "ok") << before.reason;
+  EXPECT_FALSE(before.scalars.at("velocity_fit_converged") == 1.0 &&
+               before.scalars.at("velocity_terminal_mach") > kLimit);
+}
+
+TEST(MaxMachStop, TheTerminalMachStopNeedsTheConvergenceTolerance) {
+  SceneSpec s = fast_drop(0.0, 10.0);
+  s.values["stop.max_terminal_mach"] = 0.1;
+  s.values["stop.terminal_velocity_rel_tol"] = 0.0;
+  try {
+    run_scene(s);
+    ADD_FAILURE() << "ran with stop.max_terminal_mach and no convergence test";
+  } catch (const InvalidParameters& e) {
+    ASSERT_EQ(e.errors().size(), 1u);
+    EXPECT_EQ(e.errors()[0].key, "stop.max_terminal_mach");
+    EXPECT_NE(e.errors()[0].message.find("stop.terminal_velocity_rel_tol > 0"), std::string::npos)
+        << e.errors()[0].message;
+  }
 }
