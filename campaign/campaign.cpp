@@ -145,8 +145,8 @@ int campaign_status(const std::string& dir, bool as_json) {
     const double mean = store.mean_wall_seconds();
     int workers = 1;
     if (auto w = store.meta("workers")) workers = std::max(1, std::stoi(*w));
-    const double left = static_cast<double>(c.by_state.at("pending") + c.by_state.at("running"));
-    const double eta = mean > 0 ? left * mean / workers : -1;
+    const double left = store.estimated_seconds_left();
+    const double eta = left >= 0 ? left / workers : -1;
     std::vector<JobRow> failed = store.jobs_in_state("failed");
     const auto rec = store.latest_study();
     if (as_json) {
@@ -155,6 +155,7 @@ int campaign_status(const std::string& dir, bool as_json) {
       j["total"] = c.total;
       j["states"] = c.by_state;
       j["mean_job_seconds"] = mean;
+      j["mean_job_seconds_by_stage"] = store.mean_wall_seconds_by_stage();
       j["eta_seconds"] = eta >= 0 ? nlohmann::json(eta) : nlohmann::json(nullptr);
       j["failures"] = nlohmann::json::array();
       for (const auto& f : failed)
@@ -176,7 +177,12 @@ int campaign_status(const std::string& dir, bool as_json) {
       std::cout << " (" << c.total - stages.setups << " runs and " << stages.setups << " set-up jobs)";
     std::cout << "\n";
     for (const auto& [s, n] : c.by_state) std::cout << "  " << s << ": " << n << "\n";
-    if (mean > 0) std::cout << "  mean job time: " << mean << " s";
+    const auto by_stage = store.mean_wall_seconds_by_stage();
+    if (stages.setups > 0 && by_stage.count("run") && by_stage.count("setup"))
+      std::cout << "  mean job time: " << by_stage.at("run") << " s per run, " << by_stage.at("setup")
+                << " s per set-up";
+    else if (mean > 0)
+      std::cout << "  mean job time: " << mean << " s";
     if (eta >= 0) std::cout << ", ETA " << static_cast<long>(eta) << " s with " << workers << " workers";
     if (mean > 0) std::cout << "\n";
     if (stages.setups > 0) std::cout << "  " << describe(stages) << "\n";

@@ -617,4 +617,31 @@ double Store::mean_wall_seconds() {
   return s.step() && !s.is_null(0) ? s.real(0) : 0.0;
 }
 
+std::map<std::string, double> Store::mean_wall_seconds_by_stage() {
+  std::map<std::string, double> mean;
+  if (!staged_) return mean;
+  auto m = db_.prepare(
+      "SELECT j.stage, AVG(p.wall_seconds) FROM provenance p JOIN jobs j ON j.id = p.job "
+      "WHERE p.wall_seconds IS NOT NULL GROUP BY j.stage");
+  while (m.step()) mean[m.text(0)] = m.real(1);
+  return mean;
+}
+
+double Store::estimated_seconds_left() {
+  const double overall = mean_wall_seconds();
+  if (overall <= 0.0) return -1.0;
+  if (!staged_) {
+    const Counts c = counts();
+    return static_cast<double>(c.by_state.at("pending") + c.by_state.at("running")) * overall;
+  }
+  const std::map<std::string, double> mean = mean_wall_seconds_by_stage();
+  double left = 0.0;
+  auto n = db_.prepare("SELECT stage, COUNT(*) FROM jobs WHERE state IN ('pending', 'running') GROUP BY stage");
+  while (n.step()) {
+    const auto it = mean.find(n.text(0));
+    left += static_cast<double>(n.int64(1)) * (it != mean.end() ? it->second : overall);
+  }
+  return left;
+}
+
 }  // namespace fracsph::campaign

@@ -125,6 +125,14 @@ class Store {
   StageSummary stage_summary();
   // Mean wall seconds of finished jobs (0 if none).
   double mean_wall_seconds();
+  // Mean wall seconds per stage ("setup", "run") of its jobs that have a time; empty before
+  // schema 6 (no stages).
+  std::map<std::string, double> mean_wall_seconds_by_stage();
+  // Job seconds still to run: per stage (set-up jobs, runs), its pending and running jobs times
+  // the mean wall seconds of its jobs that have a time (of all such jobs for a stage without
+  // any). A set-up takes a fraction of a run, so one mean over both misjudges a campaign whose
+  // set-ups are done. Negative when no job has a time yet.
+  double estimated_seconds_left();
 
  private:
   // Rebuilds the view job_results (db/schema.hpp) inside the current transaction when NAMES

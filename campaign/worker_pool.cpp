@@ -171,10 +171,6 @@ class Progress {
   }
 
   void job_finished(const std::string& id, const std::string& state, double seconds, const std::string& reason) {
-    if (state == "done" || state == "unstable") {
-      times_ += seconds;
-      ++n_times_;
-    }
     if (tty_) {
       if (state == "failed") {
         clear();
@@ -190,7 +186,7 @@ class Progress {
                  static_cast<long long>(c.by_state.at("done")), static_cast<long long>(c.total),
                  static_cast<long long>(c.by_state.at("failed")), static_cast<long long>(c.by_state.at("unstable")),
                  job_name(id).c_str(), state.c_str(), seconds, reason.empty() ? "" : ": ", reason.c_str(),
-                 format_duration(elapsed()).c_str(), format_duration(eta(c)).c_str());
+                 format_duration(elapsed()).c_str(), format_duration(eta()).c_str());
   }
   void tick() {
     if (tty_) draw();
@@ -200,10 +196,10 @@ class Progress {
   }
 
  private:
-  double eta(const Counts& c) const {
-    const double mean = n_times_ ? times_ / n_times_ : store_.mean_wall_seconds();
-    const double left = static_cast<double>(c.by_state.at("pending") + c.by_state.at("running"));
-    return mean > 0 ? left * mean / std::max(1, o_.workers) : -1;
+  // Per stage from the store's finished jobs (Store::estimated_seconds_left), over the workers.
+  double eta() const {
+    const double left = store_.estimated_seconds_left();
+    return left >= 0 ? left / std::max(1, o_.workers) : -1;
   }
   double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
   void clear() { std::fprintf(stderr, "\r\033[K"); }
@@ -219,7 +215,7 @@ class Progress {
                  bar.c_str(), static_cast<long long>(c.by_state.at("done")), static_cast<long long>(c.total),
                  static_cast<long long>(c.by_state.at("failed")), static_cast<long long>(c.by_state.at("unstable")),
                  static_cast<long long>(c.by_state.at("running")), format_duration(elapsed()).c_str(),
-                 format_duration(eta(c)).c_str(), last_.empty() ? "" : "; last: ", last_.c_str());
+                 format_duration(eta()).c_str(), last_.empty() ? "" : "; last: ", last_.c_str());
   }
 
   Store& store_;
@@ -228,8 +224,6 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
   std::vector<std::string> varying_;
   std::string last_;  // the last finished job, for the bar
-  double times_ = 0;
-  int n_times_ = 0;
 };
 
 std::string exit_reason(int status, bool timed_out, double timeout) {

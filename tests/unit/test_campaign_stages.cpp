@@ -107,6 +107,10 @@ TEST(CampaignStages, SharedSetupsGiveTheBitsOfAnUnstagedCampaignAndSaySoInStatus
   EXPECT_GT(setup_time, 0.0);
   EXPECT_NEAR(j["stages"]["simulated_time_saved"].get<double>(), setup_time, 1e-9 * setup_time);
   EXPECT_NEAR(j["stages"]["simulated_time_unstaged"].get<double>(), whole, 1e-9 * whole);
+  // The mean job time of each stage, and nothing left to run.
+  EXPECT_GT(j["mean_job_seconds_by_stage"]["setup"].get<double>(), 0.0);
+  EXPECT_GT(j["mean_job_seconds_by_stage"]["run"].get<double>(), 0.0);
+  EXPECT_EQ(j["eta_seconds"].get<double>(), 0.0);
 
   // The report lists the set-ups; its analysis reads the runs only.
   r = run_fracsph("report " + staged.string());

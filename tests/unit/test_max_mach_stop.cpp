@@ -5,13 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <vector>
 
 #include "solver/simulation.hpp"
+#include "tests/support/bitwise_runs.hpp"
 
 using namespace fracsph::solver;
 
@@ -39,9 +38,7 @@ SceneSpec fast_drop(double max_mach, double max_steps) {
 
 // Row equality bit for bit (the rows hold NaN for angles not measured).
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](double x, double y) {
-           return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
-         });
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), fracsph::testing::bitwise_equal);
 }
 }  // namespace
 

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <map>
 
 #include "campaign/store.hpp"
 #include "campaign/worker_pool.hpp"
@@ -159,5 +160,27 @@ TEST(Store, MigratesAVersion2DatabaseKeepingItsRows) {
   ASSERT_TRUE(q.step());
   EXPECT_EQ(q.text(0), "c");
   EXPECT_TRUE(q.is_null(1));
+  fs::remove_all(d);
+}
+
+// The ETA's job seconds (Store::estimated_seconds_left): each stage's unfinished jobs at that
+// stage's mean, so set-ups of 40 s do not pull the runs' 800 s down to the mean over both.
+TEST(Store, TimeLeftTakesEachStageAtItsOwnMean) {
+  const fs::path d = temp_dir("left");
+  Store s((d / "c.db").string());
+  ASSERT_EQ(s.insert_jobs(tiny_study(6)), 6u);
+  EXPECT_LT(s.estimated_seconds_left(), 0.0) << "no job has a time yet";
+  auto exec = [&](const std::string& sql) { s.db().prepare(sql).step(); };
+  // job0, job1: set-ups (job1 still pending); job2 .. job5: runs, job2 and job3 done.
+  exec("UPDATE jobs SET stage = 'setup' WHERE id IN ('job0', 'job1')");
+  exec("UPDATE jobs SET state = 'done' WHERE id IN ('job0', 'job2', 'job3')");
+  for (const auto& [job, seconds] : std::map<std::string, double>{{"job0", 40.0}, {"job2", 700.0}, {"job3", 900.0}})
+    exec("INSERT INTO provenance (job, code_version, physics_version, build_type, host, wall_seconds) VALUES ('" + job +
+         "', 'x', 10, 'Release', 'h', " + std::to_string(seconds) + ")");
+  // One set-up at 40 s and two runs at 800 s (one mean over the three done jobs, 546.7 s, gave 1640 s).
+  EXPECT_DOUBLE_EQ(s.estimated_seconds_left(), 40.0 + 2 * 800.0);
+  // A stage with no finished job takes the mean over all.
+  exec("DELETE FROM provenance WHERE job = 'job0'");
+  EXPECT_DOUBLE_EQ(s.estimated_seconds_left(), 800.0 + 2 * 800.0);
   fs::remove_all(d);
 }
