@@ -13,7 +13,9 @@
 # beside CI runs, each drop's sliding steps cut where its measured velocity first passed 0.1 c):
 # ~8 h on 2 cores with its 5 shared set-ups (~16 h without the stop); resume across sessions, or
 # run it on Slurm. That estimate is low: on version 10 its first 16 drops (Bo 0.14) took a mean
-# of 803 s of job time, the s_fs = 0.01 ones running to end_time (README "Performance"): ~45 h. (Version 3's estimate was ~7 h: its drops were shorter and did not settle.)
+# of 803 s of job time, the s_fs = 0.01 ones running to end_time (README "Performance"): ~45 h;
+# but those were wall times on a shared machine: at full speed their steps take ≈ 136 s a drop,
+# ≈ 7.6 h for the grid at most, less with the stops. (Version 3's estimate was ~7 h: its drops were shorter and did not settle.)
 # studies/fig5-sliding-drops-reduced.yaml is its 36-job subset.
 study: fig5-sliding-drops
 scene: inclined_wall
