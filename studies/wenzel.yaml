@@ -2,17 +2,23 @@
 # R = 5 h settle (no gravity: bond 0) on a flat wall and on three self-affine walls of one
 # statistics and three seeds (Hurst 0.8, RMS 0.6 h, roll-off 8 h: roughness ratio r = 1.26 for
 # seed 1 on this wall; each run records its own wall_roughness_ratio), for a hydrophilic
-# (s_fs = 0.032, about 75 deg on the flat wall) and a hydrophobic (s_fs = 0.01, about 112 deg on
-# the Fig. 4 drops of version 4) wall. Wenzel predicts 71 and 118 deg at r = 1.26. theta* is the
-# mean of the settled drop's front and rear angles; the report's Wenzel table compares it with
-# arccos(r cos theta_flat). With one flat drop per s_fs (drops have no seed of their own: flat
-# drops differing only in a surface key are the same bits) its tolerance is a lower bound, the
-# standard errors of the window means, at least 1 deg; flat drops of different R scatter by up to
-# 4.5 deg at s_fs = 0.01 and 4 deg at 0.03 (reports/fig4-contact-angles). The settle
-# window is longer than
-# at R = 2 h: a drop's oscillation period grows as R^1.5 (about 160 at R = 2 h, 630 at 5 h).
-# 8 drops of ~20 000 fluid particles: about 2 core-hours each on physics version 4 (a Slurm
-# job array, or several sessions: a campaign resumes).
+# (s_fs = 0.032, about 75 deg on the flat wall) and a hydrophobic (s_fs = 0.02: 111.5 deg, hull
+# fit, on the flat wall at R = 2 h and bond 0 on physics version 10, the Fig. 5 set-ups) wall.
+# Wenzel predicts 71 and 117 deg at r = 1.26. theta* is the mean of the settled drop's front and
+# rear angles; the report's Wenzel table compares it with arccos(r cos theta_flat). With one flat
+# drop per s_fs (drops have no seed of their own: flat drops differing only in a surface key are
+# the same bits) its tolerance is a lower bound, the standard errors of the window means, at least
+# 1 deg; flat drops of different R scatter by up to 4.5 deg at s_fs = 0.01 and 4 deg at 0.03
+# (reports/fig4-contact-angles). The settle window is longer than at R = 2 h: a drop's
+# oscillation period grows as R^1.5 (about 160 at R = 2 h, 630 at 5 h).
+# s_fs = 0.01 was the hydrophobic wall until session 21 (about 112 deg on version 4's Fig. 4
+# drops); on version 10 it is far more hydrophobic (149 deg at R = 2 h; its R = 5 h flat drop
+# settled 9.16 h high on a base of radius 2.98 h), where Wenzel's r cos(theta_flat) < -1 predicts
+# no wetting at all: its flat drop and seed 1 stay in the campaign as that case (seeds 2 and 3
+# were cancelled before they ran), and 0.02 is listed last so that it runs after 0.032.
+# 12 drops of ~20 000 fluid particles (~50 000 with the wall): about 70 min each on one core of
+# this machine at physics version 10 (41 000 steps to t = 2700, ~0.1 s a step; a Slurm job array,
+# or several sessions: a campaign resumes).
 #   fracsph run studies/wenzel.yaml -j 2 && fracsph report campaigns/wenzel
 study: wenzel
 scene: inclined_wall
@@ -23,7 +29,7 @@ wall: {velocity_model: extrapolated, hurst: 0.8, roughness_rms_h: 0.6, rolloff_h
 settle: {window: 700, max_time: 2500}
 stop: {end_time: 2700}
 grid:
-  wall.s_fs: [0.01, 0.032]
+  wall.s_fs: [0.01, 0.032, 0.02]
 cases:
   - {name: flat}
   - {name: seed-1, wall.surface: self_affine, wall.roughness_seed: 1}
