@@ -177,14 +177,16 @@ int campaign_status(const std::string& dir, bool as_json) {
       std::cout << " (" << c.total - stages.setups << " runs and " << stages.setups << " set-up jobs)";
     std::cout << "\n";
     for (const auto& [s, n] : c.by_state) std::cout << "  " << s << ": " << n << "\n";
-    const auto by_stage = store.mean_wall_seconds_by_stage();
-    if (stages.setups > 0 && by_stage.count("run") && by_stage.count("setup"))
-      std::cout << "  mean job time: " << by_stage.at("run") << " s per run, " << by_stage.at("setup")
-                << " s per set-up";
-    else if (mean > 0)
-      std::cout << "  mean job time: " << mean << " s";
-    if (eta >= 0) std::cout << ", ETA " << static_cast<long>(eta) << " s with " << workers << " workers";
-    if (mean > 0) std::cout << "\n";
+    if (mean > 0) {
+      const auto by_stage = store.mean_wall_seconds_by_stage();
+      if (stages.setups > 0 && by_stage.count("run") && by_stage.count("setup"))
+        std::cout << "  mean job time: " << by_stage.at("run") << " s per run, " << by_stage.at("setup")
+                  << " s per set-up";
+      else
+        std::cout << "  mean job time: " << mean << " s";
+      if (eta >= 0) std::cout << ", ETA " << static_cast<long>(eta) << " s with " << workers << " workers";
+      std::cout << "\n";
+    }
     if (stages.setups > 0) std::cout << "  " << describe(stages) << "\n";
     if (!failed.empty()) std::cout << "failures:\n";
     for (const auto& f : failed)

@@ -613,7 +613,8 @@ StageSummary Store::stage_summary() {
 }
 
 double Store::mean_wall_seconds() {
-  auto s = db_.prepare("SELECT AVG(wall_seconds) FROM provenance");
+  // Runs whose set-up was unstable copy its provenance with wall_seconds 0: no time of their own.
+  auto s = db_.prepare("SELECT AVG(wall_seconds) FROM provenance WHERE wall_seconds > 0");
   return s.step() && !s.is_null(0) ? s.real(0) : 0.0;
 }
 
@@ -622,7 +623,7 @@ std::map<std::string, double> Store::mean_wall_seconds_by_stage() {
   if (!staged_) return mean;
   auto m = db_.prepare(
       "SELECT j.stage, AVG(p.wall_seconds) FROM provenance p JOIN jobs j ON j.id = p.job "
-      "WHERE p.wall_seconds IS NOT NULL GROUP BY j.stage");
+      "WHERE p.wall_seconds > 0 GROUP BY j.stage");
   while (m.step()) mean[m.text(0)] = m.real(1);
   return mean;
 }

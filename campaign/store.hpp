@@ -123,9 +123,9 @@ class Store {
   // Jobs that need set-up SETUP_ID and are still to run (pending or running).
   std::int64_t pending_dependants(const std::string& setup_id);
   StageSummary stage_summary();
-  // Mean wall seconds of finished jobs (0 if none).
+  // Mean wall seconds of finished jobs that have a time of their own (> 0; 0 if none).
   double mean_wall_seconds();
-  // Mean wall seconds per stage ("setup", "run") of its jobs that have a time; empty before
+  // Mean wall seconds per stage ("setup", "run") of its jobs that have a time (> 0); empty before
   // schema 6 (no stages).
   std::map<std::string, double> mean_wall_seconds_by_stage();
   // Job seconds still to run: per stage (set-up jobs, runs), its pending and running jobs times

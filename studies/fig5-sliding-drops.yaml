@@ -7,15 +7,13 @@
 # It also stops once its fitted v∞ has converged (the 2% test) above 0.1 c (stop.max_terminal_mach,
 # session 21): the slow, nearly non-wetting s_fs = 0.01 drops (θ ≈ 148°, τ ≈ 3800) would otherwise
 # run to end_time still accelerating below 0.1 c, to be excluded by the same rule; replayed on the
-# first three of them, the stop comes at t = 1617–1753 instead of 3000, with v∞ within 7% of the
-# end's (README "Performance").
-# Estimated from the reduced study's drops on version 7 (README "Performance"; their job times
-# beside CI runs, each drop's sliding steps cut where its measured velocity first passed 0.1 c):
-# ~8 h on 2 cores with its 5 shared set-ups (~16 h without the stop); resume across sessions, or
-# run it on Slurm. That estimate is low: on version 10 its first 16 drops (Bo 0.14) took a mean
-# of 803 s of job time, the s_fs = 0.01 ones running to end_time (README "Performance"): ~45 h;
-# but those were wall times on a shared machine: at full speed their steps take ≈ 136 s a drop,
-# ≈ 7.6 h for the grid at most, less with the stops. (Version 3's estimate was ~7 h: its drops were shorter and did not settle.)
+# three at alpha 20-40 deg (the 10 deg one stays at 0.06 c), the stop comes at t = 1617–1753
+# instead of 3000, with v∞ within 8% of the end's (README "Performance").
+# Cost: on version 10 its first 16 drops (Bo 0.14) took a mean of 803 s of job time on a shared
+# machine; at full speed their steps take ≈ 136 s a drop, so ≈ 7.6 h on 2 cores if the grid
+# averages like them (README "Performance"); resume across sessions, or run it on Slurm.
+# (Earlier estimates: ~8 h from the reduced study on version 7 with its Mach stop, ~7 h on
+# version 3, whose drops were shorter and did not settle.)
 # studies/fig5-sliding-drops-reduced.yaml is its 36-job subset.
 study: fig5-sliding-drops
 scene: inclined_wall

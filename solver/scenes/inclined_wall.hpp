@@ -50,10 +50,12 @@ class InclinedWall : public Scene {
         D::real("stop.max_mach", 0.0, 0.0, 1.0,
                 "stop once the measured front velocity (over a full measure.last_velocity_window at full "
                 "gravity) exceeds this fraction of the sound speed: beyond weakly compressible flow (0 = off)"));
-    d.push_back(D::real("stop.max_terminal_mach", 0.0, 0.0, 1.0,
-                        "stop once the fitted terminal velocity has converged (the test of "
-                        "stop.terminal_velocity_rel_tol, which must be > 0) above this fraction of the sound speed, "
-                        "steady or not: the fit's rule excludes such a drop (0 = off)"));
+    d.push_back(
+        D::real("stop.max_terminal_mach", 0.0, 0.0, 1.0,
+                "stop once the fitted terminal velocity has converged (the test of "
+                "stop.terminal_velocity_rel_tol, which must be > 0) above this fraction of the sound speed, "
+                "steady or not; the result's fit is the one at the stop, so the fit's exclude.max_terminal_mach at "
+                "or below this leaves the drop out (0 = off)"));
     d.push_back(
         D::real("measure.front_quantile", 0.99, 0.5, 1.0,
                 "front = this quantile of the fluid positions along the slope (one stray particle does not move it)"));
@@ -183,8 +185,9 @@ class InclinedWall : public Scene {
     if (s.series.rows.size() % 5 != 0) return std::nullopt;
     const std::optional<TerminalVelocityFit> fit = converged_fit(prm, s, s.time);
     if (!fit) return std::nullopt;
-    // A converged v∞ beyond weakly compressible flow: the fit's rule excludes the drop whatever it
-    // does next (slow drops of θ ≈ 150° would otherwise run to end_time, τ ≈ 3800, still accelerating).
+    // A converged v∞ beyond weakly compressible flow: the result's fit is this one, which the
+    // fit's rule (exclude.max_terminal_mach) excludes; had the drop run on, its v∞ could still
+    // move by several per cent (slow drops of θ ≈ 150° would run to end_time, τ ≈ 3800).
     // Not a fit whose τ ran into its bound: its v∞ is then a free parameter, not a limit seen.
     if (const double m = prm.real("stop.max_terminal_mach");
         m > 0.0 && !fit->tau_at_bound && fit->v_inf > m * sound_speed(s))

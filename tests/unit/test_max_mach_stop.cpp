@@ -75,13 +75,13 @@ TEST(MaxMachStop, AFastDropStopsWhenItsMeasuredVelocityPassesTheLimitAndNothingB
 // test) above the limit stops at that refit, steady or not, and says so; nothing before changes.
 TEST(MaxMachStop, ADropStopsWhenItsConvergedTerminalVelocityIsAboveTheLimit) {
   constexpr double kLimit = 0.1;
-  auto spec = [](double limit, double max_steps) {
+  auto spec = [](double limit, double max_steps, double viscosity = 1.0) {
     SceneSpec s = fast_drop(0.0, max_steps);
     s.values["stop.max_terminal_mach"] = limit;
     s.values["stop.terminal_velocity_rel_tol"] = 0.2;
     s.values["measure.min_fit_time"] = 10.0;
     s.values["measure.convergence_lag"] = 2.0;
-    s.values["fluid.viscosity"] = 1.0;
+    s.values["fluid.viscosity"] = viscosity;
     return s;
   };
   const RunResult stopped = run_scene(spec(kLimit, 4000.0));
@@ -94,6 +94,7 @@ TEST(MaxMachStop, ADropStopsWhenItsConvergedTerminalVelocityIsAboveTheLimit) {
   EXPECT_EQ(stopped.scalars.at("velocity_fit_converged"), 1.0);
   EXPECT_GT(stopped.scalars.at("velocity_terminal_mach"), kLimit);
   EXPECT_EQ(stopped.scalars.at("velocity_fit_tau_at_bound"), 0.0);
+  EXPECT_EQ(stopped.series.rows.size() % 5, 0u) << "judged only at the refits, every fifth sample";
   // Before the measured velocity got there (stop.max_mach would have run on).
   EXPECT_LT(stopped.scalars.at("velocity_last_mach"), kLimit);
   // Not before the fit had a full min_fit_time + convergence_lag at full gravity.
@@ -110,6 +111,15 @@ TEST(MaxMachStop, ADropStopsWhenItsConvergedTerminalVelocityIsAboveTheLimit) {
   ASSERT_EQ(before.status, "ok") << before.reason;
   EXPECT_FALSE(before.scalars.at("velocity_fit_converged") == 1.0 &&
                before.scalars.at("velocity_terminal_mach") > kLimit);
+  // At μ = 0.03 the drop is still in free acceleration: its fit "converges" with τ at the top of
+  // its search range, v∞ a free parameter far beyond the limit; that is no limit seen, and the
+  // drop runs on to max_steps.
+  const RunResult free_fall = run_scene(spec(kLimit, 500.0, 0.03));
+  ASSERT_EQ(free_fall.status, "ok") << free_fall.reason;
+  EXPECT_EQ(free_fall.texts.at("stop_reason"), "max_steps");
+  EXPECT_EQ(free_fall.scalars.at("velocity_fit_converged"), 1.0);
+  EXPECT_EQ(free_fall.scalars.at("velocity_fit_tau_at_bound"), 1.0);
+  EXPECT_GT(free_fall.scalars.at("velocity_terminal_mach"), kLimit);
 }
 
 TEST(MaxMachStop, TheTerminalMachStopNeedsTheConvergenceTolerance) {

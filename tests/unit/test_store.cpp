@@ -171,16 +171,20 @@ TEST(Store, TimeLeftTakesEachStageAtItsOwnMean) {
   ASSERT_EQ(s.insert_jobs(tiny_study(6)), 6u);
   EXPECT_LT(s.estimated_seconds_left(), 0.0) << "no job has a time yet";
   auto exec = [&](const std::string& sql) { s.db().prepare(sql).step(); };
-  // job0, job1: set-ups (job1 still pending); job2 .. job5: runs, job2 and job3 done.
+  // job0, job1: set-ups (job1 still pending); job2 .. job5: runs, job2, job3, job4 done; job4's
+  // set-up was unstable, so it has its set-up's provenance with wall_seconds 0.
   exec("UPDATE jobs SET stage = 'setup' WHERE id IN ('job0', 'job1')");
-  exec("UPDATE jobs SET state = 'done' WHERE id IN ('job0', 'job2', 'job3')");
-  for (const auto& [job, seconds] : std::map<std::string, double>{{"job0", 40.0}, {"job2", 700.0}, {"job3", 900.0}})
+  exec("UPDATE jobs SET state = 'done' WHERE id IN ('job0', 'job2', 'job3', 'job4')");
+  for (const auto& [job, seconds] :
+       std::map<std::string, double>{{"job0", 40.0}, {"job2", 700.0}, {"job3", 900.0}, {"job4", 0.0}})
     exec("INSERT INTO provenance (job, code_version, physics_version, build_type, host, wall_seconds) VALUES ('" + job +
          "', 'x', 10, 'Release', 'h', " + std::to_string(seconds) + ")");
-  // One set-up at 40 s and two runs at 800 s (one mean over the three done jobs, 546.7 s, gave 1640 s).
-  EXPECT_DOUBLE_EQ(s.estimated_seconds_left(), 40.0 + 2 * 800.0);
+  // One set-up (job1) at 40 s and one run (job5) at 800 s; one mean over the jobs with a time
+  // (546.7 s) gives 1093 s, and with job4's 0 s (410 s) 820 s.
+  EXPECT_DOUBLE_EQ(s.estimated_seconds_left(), 40.0 + 800.0);
+  EXPECT_DOUBLE_EQ(s.mean_wall_seconds(), (40.0 + 700.0 + 900.0) / 3.0);
   // A stage with no finished job takes the mean over all.
   exec("DELETE FROM provenance WHERE job = 'job0'");
-  EXPECT_DOUBLE_EQ(s.estimated_seconds_left(), 800.0 + 2 * 800.0);
+  EXPECT_DOUBLE_EQ(s.estimated_seconds_left(), 800.0 + 800.0);
   fs::remove_all(d);
 }
