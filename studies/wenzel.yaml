@@ -16,9 +16,12 @@
 # settled 9.16 h high on a base of radius 2.98 h), where Wenzel's r cos(theta_flat) < -1 predicts
 # no wetting at all: its flat drop and seed 1 stay in the campaign as that case (seeds 2 and 3
 # were cancelled before they ran), and 0.02 is listed last so that it runs after 0.032.
-# 12 drops of ~20 000 fluid particles (~50 000 with the wall): about 70 min each on one core of
-# this machine at physics version 10 (41 000 steps to t = 2700, ~0.1 s a step; a Slurm job array,
-# or several sessions: a campaign resumes).
+# Each run stops at its settle decision (stop.after_settle, session 21): the angle is measured
+# over the settle window before it, and until then the run simulated the drop at rest to
+# end_time 2700, 40-65% of its steps (the s_fs 0.01 drops settled at t = 1625 flat, 887 rough).
+# 12 drops of ~20 000 fluid particles (~50 000 with the wall), ~0.1 s a step on one core of this
+# machine at physics version 10: up to 70 min each (settled at settle.max_time 2500: ~38 000
+# steps); a Slurm job array, or several sessions: a campaign resumes.
 #   fracsph run studies/wenzel.yaml -j 2 && fracsph report campaigns/wenzel
 study: wenzel
 scene: inclined_wall
@@ -27,7 +30,7 @@ bond: 0.0
 fluid: {s_ff: 0.05, viscosity: 0.03}
 wall: {velocity_model: extrapolated, hurst: 0.8, roughness_rms_h: 0.6, rolloff_h: 8.0}
 settle: {window: 700, max_time: 2500}
-stop: {end_time: 2700}
+stop: {end_time: 2700, after_settle: true}
 grid:
   wall.s_fs: [0.01, 0.032, 0.02]
 cases:

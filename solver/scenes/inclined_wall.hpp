@@ -56,6 +56,9 @@ class InclinedWall : public Scene {
                 "stop.terminal_velocity_rel_tol, which must be > 0) above this fraction of the sound speed, "
                 "steady or not; the result's fit is the one at the stop, so the fit's exclude.max_terminal_mach at "
                 "or below this leaves the drop out (0 = off)"));
+    d.push_back(D::boolean("stop.after_settle", false,
+                           "stop at the settle decision, before gravity: a run for the static angle alone "
+                           "(static_contact_angle_*; Wenzel's check), the sliding not simulated"));
     d.push_back(
         D::real("measure.front_quantile", 0.99, 0.5, 1.0,
                 "front = this quantile of the fluid positions along the slope (one stray particle does not move it)"));
@@ -168,6 +171,9 @@ class InclinedWall : public Scene {
   }
 
   std::optional<std::string> stop_reason(const Params& prm, const SimulationState& s) const override {
+    // At the step a set-up job would end on (the set-up is over once the settle decision is made):
+    // the static angle has been measured over the settle window, and nothing after is wanted.
+    if (prm.boolean("stop.after_settle") && drop_on_wall_setup_done(s)) return "settled_static_angle_measured";
     if (s.series.rows.empty() || s.series.rows.back()[1] != static_cast<double>(s.step)) return std::nullopt;
     // Right after each sample: a drop whose measured velocity has left weakly compressible flow
     // is excluded from the law anyway (its v∞ is higher still), and is the longest to run.
@@ -209,9 +215,9 @@ class InclinedWall : public Scene {
   // measure.front_quantile is a set-up key: the series of the set-up samples the front.
   std::vector<std::string> after_setup_keys(const Params& prm) const override {
     auto keys = drop_on_wall_after_setup_keys(prm);
-    keys.insert(keys.end(),
-                {"inclination_deg", "stop.terminal_velocity_rel_tol", "stop.max_mach", "stop.max_terminal_mach",
-                 "measure.min_fit_time", "measure.convergence_lag", "measure.last_velocity_window"});
+    keys.insert(keys.end(), {"inclination_deg", "stop.terminal_velocity_rel_tol", "stop.max_mach",
+                             "stop.max_terminal_mach", "stop.after_settle", "measure.min_fit_time",
+                             "measure.convergence_lag", "measure.last_velocity_window"});
     return keys;
   }
   bool setup_done(const Params&, const SimulationState& s) const override { return drop_on_wall_setup_done(s); }

@@ -3,8 +3,11 @@
 // passed; the settle time is state (checkpointed), and results record it. A sessile drop (physics
 // version 6) instead settles under gravity, which ramps up inside its damped set-up.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <limits>
 
 #include "campaign/scene_file.hpp"
@@ -269,5 +272,44 @@ TEST(Settle, SettleDampingActsFromRelaxTimeUntilTheSettleTimeOnly) {
     s.time = 50.0;
     scene->update_schedules(prm, s);
     EXPECT_EQ(s.damping, 0.0) << name;
+  }
+}
+
+// stop.after_settle: the run ends at the settle decision (the step a set-up job ends on), before
+// gravity, and its static angle is the same drop's, run on through gravity, bit for bit.
+TEST(Settle, AfterSettleStopsAtTheSettleDecisionWithTheSameStaticAngle) {
+  for (const char* scene : {"inclined_wall", "fracture"}) {
+    const SceneSpec on = small_wall_drop(scene, 1.0, 100.0, 150.0);
+    SceneSpec stop = on;
+    stop.values["stop.after_settle"] = true;
+    const RunResult a = run_scene(on), b = run_scene(stop);
+    ASSERT_EQ(a.status, "ok") << a.reason;
+    ASSERT_EQ(b.status, "ok") << b.reason;
+    EXPECT_EQ(b.texts.at("stop_reason"), "settled_static_angle_measured") << scene;
+    ASSERT_TRUE(b.scalars.count("settle_time")) << scene;
+    // The step a set-up job of this drop ends on (RunOptions::setup_only).
+    RunOptions setup;
+    setup.setup_only = true;
+    setup.setup_output = (std::filesystem::temp_directory_path() /
+                          ("fracsph_after_settle_" + std::string(scene) + std::to_string(::getpid()) + ".h5"))
+                             .string();
+    const RunResult c = run_scene(on, setup);
+    std::filesystem::remove(setup.setup_output);
+    ASSERT_EQ(c.texts.at("stop_reason"), "setup_done") << scene;
+    EXPECT_EQ(b.scalars.at("steps"), c.scalars.at("steps")) << scene;
+    EXPECT_GE(b.scalars.at("simulated_time"), b.scalars.at("settle_time")) << scene;
+    EXPECT_LT(b.scalars.at("steps"), a.scalars.at("steps")) << scene;
+    const int cg = b.series.column("gravity");
+    for (const auto& row : b.series.rows) EXPECT_EQ(row[static_cast<std::size_t>(cg)], 0.0) << scene;
+    int compared = 0;
+    for (const auto& [k, v] : b.scalars)
+      if (k.rfind("static_", 0) == 0 || k.rfind("settle", 0) == 0) {
+        ASSERT_TRUE(a.scalars.count(k)) << scene << ": " << k;
+        EXPECT_TRUE(std::memcmp(&v, &a.scalars.at(k), sizeof v) == 0)
+            << scene << ": " << k << " " << v << " vs " << a.scalars.at(k);
+        ++compared;
+      }
+    EXPECT_GE(compared, 10) << scene;
+    EXPECT_EQ(b.texts.at("settle_reason"), a.texts.at("settle_reason")) << scene;
   }
 }
