@@ -14,12 +14,11 @@
 # s_fs = 0.01 was the hydrophobic wall until session 21 (about 112 deg on version 4's Fig. 4
 # drops); on version 10 it is far more hydrophobic (149 deg at R = 2 h; its R = 5 h flat drop
 # settled 9.16 h high on a base of radius 2.98 h), where Wenzel's r cos(theta_flat) < -1 predicts
-# no wetting at all: its flat drop and seed 1 stay in the campaign as that case (seeds 2 and 3
-# were cancelled before they ran), and 0.02 is listed last so that it runs after 0.032.
+# no wetting at all: its flat drop and seed 1 stay in the study as that case, run last.
 # Each run stops at its settle decision (stop.after_settle, session 21): the angle is measured
 # over the settle window before it, and until then the run simulated the drop at rest to
 # end_time 2700, 40-65% of its steps (the s_fs 0.01 drops settled at t = 1625 flat, 887 rough).
-# 12 drops of ~20 000 fluid particles (~50 000 with the wall), ~0.1 s a step on one core of this
+# 10 drops of ~20 000 fluid particles (~50 000 with the wall), ~0.1 s a step on one core of this
 # machine at physics version 10: up to 70 min each (settled at settle.max_time 2500: ~38 000
 # steps); a Slurm job array, or several sessions: a campaign resumes.
 #   fracsph run studies/wenzel.yaml -j 2 && fracsph report campaigns/wenzel
@@ -31,10 +30,15 @@ fluid: {s_ff: 0.05, viscosity: 0.03}
 wall: {velocity_model: extrapolated, hurst: 0.8, roughness_rms_h: 0.6, rolloff_h: 8.0}
 settle: {window: 700, max_time: 2500}
 stop: {end_time: 2700, after_settle: true}
-grid:
-  wall.s_fs: [0.01, 0.032, 0.02]
+# One case per drop, in the order they run: the two walls of the test, then the s_fs 0.01 pair.
 cases:
-  - {name: flat}
-  - {name: seed-1, wall.surface: self_affine, wall.roughness_seed: 1}
-  - {name: seed-2, wall.surface: self_affine, wall.roughness_seed: 2}
-  - {name: seed-3, wall.surface: self_affine, wall.roughness_seed: 3}
+  - {name: flat-0.032, wall.s_fs: 0.032}
+  - {name: seed-1-0.032, wall.s_fs: 0.032, wall.surface: self_affine, wall.roughness_seed: 1}
+  - {name: seed-2-0.032, wall.s_fs: 0.032, wall.surface: self_affine, wall.roughness_seed: 2}
+  - {name: seed-3-0.032, wall.s_fs: 0.032, wall.surface: self_affine, wall.roughness_seed: 3}
+  - {name: flat-0.02, wall.s_fs: 0.02}
+  - {name: seed-1-0.02, wall.s_fs: 0.02, wall.surface: self_affine, wall.roughness_seed: 1}
+  - {name: seed-2-0.02, wall.s_fs: 0.02, wall.surface: self_affine, wall.roughness_seed: 2}
+  - {name: seed-3-0.02, wall.s_fs: 0.02, wall.surface: self_affine, wall.roughness_seed: 3}
+  - {name: flat-0.01, wall.s_fs: 0.01}
+  - {name: seed-1-0.01, wall.s_fs: 0.01, wall.surface: self_affine, wall.roughness_seed: 1}
