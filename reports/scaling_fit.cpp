@@ -74,6 +74,8 @@ nlohmann::json opt(const std::optional<double>& v) {
 // extrapolated one (v∞ of the fit, capillary_number_terminal) is carried beside it.
 std::optional<std::string> exclusion_reason(const JobRecord& j, const campaign::ExclusionRules& r, ScalingPoint& p) {
   if (j.state != "done") return "state " + j.state + (j.reason.empty() ? "" : ": " + j.reason);
+  if (j.text("stop_reason") == "settled_static_angle_measured")
+    return "stopped at its settle decision (stop.after_settle): a static angle, no sliding simulated";
   const auto ca = j.scalar("capillary_number");
   auto x = j.scalar("bond_sin_alpha");
   if (!x) {

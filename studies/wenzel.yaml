@@ -16,11 +16,11 @@
 # settled 9.16 h high on a base of radius 2.98 h), where Wenzel's r cos(theta_flat) < -1 predicts
 # no wetting at all: its flat drop and seed 1 stay in the study as that case, run last.
 # Each run stops at its settle decision (stop.after_settle, session 21): the angle is measured
-# over the settle window before it, and until then the run simulated the drop at rest to
-# end_time 2700, 40-65% of its steps (the s_fs 0.01 drops settled at t = 1625 flat, 887 rough).
+# over the settle window before it; before session 21 the runs went on simulating the drop at rest
+# to end_time 2700, 40-67% of their steps (the s_fs 0.01 drops settled at t = 1625 flat, 887 rough).
 # 10 drops of ~20 000 fluid particles (~50 000 with the wall), ~0.1 s a step on one core of this
-# machine at physics version 10: up to 70 min each (settled at settle.max_time 2500: ~38 000
-# steps); a Slurm job array, or several sessions: a campaign resumes.
+# machine at physics version 10: up to ~70 min each (a drop that has not settled by settle.max_time
+# decides at t = 2650: ~40 000 steps); a Slurm job array, or several sessions: a campaign resumes.
 #   fracsph run studies/wenzel.yaml -j 2 && fracsph report campaigns/wenzel
 study: wenzel
 scene: inclined_wall

@@ -233,6 +233,26 @@ class InclinedWall : public Scene {
     const double alpha = prm.real("inclination_deg") * std::numbers::pi / 180.0;
     const double window = prm.real("measure.last_velocity_window");
     const double c = sound_speed(s);
+    // What every run has: the drop, its static angle from the settle window, its shape at the end
+    // (over the last window: the moving drop, or the settled one).
+    out.scalars["sound_speed"] = c;
+    out.scalars["bond_number"] = prm.real("bond");  // eq. (8)
+    out.scalars["surface_tension_used"] = sigma;
+    out.scalars["droplet_radius"] = drop_radius_for(prm);
+    out.scalars["s_fs"] = prm.real("wall.s_fs");
+    out.scalars["inclination_deg"] = prm.real("inclination_deg");
+    settle_and_static_angle(prm, s, out);
+    out.scalars["droplet_height"] = window_mean(s.series, "droplet_height", s.time - window, s.time);
+    out.scalars["base_length"] = window_mean(s.series, "base_length", s.time - window, s.time);
+    out.scalars["film_fraction"] = window_mean(s.series, "film_fraction", s.time - window, s.time);
+    out.scalars["fluid_below_wall"] =
+        s.series.rows.empty() ? 0.0 : s.series.rows.back()[static_cast<std::size_t>(s.series.column("below_wall"))];
+    if (prm.boolean("stop.after_settle") && !(s.time > sliding_start(prm, s))) {
+      // No sliding was simulated: no velocity, Ca or Re to report (not zeros).
+      out.scalars["steady"] = 0.0;
+      out.texts["steady_reason"] = "stopped at its settle decision (stop.after_settle): no sliding simulated";
+      return;
+    }
     const SlidingVelocity sv = measure(prm, s, s.series);
     const TerminalVelocityFit& fit = sv.fit;
     const LineFit com =
@@ -261,33 +281,20 @@ class InclinedWall : public Scene {
     out.scalars["velocity_fit_rms"] = fit.rms;
     out.scalars["velocity_fit_tau_at_bound"] = fit.tau_at_bound ? 1.0 : 0.0;
     out.scalars["velocity_fit_converged"] = converged_fit(prm, s, s.time) ? 1.0 : 0.0;
-    out.scalars["sound_speed"] = c;
     out.scalars["steady"] = sv.steady ? 1.0 : 0.0;
     out.scalars["supersonic_fit"] = sv.supersonic_fit ? 1.0 : 0.0;
     out.texts["steady_reason"] = sv.reason;
     out.scalars["centre_of_mass_velocity"] = com.slope;
     out.scalars["capillary_number"] = mu * v / sigma;  // Ca = μ v / σ
-    out.scalars["bond_number"] = prm.real("bond");     // eq. (8)
     out.scalars["bond_sin_alpha"] = prm.real("bond") * std::sin(alpha);
     out.scalars["reynolds_number"] = rho * v * std::cbrt(volume) / mu;  // eq. (11)
     if (prm.real("bond") * std::sin(alpha) > 0.0)
       out.scalars["ca_over_bo_sin_alpha"] = mu * v / sigma / (prm.real("bond") * std::sin(alpha));
     out.scalars["gravity"] = drop_on_wall_gravity(prm, s);
-    out.scalars["surface_tension_used"] = sigma;
-    out.scalars["droplet_radius"] = drop_radius_for(prm);
-    out.scalars["s_fs"] = prm.real("wall.s_fs");
-    out.scalars["inclination_deg"] = prm.real("inclination_deg");
-    settle_and_static_angle(prm, s, out);
-    // Shape at the end (the moving drop).
-    out.scalars["droplet_height"] = window_mean(s.series, "droplet_height", s.time - window, s.time);
-    out.scalars["base_length"] = window_mean(s.series, "base_length", s.time - window, s.time);
-    out.scalars["film_fraction"] = window_mean(s.series, "film_fraction", s.time - window, s.time);
     // Advancing (front) and receding (rear) angles of the moving drop over the velocity's window
     // (at full gravity), and their difference per sample (the hysteresis), each with the samples'
     // standard deviation; over the settle window before gravity, the static ones.
     edge_angle_results(s.series, std::max(sliding_start(prm, s), s.time - window), s.time, "contact_angle_", out);
-    out.scalars["fluid_below_wall"] =
-        s.series.rows.empty() ? 0.0 : s.series.rows.back()[static_cast<std::size_t>(s.series.column("below_wall"))];
     out.texts["front_velocity_method"] =
         "front = measure.front_quantile of the unwrapped fluid x along the slope; velocity_last (= front_velocity, "
         "what capillary_number and reynolds_number use) = least-squares slope of the front over the last "

@@ -294,7 +294,6 @@ TEST(Settle, AfterSettleStopsAtTheSettleDecisionWithTheSameStaticAngle) {
                           ("fracsph_after_settle_" + std::string(scene) + std::to_string(::getpid()) + ".h5"))
                              .string();
     const RunResult c = run_scene(on, setup);
-    std::filesystem::remove(setup.setup_output);
     ASSERT_EQ(c.texts.at("stop_reason"), "setup_done") << scene;
     EXPECT_EQ(b.scalars.at("steps"), c.scalars.at("steps")) << scene;
     EXPECT_GE(b.scalars.at("simulated_time"), b.scalars.at("settle_time")) << scene;
@@ -311,5 +310,23 @@ TEST(Settle, AfterSettleStopsAtTheSettleDecisionWithTheSameStaticAngle) {
       }
     EXPECT_GE(compared, 10) << scene;
     EXPECT_EQ(b.texts.at("settle_reason"), a.texts.at("settle_reason")) << scene;
+    // No sliding was simulated, so no velocity, Ca or Re (not zeros); the drop's shape is there.
+    for (const char* key : {"velocity_last", "capillary_number", "reynolds_number", "front_velocity"})
+      EXPECT_EQ(b.scalars.count(key), 0u) << scene << ": " << key;
+    EXPECT_EQ(b.scalars.at("steady"), 0.0);
+    EXPECT_NE(b.texts.at("steady_reason").find("stop.after_settle"), std::string::npos) << b.texts.at("steady_reason");
+    EXPECT_GT(b.scalars.at("droplet_height"), 0.0) << scene;
+    // Started from the set-up job's output, it stops at once with the same static angle.
+    RunOptions from_setup;
+    from_setup.restart_from = setup.setup_output;
+    from_setup.restart_from_setup = true;
+    const RunResult d = run_scene(stop, from_setup);
+    ASSERT_EQ(d.status, "ok") << d.reason;
+    EXPECT_EQ(d.texts.at("stop_reason"), "settled_static_angle_measured") << scene;
+    EXPECT_EQ(d.scalars.at("steps"), b.scalars.at("steps")) << scene;
+    EXPECT_TRUE(std::memcmp(&d.scalars.at("static_contact_angle_fit_deg"),
+                            &b.scalars.at("static_contact_angle_fit_deg"), sizeof(double)) == 0)
+        << scene;
+    std::filesystem::remove(setup.setup_output);
   }
 }
