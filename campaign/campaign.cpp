@@ -125,10 +125,12 @@ int run_campaign(const RunArgs& a) {
     if (!import_all(store, dir, a.imports)) return kExitBadInput;
     const Counts c = store.counts();
     if (!a.quiet)
-      std::fprintf(stderr, "%s %s in %s: %zu jobs (%zu new), %lld done, %lld to run, %d workers\n",
-                   existing ? "resuming" : "starting", study.name.c_str(), dir.c_str(), study.jobs.size(), added,
-                   static_cast<long long>(c.by_state.at("done")),
-                   static_cast<long long>(c.by_state.at("pending") + c.by_state.at("running")), po.workers);
+      std::fprintf(
+          stderr, "%s %s in %s: %zu jobs (%zu new), %lld done, %lld to run, %d workers\n",
+          existing ? "resuming" : "starting", study.name.c_str(), dir.c_str(), study.jobs.size(), added,
+          static_cast<long long>(c.by_state.at("done")),
+          static_cast<long long>(c.by_state.at("pending") + c.by_state.at("running") - store.unneeded_setups()),
+          po.workers);
     return run_pool(store, po);
   } catch (const std::exception& e) {
     std::cerr << "fracsph: error: " << e.what() << "\n";
@@ -160,6 +162,7 @@ int campaign_status(const std::string& dir, bool as_json) {
       j["mean_job_seconds"] = mean;
       j["mean_job_seconds_by_stage"] = store.mean_wall_seconds_by_stage();
       j["imported"] = store.imported_jobs();
+      j["unneeded_setups"] = store.unneeded_setups();
       j["eta_seconds"] = eta >= 0 ? nlohmann::json(eta) : nlohmann::json(nullptr);
       j["failures"] = nlohmann::json::array();
       for (const auto& f : failed)
@@ -192,6 +195,9 @@ int campaign_status(const std::string& dir, bool as_json) {
       std::cout << "\n";
     }
     if (stages.setups > 0) std::cout << "  " << describe(stages) << "\n";
+    if (const std::int64_t n = store.unneeded_setups(); n > 0)
+      std::cout << "  " << n
+                << " pending set-ups no run still to run needs: not run (a retried run needs its set-up again)\n";
     if (const std::int64_t n = store.imported_jobs(); n > 0)
       std::cout << "  imported: " << n << " finished jobs taken from other stores (fracsph show JOB names the store)\n";
     if (!failed.empty()) std::cout << "failures:\n";

@@ -314,13 +314,24 @@ void Store::settle_dependants() {
   t.commit();
 }
 
+namespace {
+// A set-up job J (alias j) that no run still to run needs: its runs are finished (imported from
+// another store, or running from t = 0 on their own). Not claimed; in no ETA.
+constexpr const char* kUnneededSetup =
+    "(j.stage = 'setup' AND NOT EXISTS (SELECT 1 FROM jobs d WHERE d.needs = j.id AND d.state IN ('pending', "
+    "'running')))";
+}  // namespace
+
 std::optional<Claim> Store::claim_next(double lease_seconds) {
   db::Transaction t(db_);
   if (staged_) settle_dependants_in(db_);
-  // A pending job whose set-up is done (or that needs none); set-ups come first by seq.
+  // A pending job whose set-up is done (or that needs none); set-ups come first by seq. A set-up
+  // no run needs is left pending (Slurm submit leaves it out the same way, Store::pending_dependants):
+  // a run that fails later and is retried makes it needed again.
   auto s = db_.prepare(
-      "SELECT j.id, j.attempts FROM jobs j LEFT JOIN jobs s ON s.id = j.needs WHERE j.state = 'pending' "
-      "AND (j.needs IS NULL OR s.state = 'done') ORDER BY j.seq LIMIT 1");
+      std::string("SELECT j.id, j.attempts FROM jobs j LEFT JOIN jobs s ON s.id = j.needs WHERE j.state = 'pending' "
+                  "AND (j.needs IS NULL OR s.state = 'done')") +
+      (staged_ ? std::string(" AND NOT ") + kUnneededSetup : "") + " ORDER BY j.seq LIMIT 1");
   if (!s.step()) {
     t.commit();  // what settle_dependants changed
     return std::nullopt;
@@ -566,6 +577,12 @@ std::int64_t Store::imported_jobs() {
   return n.step() ? n.int64(0) : 0;
 }
 
+std::int64_t Store::unneeded_setups() {
+  if (!staged_) return 0;
+  auto s = db_.prepare(std::string("SELECT COUNT(*) FROM jobs j WHERE j.state = 'pending' AND ") + kUnneededSetup);
+  return s.step() ? s.int64(0) : 0;
+}
+
 std::int64_t Store::pending_dependants(const std::string& setup_id) {
   if (!staged_) return 0;
   auto s = db_.prepare("SELECT COUNT(*) FROM jobs WHERE needs = ? AND state IN ('pending', 'running')");
@@ -617,18 +634,27 @@ StageSummary Store::stage_summary() {
   return out;
 }
 
+namespace {
+// The mean of the provenance rows' wall_seconds (alias p) timed on this machine: the jobs imported
+// from another store (schema 7) count only while none has a time here.
+std::string mean_wall_seconds_sql(db::Database& db) {
+  return db::has_column(db, "provenance", "imported_from")
+             ? "COALESCE(AVG(CASE WHEN p.imported_from IS NULL THEN p.wall_seconds END), AVG(p.wall_seconds))"
+             : "AVG(p.wall_seconds)";
+}
+}  // namespace
+
 double Store::mean_wall_seconds() {
   // Runs whose set-up was unstable copy its provenance with wall_seconds 0: no time of their own.
-  auto s = db_.prepare("SELECT AVG(wall_seconds) FROM provenance WHERE wall_seconds > 0");
+  auto s = db_.prepare("SELECT " + mean_wall_seconds_sql(db_) + " FROM provenance p WHERE p.wall_seconds > 0");
   return s.step() && !s.is_null(0) ? s.real(0) : 0.0;
 }
 
 std::map<std::string, double> Store::mean_wall_seconds_by_stage() {
   std::map<std::string, double> mean;
   if (!staged_) return mean;
-  auto m = db_.prepare(
-      "SELECT j.stage, AVG(p.wall_seconds) FROM provenance p JOIN jobs j ON j.id = p.job "
-      "WHERE p.wall_seconds > 0 GROUP BY j.stage");
+  auto m = db_.prepare("SELECT j.stage, " + mean_wall_seconds_sql(db_) +
+                       " FROM provenance p JOIN jobs j ON j.id = p.job WHERE p.wall_seconds > 0 GROUP BY j.stage");
   while (m.step()) mean[m.text(0)] = m.real(1);
   return mean;
 }
@@ -642,7 +668,9 @@ double Store::estimated_seconds_left() {
   }
   const std::map<std::string, double> mean = mean_wall_seconds_by_stage();
   double left = 0.0;
-  auto n = db_.prepare("SELECT stage, COUNT(*) FROM jobs WHERE state IN ('pending', 'running') GROUP BY stage");
+  auto n = db_.prepare(std::string("SELECT j.stage, COUNT(*) FROM jobs j WHERE j.state = 'running' OR (j.state = "
+                                   "'pending' AND NOT ") +
+                       kUnneededSetup + ") GROUP BY j.stage");
   while (n.step()) {
     const auto it = mean.find(n.text(0));
     left += static_cast<double>(n.int64(1)) * (it != mean.end() ? it->second : overall);

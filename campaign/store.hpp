@@ -122,10 +122,14 @@ class Store {
   Counts counts();
   // Finished jobs taken from another store (provenance.imported_from, schema 7; 0 before).
   std::int64_t imported_jobs();
+  // Pending set-ups that no pending or running run needs (claim_next leaves them; in no ETA).
+  std::int64_t unneeded_setups();
   // Jobs that need set-up SETUP_ID and are still to run (pending or running).
   std::int64_t pending_dependants(const std::string& setup_id);
   StageSummary stage_summary();
-  // Mean wall seconds of finished jobs that have a time of their own (> 0; 0 if none).
+  // Mean wall seconds of finished jobs that have a time of their own (> 0; 0 if none). Jobs
+  // imported from another store (another machine's times) count only while none is timed here;
+  // the same for the per-stage means.
   double mean_wall_seconds();
   // Mean wall seconds per stage ("setup", "run") of its jobs that have a time (> 0); empty before
   // schema 6 (no stages).
@@ -133,7 +137,8 @@ class Store {
   // Job seconds still to run: per stage (set-up jobs, runs), its pending and running jobs times
   // the mean wall seconds of its jobs that have a time (of all such jobs for a stage without
   // any). A set-up takes a fraction of a run, so one mean over both misjudges a campaign whose
-  // set-ups are done. Negative when no job has a time yet.
+  // set-ups are done. Set-ups no run needs (unneeded_setups) are not counted. Negative when no
+  // job has a time yet.
   double estimated_seconds_left();
 
  private:

@@ -391,10 +391,14 @@ int pool_loop(Store& store, const PoolOptions& o, std::map<pid_t, Running>& runn
       // set-up that runs elsewhere (a Slurm task), and nothing here will change that. Otherwise
       // (a retry put a job back to pending since the last claim) look again.
       if (none_claimable) {
-        const auto waiting = store.counts().by_state.at("pending");
+        const auto unneeded = store.unneeded_setups();
+        const auto waiting = store.counts().by_state.at("pending") - unneeded;
         if (waiting > 0 && !o.quiet)
           std::fprintf(stderr, "%lld pending jobs wait for set-ups that are not done and not running here\n",
                        static_cast<long long>(waiting));
+        if (unneeded > 0 && !o.quiet)
+          std::fprintf(stderr, "%lld pending set-ups are not run: no run still to run needs them\n",
+                       static_cast<long long>(unneeded));
         break;
       }
       exhausted = false;

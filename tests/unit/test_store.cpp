@@ -171,9 +171,10 @@ TEST(Store, TimeLeftTakesEachStageAtItsOwnMean) {
   ASSERT_EQ(s.insert_jobs(tiny_study(6)), 6u);
   EXPECT_LT(s.estimated_seconds_left(), 0.0) << "no job has a time yet";
   auto exec = [&](const std::string& sql) { s.db().prepare(sql).step(); };
-  // job0, job1: set-ups (job1 still pending); job2 .. job5: runs, job2, job3, job4 done; job4's
-  // set-up was unstable, so it has its set-up's provenance with wall_seconds 0.
+  // job0, job1: set-ups (job1 still pending, job5 needs it); job2 .. job5: runs, job2, job3, job4
+  // done; job4's set-up was unstable, so it has its set-up's provenance with wall_seconds 0.
   exec("UPDATE jobs SET stage = 'setup' WHERE id IN ('job0', 'job1')");
+  exec("UPDATE jobs SET needs = 'job1' WHERE id = 'job5'");
   exec("UPDATE jobs SET state = 'done' WHERE id IN ('job0', 'job2', 'job3', 'job4')");
   for (const auto& [job, seconds] :
        std::map<std::string, double>{{"job0", 40.0}, {"job2", 700.0}, {"job3", 900.0}, {"job4", 0.0}})

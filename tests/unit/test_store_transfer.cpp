@@ -245,3 +245,57 @@ TEST(StoreTransfer, BadSourcesAreRefusedBeforeAnythingIsWritten) {
   }
   fs::remove_all(d);
 }
+
+// Every run of a campaign imported, none of its set-ups (they did not finish where the runs come
+// from): the set-ups stay pending and are not run, as Slurm submit leaves them out; the ETA is
+// of this machine's jobs.
+TEST(StoreTransfer, ASetUpWhoseRunsAreAllImportedIsNotRun) {
+  const fs::path d = fracsph::testing::scratch_dir("fracsph_transfer", "unneeded");
+  const fs::path study = write(d / "s.yaml", staged_study(""));
+  CliRun r = run_fracsph("run " + study.string() + " -j 2 --quiet --dir " + (d / "a").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const fs::path archive = d / "a.db";
+  r = run_fracsph("archive " + (d / "a").string() + " " + archive.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  {  // where the runs come from, the set-ups' outcome was lost (a coordinator that died)
+    fracsph::db::Database a(archive.string());
+    a.exec("UPDATE jobs SET state = 'failed', reason = 'lost' WHERE stage = 'setup'");
+    a.exec("UPDATE provenance SET wall_seconds = 1000 WHERE job IN (SELECT id FROM jobs WHERE stage = 'run')");
+  }
+  const fs::path b = d / "b";
+  r = run_fracsph("run " + study.string() + " --dir " + b.string() + " --import " + archive.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(has(r, "imported 4 finished jobs (4 runs, 0 set-ups)")) << r.output;
+  EXPECT_TRUE(has(r, "0 to run")) << r.output;
+  EXPECT_TRUE(has(r, "this run: 0 jobs")) << r.output;
+  EXPECT_TRUE(has(r, "2 pending set-ups are not run: no run still to run needs them")) << r.output;
+  EXPECT_FALSE(has(r, "wait for set-ups")) << r.output;
+  const Results here = results_of(b), there = results_of(d / "a");
+  EXPECT_EQ(here.size(), 4u);  // the runs: no set-up has a result here
+  for (const auto& [job, values] : here) EXPECT_EQ(values, there.at(job)) << job;
+  {
+    Store s((b / "campaign.db").string());
+    EXPECT_EQ(s.counts().by_state.at("pending"), 2);
+    EXPECT_EQ(s.unneeded_setups(), 2);
+    EXPECT_EQ(s.estimated_seconds_left(), 0.0);  // nothing is still to run
+    // Only imported times: their mean (another machine's), until a job is timed here.
+    EXPECT_DOUBLE_EQ(s.mean_wall_seconds(), 1000.0);
+    s.db().exec(
+        "UPDATE provenance SET imported_from = NULL, wall_seconds = 10 WHERE job = (SELECT id FROM jobs WHERE "
+        "stage = 'run' ORDER BY seq LIMIT 1)");
+    EXPECT_DOUBLE_EQ(s.mean_wall_seconds(), 10.0);
+    EXPECT_DOUBLE_EQ(s.mean_wall_seconds_by_stage().at("run"), 10.0);
+    // A run that is to run again needs its set-up: it is claimed first, and counted.
+    s.db().exec(
+        "UPDATE jobs SET state = 'pending' WHERE id = (SELECT id FROM jobs WHERE stage = 'run' ORDER BY seq LIMIT 1)");
+    EXPECT_EQ(s.unneeded_setups(), 1);
+    EXPECT_DOUBLE_EQ(s.estimated_seconds_left(), 2 * 10.0);  // the run and its set-up at the runs' mean
+    auto c = s.claim_next(60);
+    ASSERT_TRUE(c);
+    EXPECT_EQ(s.job(c->id)->stage, "setup");
+    EXPECT_EQ(s.pending_dependants(c->id), 1);
+  }
+  r = run_fracsph("status " + b.string());
+  EXPECT_TRUE(has(r, "1 pending set-ups no run still to run needs: not run")) << r.output;
+  fs::remove_all(d);
+}
