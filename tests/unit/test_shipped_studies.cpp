@@ -18,6 +18,7 @@ TEST(ShippedStudies, AllValidWithTheirJobCounts) {
                                                        {"roughness.yaml", 36},
                                                        {"roughness-pinning.yaml", 28},
                                                        {"wenzel.yaml", 10},
+                                                       {"liquid-model-shear-wave-packing.yaml", 18},
                                                        {"sliding-viscosity.yaml", 4},
                                                        {"convergence-sliding-fixed-oh.yaml", 4},
                                                        {"convergence-sliding-resolution.yaml", 5}};
