@@ -196,8 +196,9 @@ int campaign_status(const std::string& dir, bool as_json) {
     }
     if (stages.setups > 0) std::cout << "  " << describe(stages) << "\n";
     if (const std::int64_t n = store.unneeded_setups(); n > 0)
-      std::cout << "  " << n
-                << " pending set-ups no run still to run needs: not run (a retried run needs its set-up again)\n";
+      std::cout
+          << "  " << n
+          << " pending set-ups no run still to run needs: not run (a run put back to pending needs its set-up again)\n";
     if (const std::int64_t n = store.imported_jobs(); n > 0)
       std::cout << "  imported: " << n << " finished jobs taken from other stores (fracsph show JOB names the store)\n";
     if (!failed.empty()) std::cout << "failures:\n";

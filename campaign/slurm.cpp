@@ -387,7 +387,10 @@ void print_report(const Report& rep, Store& store, const std::string& dir) {
   const Counts c = store.counts();
   std::cerr << "campaign: " << c.by_state.at("done") << " done, " << c.by_state.at("unstable") << " unstable, "
             << c.by_state.at("failed") << " failed, " << c.by_state.at("running") << " running, "
-            << c.by_state.at("pending") << " pending of " << c.total << " jobs\n";
+            << c.by_state.at("pending") << " pending of " << c.total << " jobs";
+  if (const std::int64_t n = store.unneeded_setups(); n > 0)
+    std::cerr << " (" << n << " of the pending are set-ups no run still to run needs: not submitted)";
+  std::cerr << "\n";
 }
 
 std::string self_path() {

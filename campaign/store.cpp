@@ -327,7 +327,7 @@ std::optional<Claim> Store::claim_next(double lease_seconds) {
   if (staged_) settle_dependants_in(db_);
   // A pending job whose set-up is done (or that needs none); set-ups come first by seq. A set-up
   // no run needs is left pending (Slurm submit leaves it out the same way, Store::pending_dependants):
-  // a run that fails later and is retried makes it needed again.
+  // a run of it put back to pending (uncancel) makes it needed again.
   auto s = db_.prepare(
       std::string("SELECT j.id, j.attempts FROM jobs j LEFT JOIN jobs s ON s.id = j.needs WHERE j.state = 'pending' "
                   "AND (j.needs IS NULL OR s.state = 'done')") +

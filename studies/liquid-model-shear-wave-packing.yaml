@@ -1,6 +1,6 @@
 # The shear wave's excess decay against the packing's number density at fixed h (issue 13;
 # docs/liquid-model.md, "The shear wave's excess decay falls with the neighbour number"). At the
-# paper's viscosity the model liquid of physics version 10 (number density 39.2 per h^3, ~166
+# paper's viscosity the model liquid of physics version 10 (number density 39.2 per h^3, 164
 # neighbours in the quintic kernel's support) decays 17% faster than nu k^2, and so does plain SPH
 # without cohesion: a discretisation error, not the cohesion. Here plain SPH (no cohesion, the
 # linear EOS cut at rho0 = fluid.density, c0 = 1 ~ the van der Waals liquid's 0.97 at 39.2) and the

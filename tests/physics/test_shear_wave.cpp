@@ -83,8 +83,8 @@ TEST(ShearWave, DISABLED_LiquidDecaysAtNuKSquaredAtThePapersViscosity) {
 // What the excess above is (session 23, studies/liquid-model-shear-wave-packing.yaml,
 // docs/liquid-model.md): the packing's neighbour number. Plain SPH at the paper's ν = 0.03/39.2
 // (μ scaled with the density, the same Re and decay time), the linear EOS cut at ρ0 = the
-// number density, c0 = 1: +16.35% at 39.2 per h³ (~166 neighbours in the kernel's support),
-// −0.26% at 20 (~81). At ν = 0.1/39.2: −3.6% at 15, +0.4% at 20, +2.8% at 25, +5.8/6.5% at 30
+// number density, c0 = 1: +16.35% at 39.2 per h³ (164 neighbours in the kernel's support),
+// −0.26% at 20 (84). At ν = 0.1/39.2: −3.6% at 15, +0.4% at 20, +2.8% at 25, +5.8/6.5% at 30
 // (two seeds), +5.4/6.3% at 39.2. This checks the cheap end: at 20 per h³ the paper's viscosity
 // decays at ν k² within 5% (~70 s on one core); physics version 10's model stays at 39.2 (the
 // disabled test above) until a recalibration moves it.

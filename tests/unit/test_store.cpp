@@ -187,5 +187,9 @@ TEST(Store, TimeLeftTakesEachStageAtItsOwnMean) {
   // A stage with no finished job takes the mean over all.
   exec("DELETE FROM provenance WHERE job = 'job0'");
   EXPECT_DOUBLE_EQ(s.estimated_seconds_left(), 800.0 + 800.0);
+  // A pending set-up that no run still to run needs is not counted (claim_next leaves it).
+  exec("UPDATE jobs SET needs = NULL WHERE id = 'job5'");
+  EXPECT_EQ(s.unneeded_setups(), 1);
+  EXPECT_DOUBLE_EQ(s.estimated_seconds_left(), 800.0);
   fs::remove_all(d);
 }

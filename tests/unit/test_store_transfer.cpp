@@ -266,7 +266,7 @@ TEST(StoreTransfer, ASetUpWhoseRunsAreAllImportedIsNotRun) {
   r = run_fracsph("run " + study.string() + " --dir " + b.string() + " --import " + archive.string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(has(r, "imported 4 finished jobs (4 runs, 0 set-ups)")) << r.output;
-  EXPECT_TRUE(has(r, "0 to run")) << r.output;
+  EXPECT_TRUE(has(r, "4 done, 0 to run")) << r.output;
   EXPECT_TRUE(has(r, "this run: 0 jobs")) << r.output;
   EXPECT_TRUE(has(r, "2 pending set-ups are not run: no run still to run needs them")) << r.output;
   EXPECT_FALSE(has(r, "wait for set-ups")) << r.output;
@@ -280,6 +280,7 @@ TEST(StoreTransfer, ASetUpWhoseRunsAreAllImportedIsNotRun) {
     EXPECT_EQ(s.estimated_seconds_left(), 0.0);  // nothing is still to run
     // Only imported times: their mean (another machine's), until a job is timed here.
     EXPECT_DOUBLE_EQ(s.mean_wall_seconds(), 1000.0);
+    EXPECT_DOUBLE_EQ(s.mean_wall_seconds_by_stage().at("run"), 1000.0);
     s.db().exec(
         "UPDATE provenance SET imported_from = NULL, wall_seconds = 10 WHERE job = (SELECT id FROM jobs WHERE "
         "stage = 'run' ORDER BY seq LIMIT 1)");
