@@ -1,5 +1,6 @@
 # The shear wave's excess decay against the packing's number density at fixed h (issue 13;
-# docs/liquid-model.md, "The shear wave's excess decay falls with the neighbour number"). At the
+# docs/liquid-model.md, "The shear wave's excess decay shrinks as the neighbour
+# number falls"). At the
 # paper's viscosity the model liquid of physics version 10 (number density 39.2 per h^3, 164
 # neighbours in the quintic kernel's support) decays 17% faster than nu k^2, and so does plain SPH
 # without cohesion: a discretisation error, not the cohesion. Here plain SPH (no cohesion, the
@@ -7,9 +8,11 @@
 # long_range liquid (its attraction K scaled with 1/n^2 to keep the mean-field cohesion, and so
 # sigma, at 0.0022 x (39.2/n)^2) run at one kinematic viscosity per group (mu scaled with the
 # density): nu = 0.1/39.2 (three decay times by t = 786) and the paper's nu = 0.03/39.2 (2450),
-# so every case has the same Reynolds number and decay time, and only the packing changes.
+# and the liquid at n = 20 also at mu = 1's nu = 1/39.2 (175, the CI test's),
+# so every case has the same Reynolds number and decay time, and only the packing changes (but
+# for box_h 4.8 rounded to whole spacings: 4.71-4.89 h).
 # n = 49 is out of reach (the jittered start exceeds the EOS's valid density at step 1).
-# About 40 min on one core.
+# 4443 s of job time on one core (session 23, beside a campaign and a CI run).
 #   fracsph run studies/liquid-model-shear-wave-packing.yaml -j 2
 #   fracsph export campaigns/liquid-model-shear-wave-packing --what results --format md
 study: liquid-model-shear-wave-packing
