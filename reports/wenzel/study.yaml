@@ -20,7 +20,8 @@
 # to end_time 2700, 40-67% of their steps (the s_fs 0.01 drops settled at t = 1625 flat, 887 rough).
 # 10 drops of ~20 000 fluid particles (~50 000 with the wall), ~0.1 s a step on one core of this
 # machine at physics version 10: up to ~70 min each (a drop that has not settled by settle.max_time
-# decides at t = 2650: ~40 000 steps); a Slurm job array, or several sessions: a campaign resumes.
+# decides at t = 2650: ~40 000 steps); a Slurm job array, or several sessions: a campaign resumes
+# (on another machine from an archive: fracsph archive, run --import; scripts/long-campaigns.sh).
 #   fracsph run studies/wenzel.yaml -j 2 && fracsph report campaigns/wenzel
 study: wenzel
 scene: inclined_wall
