@@ -58,6 +58,7 @@ Store::Store(const std::string& path, bool read_only)
   if (!read_only) db::migrate(db_);
   // A read-only store of a campaign from before stages (schema < 6) reads as one without any.
   staged_ = db::has_column(db_, "jobs", "stage");
+  imported_ = db::has_column(db_, "provenance", "imported_from");
 }
 
 std::optional<StudyRecord> Store::latest_study() {
@@ -315,11 +316,14 @@ void Store::settle_dependants() {
 }
 
 namespace {
+// The states of a run still to run, which needs its set-up: the one rule of pending_dependants,
+// claim_next and the ETA.
+const std::string kStillToRun = "('pending', 'running')";
 // A set-up job J (alias j) that no run still to run needs: its runs are finished (imported from
 // another store, or running from t = 0 on their own). Not claimed; in no ETA.
-constexpr const char* kUnneededSetup =
-    "(j.stage = 'setup' AND NOT EXISTS (SELECT 1 FROM jobs d WHERE d.needs = j.id AND d.state IN ('pending', "
-    "'running')))";
+const std::string kUnneededSetup =
+    "(j.stage = 'setup' AND NOT EXISTS (SELECT 1 FROM jobs d WHERE d.needs = j.id AND d.state IN " + kStillToRun +
+    "))";
 }  // namespace
 
 std::optional<Claim> Store::claim_next(double lease_seconds) {
@@ -331,7 +335,7 @@ std::optional<Claim> Store::claim_next(double lease_seconds) {
   auto s = db_.prepare(
       std::string("SELECT j.id, j.attempts FROM jobs j LEFT JOIN jobs s ON s.id = j.needs WHERE j.state = 'pending' "
                   "AND (j.needs IS NULL OR s.state = 'done')") +
-      (staged_ ? std::string(" AND NOT ") + kUnneededSetup : "") + " ORDER BY j.seq LIMIT 1");
+      (staged_ ? " AND NOT " + kUnneededSetup : std::string()) + " ORDER BY j.seq LIMIT 1");
   if (!s.step()) {
     t.commit();  // what settle_dependants changed
     return std::nullopt;
@@ -572,20 +576,20 @@ Counts Store::counts() {
 }
 
 std::int64_t Store::imported_jobs() {
-  if (!db::has_column(db_, "provenance", "imported_from")) return 0;
+  if (!imported_) return 0;
   auto n = db_.prepare("SELECT COUNT(*) FROM provenance WHERE imported_from IS NOT NULL");
   return n.step() ? n.int64(0) : 0;
 }
 
 std::int64_t Store::unneeded_setups() {
   if (!staged_) return 0;
-  auto s = db_.prepare(std::string("SELECT COUNT(*) FROM jobs j WHERE j.state = 'pending' AND ") + kUnneededSetup);
+  auto s = db_.prepare("SELECT COUNT(*) FROM jobs j WHERE j.state = 'pending' AND " + kUnneededSetup);
   return s.step() ? s.int64(0) : 0;
 }
 
 std::int64_t Store::pending_dependants(const std::string& setup_id) {
   if (!staged_) return 0;
-  auto s = db_.prepare("SELECT COUNT(*) FROM jobs WHERE needs = ? AND state IN ('pending', 'running')");
+  auto s = db_.prepare("SELECT COUNT(*) FROM jobs WHERE needs = ? AND state IN " + kStillToRun);
   s.bind(1, setup_id);
   return s.step() ? s.int64(0) : 0;
 }
@@ -637,8 +641,8 @@ StageSummary Store::stage_summary() {
 namespace {
 // The mean of the provenance rows' wall_seconds (alias p) timed on this machine: the jobs imported
 // from another store (schema 7) count only while none has a time here.
-std::string mean_wall_seconds_sql(db::Database& db) {
-  return db::has_column(db, "provenance", "imported_from")
+std::string mean_wall_seconds_sql(bool imported_column) {
+  return imported_column
              ? "COALESCE(AVG(CASE WHEN p.imported_from IS NULL THEN p.wall_seconds END), AVG(p.wall_seconds))"
              : "AVG(p.wall_seconds)";
 }
@@ -646,14 +650,14 @@ std::string mean_wall_seconds_sql(db::Database& db) {
 
 double Store::mean_wall_seconds() {
   // Runs whose set-up was unstable copy its provenance with wall_seconds 0: no time of their own.
-  auto s = db_.prepare("SELECT " + mean_wall_seconds_sql(db_) + " FROM provenance p WHERE p.wall_seconds > 0");
+  auto s = db_.prepare("SELECT " + mean_wall_seconds_sql(imported_) + " FROM provenance p WHERE p.wall_seconds > 0");
   return s.step() && !s.is_null(0) ? s.real(0) : 0.0;
 }
 
 std::map<std::string, double> Store::mean_wall_seconds_by_stage() {
   std::map<std::string, double> mean;
   if (!staged_) return mean;
-  auto m = db_.prepare("SELECT j.stage, " + mean_wall_seconds_sql(db_) +
+  auto m = db_.prepare("SELECT j.stage, " + mean_wall_seconds_sql(imported_) +
                        " FROM provenance p JOIN jobs j ON j.id = p.job WHERE p.wall_seconds > 0 GROUP BY j.stage");
   while (m.step()) mean[m.text(0)] = m.real(1);
   return mean;
@@ -668,8 +672,7 @@ double Store::estimated_seconds_left() {
   }
   const std::map<std::string, double> mean = mean_wall_seconds_by_stage();
   double left = 0.0;
-  auto n = db_.prepare(std::string("SELECT j.stage, COUNT(*) FROM jobs j WHERE j.state = 'running' OR (j.state = "
-                                   "'pending' AND NOT ") +
+  auto n = db_.prepare("SELECT j.stage, COUNT(*) FROM jobs j WHERE j.state = 'running' OR (j.state = 'pending' AND NOT " +
                        kUnneededSetup + ") GROUP BY j.stage");
   while (n.step()) {
     const auto it = mean.find(n.text(0));

@@ -147,7 +147,8 @@ class Store {
   void refresh_view_for(const std::set<std::string>& param_keys, const std::set<std::string>& result_names);
 
   db::Database db_;
-  bool staged_ = true;  // the jobs table has stage and needs (schema 6 on)
+  bool staged_ = true;     // the jobs table has stage and needs (schema 6 on)
+  bool imported_ = true;   // provenance has imported_from (schema 7 on)
   bool view_known_ = false;
   bool view_pending_ = false;  // the cache was updated in a transaction not yet known committed
   void view_committed();

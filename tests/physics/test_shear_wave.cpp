@@ -16,16 +16,20 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <map>
+#include <string>
 
 #include "solver/simulation.hpp"
 
 using namespace fracsph::solver;
 
 namespace {
-// The control (plain SPH: no cohesion at all) or the default long_range liquid.
-RunResult wave(bool liquid, double mu, double amplitude, double end_time) {
+// The control (plain SPH: no cohesion at all) or the default long_range liquid; EXTRA keys on top.
+RunResult wave(bool liquid, double mu, double amplitude, double end_time,
+               const std::map<std::string, ParamValue>& extra = {}) {
   SceneSpec spec{"shear_wave",
                  {{"fluid.viscosity", mu}, {"amplitude", amplitude}, {"stop.end_time", end_time}, {"threads", 1.0}}};
+  for (const auto& [k, v] : extra) spec.values[k] = v;
   if (!liquid) {
     spec.values["fluid.cohesion"] = std::string("pairwise_spline");
     spec.values["fluid.s_ff"] = 0.0;
@@ -89,19 +93,9 @@ TEST(ShearWave, DISABLED_LiquidDecaysAtNuKSquaredAtThePapersViscosity) {
 // decays at ν k² within 5% (~70 s on one core); physics version 10's model stays at 39.2 (the
 // disabled test above) until a recalibration moves it.
 TEST(ShearWave, PlainSphAtTwentyPerCubicHDecaysAtNuKSquaredAtThePapersViscosity) {
-  const SceneSpec spec{"shear_wave",
-                       {{"fluid.cohesion", std::string("pairwise_spline")},
-                        {"fluid.s_ff", 0.0},
-                        {"fluid.eos", std::string("linear")},
-                        {"fluid.density", 20.0},
-                        {"fluid.viscosity", 0.03 * 20.0 / 39.2},
-                        {"amplitude", 0.01},
-                        {"stop.end_time", 2450.0},
-                        {"threads", 1.0}}};
-  const RunResult r = run_scene(spec);
+  const RunResult r =
+      wave(false, 0.03 * 20.0 / 39.2, 0.01, 2450.0, {{"fluid.eos", std::string("linear")}, {"fluid.density", 20.0}});
   ASSERT_EQ(r.status, "ok") << r.reason;
-  std::printf("shear wave (plain SPH at 20 per h^3, nu = 0.03/39.2): %+.2f%% of nu k^2, %g sign changes\n",
-              100 * r.scalars.at("decay_rate_rel_error"), r.scalars.at("amplitude_sign_changes"));
   EXPECT_NEAR(r.scalars.at("decay_rate_rel_error"), 0.0, 0.05);
   EXPECT_EQ(r.scalars.at("amplitude_sign_changes"), 0.0);
 }
