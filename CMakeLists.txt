@@ -90,7 +90,12 @@ find_package(Threads REQUIRED)
 #    fluid.far_wall_knee_slope): w(0.05) = 0.770 instead of 0.870, theta at 0.05 near the paper's
 #    25 deg instead of 7-10 deg; walls up to s_fs 0.04 keep version 9's bits. The flow scenes'
 #    default walls (s_fs 0.05) change with it; the wall core now starts at s_fs 0.0633.
-set(FRACSPH_PHYSICS_VERSION 10)
+# 11: the liquid at 20 particles per h^3 of mass 1.96 (fluid.number_density; 39.2 of mass 1
+#    before) at the same mass density 39.2, mu and sigma in mass units; physics.md's linear EOS
+#    (c0 = 1) instead of the vdW branch; K = 0.0079282 (sigma 0.2482 on the film), 4 wall layers
+#    (the same 1.1 h); the shear wave at the paper's mu within 1% (17% fast before). Every scene
+#    changes (docs/liquid-model.md, "Physics version 11").
+set(FRACSPH_PHYSICS_VERSION 11)
 configure_file(solver/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/version.hpp @ONLY)
 # The commit is read at every build, not at configure time (cmake/code_version.cmake).
 set(FRACSPH_CODE_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/code_version.cpp)

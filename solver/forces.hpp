@@ -18,6 +18,11 @@ struct ForceModel {
   Cohesion cohesion;          // which pair force eq. (3) is (cohesion.hpp)
   double gravity[3] = {0.0, 0.0, 0.0};
   bool extrapolated_wall_velocity = false;  // Adami 2012 instead of v_wall = 0 (walls.hpp)
+  // m = ρ₀/n of the liquid's particles (physics version 11). The solver works per unit particle
+  // mass: density is the number density Σ W, and configure_model has divided the EOS's pressure
+  // scale, μ and the attraction's K by m, so that every acceleration is the mass-m liquid's; what
+  // is reported in mass units (stress, density, energy) is multiplied back by m.
+  double particle_mass = 1.0;
 };
 
 // The central pair force per unit mass on i from j along e_ij (> 0 repulsive): the pressure

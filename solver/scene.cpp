@@ -28,10 +28,12 @@ std::vector<ParamDecl> common_parameters() {
                 "are measured candidates (none flows)"),
       D::real("fluid.cohesion_strength", 0.01, 0.0, 10.0,
               "kernel_difference: K of phi = -(s/s_ref) K (psi - W); density_difference: kappa"),
-      D::real("fluid.far_attraction", 0.0022, 0.0, 10.0,
-              "long_range: K of the attraction phi = -w K psi_H (poly6 kernel of support fluid.far_range); sets the "
-              "surface tension (sigma = 113.7 K on planar films: 0.0022 gives the paper's 0.25, from physics "
-              "version 7; 0.00097 in versions 5-6, sigma 0.110; 0.0011 in versions 3-4)"),
+      D::real("fluid.far_attraction", 0.0079282, 0.0, 10.0,
+              "long_range: K of the attraction phi = -w K psi_H / m between particles of mass m (poly6 kernel of "
+              "support fluid.far_range); sets the surface tension: 0.0079282 gives 0.2482 on planar films at 20 "
+              "particles per h^3 with the linear EOS (physics version 11; the paper's sigma 0.25); at 39.2 (m = 1, "
+              "versions 7-10) sigma = 113.7 K, "
+              "0.0022 for 0.2505; 0.00097 in versions 5-6, sigma 0.110; 0.0011 in versions 3-4"),
       D::real("fluid.far_range", 2.0, 0.5, 3.0,
               "long_range: support H of the attraction (h); periodic axes must be at least 3 (H + skin)"),
       D::real("fluid.far_repulsion", 10.0, 0.0, 50.0,
@@ -42,8 +44,8 @@ std::vector<ParamDecl> common_parameters() {
               "long_range: weight of wall particles in the smoothed density of fluid.far_repulsion (0 = walls not "
               "counted: fluid next to a wall is as at a free surface)"),
       D::real("fluid.far_repulsion_density", 0.0, 0.0, 60.0,
-              "long_range: n_ref of fluid.far_repulsion, the smoothed density at which the bulk is pressure-free; "
-              "0 = the equation of state's zero-pressure density"),
+              "long_range: n_ref of fluid.far_repulsion, the smoothed (mass) density at which the bulk is "
+              "pressure-free; 0 = the equation of state's zero-pressure density"),
       D::real("fluid.far_wall_weight", -1.0, -1.0, 10.0,
               "long_range: weight w of wall particles in the attraction; -1 = from s_fs by fluid.far_wall_s_ref, "
               "fluid.far_wall_s_knee and fluid.far_wall_knee_slope (follows "
@@ -72,9 +74,15 @@ std::vector<ParamDecl> common_parameters() {
       D::real("fluid.viscosity", 0.03, 1e-6, 1e4, "dynamic viscosity mu, eq. (2)"),
       D::real("fluid.viscosity_epsilon2", 1e-3, 1e-8, 1.0, "epsilon^2 of the Morris viscous term"),
       D::real("fluid.density", 39.2, 10.0, 49.0,
-              "liquid number density: sets the lattice spacing and the zero-pressure density rho0"),
-      D::choice("fluid.eos", "van_der_waals", {"van_der_waals", "linear", "van_der_waals_printed"},
-                "equation of state, eq. (5): calibrated vdW, linear, or exactly as printed (singular)"),
+              "liquid mass density rho0 (the paper's 39.2; the linear equation of state's zero-pressure density): "
+              "with fluid.number_density it sets the particle mass m = rho0 / n"),
+      D::real("fluid.number_density", 20.0, 10.0, 49.0,
+              "particles per h^3, n: sets the lattice spacing n^(-1/3) and the particle mass m = fluid.density / n "
+              "(physics version 11: 20; 39.2 = m 1 before, docs/liquid-model.md, \"Physics version 11\")"),
+      D::choice("fluid.eos", "linear", {"van_der_waals", "linear", "van_der_waals_printed"},
+                "equation of state, eq. (5): linear (cut at fluid.density, c0 = fluid.sound_speed; the default from "
+                "physics version 11, whose shear wave at the paper's mu decays 25% fast with the vdW branch), "
+                "calibrated vdW (the default up to version 10), or exactly as printed (singular)"),
       D::real("fluid.sound_speed", 1.0, 0.01, 100.0, "c0 of the linear equation of state"),
       D::real("neighbors.skin", 0.2, 0.02, 1.0, "Verlet skin added to the support h"),
       D::real("stop.end_time", 400.0, 0.0, 1e8, "simulated time at which the run stops"),
@@ -130,26 +138,47 @@ bool wall_core_acts(const Params& prm) { return scene_wall_core_strength(prm) > 
 
 std::vector<ParamError> check_common_params(const Params& prm) {
   std::vector<ParamError> errors;
-  const double spacing = std::cbrt(1.0 / prm.real("fluid.density"));
+  const double spacing = lattice_spacing(prm);
   if (const double r0 = prm.real("fluid.wall_core_range") * spacing; r0 >= kernel_support) {
     std::ostringstream m;
     m << "'fluid.wall_core_range' " << prm.real("fluid.wall_core_range") << " spacings is " << r0
       << " h, not below the kernel's support h = " << kernel_support
       << " (the core's force is evaluated on the within-h lists); give at most "
-      << std::floor(kernel_support / spacing * 100.0) / 100.0 << " at fluid.density " << prm.real("fluid.density");
+      << std::floor(kernel_support / spacing * 100.0) / 100.0 << " at fluid.number_density "
+      << prm.real("fluid.number_density");
     errors.push_back({"fluid.wall_core_range", m.str()});
+  }
+  // A particle mass other than 1 rescales the pair strengths of the long_range attraction only
+  // (configure_model): the history's pair forces (eq. 3 and the candidates) are defined per
+  // particle pair at m = 1, so they run only as plain SPH (no strength) at another mass.
+  if (const std::string kind = prm.choice("fluid.cohesion"); kind != "long_range" && particle_mass(prm) != 1.0) {
+    const bool walls_pull = prm.has("wall.s_fs") && prm.real("wall.s_fs") > 0.0;
+    if (kind != "pairwise_spline" || prm.real("fluid.s_ff") > 0.0 || walls_pull) {
+      std::ostringstream m;
+      m << "'fluid.cohesion' " << kind << " is defined for particle mass 1 only (fluid.number_density equal to "
+        << "fluid.density; here " << prm.real("fluid.number_density") << " and " << prm.real("fluid.density")
+        << "); at another mass use long_range, or pairwise_spline as plain SPH (fluid.s_ff 0"
+        << (prm.has("wall.s_fs") ? ", wall.s_fs 0" : "") << ")";
+      errors.push_back({"fluid.cohesion", m.str()});
+    }
   }
   return errors;
 }
 
+double lattice_spacing(const Params& prm) { return std::cbrt(1.0 / prm.real("fluid.number_density")); }
+
+double particle_mass(const Params& prm) { return prm.real("fluid.density") / prm.real("fluid.number_density"); }
+
 double liquid_virial_pressure(const SimulationState& s, const std::array<double, 3>& c, double r_virial) {
-  return virial_pressure(s.particles, s.neighbors, s.model, c, r_virial) +
-         far_attraction_virial(s.particles, s.far_neighbors, s.far_attraction, c.data(), r_virial);
+  return s.model.particle_mass *
+         (virial_pressure(s.particles, s.neighbors, s.model, c, r_virial) +
+          far_attraction_virial(s.particles, s.far_neighbors, s.far_attraction, c.data(), r_virial));
 }
 
 double liquid_plane_normal_stress(const SimulationState& s, const std::array<double, 3>& c, double r_disk, int axis) {
-  return plane_normal_stress(s.particles, s.neighbors, s.model, c, r_disk, axis) +
-         far_attraction_plane_stress(s.particles, s.far_neighbors, s.far_attraction, c.data(), r_disk, axis);
+  return s.model.particle_mass *
+         (plane_normal_stress(s.particles, s.neighbors, s.model, c, r_disk, axis) +
+          far_attraction_plane_stress(s.particles, s.far_neighbors, s.far_attraction, c.data(), r_disk, axis));
 }
 
 void add_liquid_virial_profile(const SimulationState& s, int axis, double lo, double width,

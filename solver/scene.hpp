@@ -89,6 +89,13 @@ void set_wall_weight_map(const Params& prm, FarAttraction& a);
 double scene_wall_core_strength(const Params& prm);
 bool wall_core_acts(const Params& prm);  // D > 0
 
+// The lattice spacing Δ = n^(-1/3) of fluid.number_density n, and the particle mass
+// m = fluid.density / n (physics version 11: 39.2 / 20; 1 before): the solver's sums are per unit
+// particle mass (configure_model rescales the model's constants), and every stress, density and
+// energy it reports is multiplied by m (the helpers below, the series' common columns).
+double lattice_spacing(const Params& prm);
+double particle_mass(const Params& prm);
+
 // Checks of the common keys that no single declaration can make (run before the scene's own
 // check): the wall core's range within the kernel's support h, where its force's list ends.
 std::vector<ParamError> check_common_params(const Params& prm);
@@ -100,6 +107,8 @@ void add_lattice_sphere(Particles& p, double radius, double spacing, const doubl
 double liquid_virial_pressure(const SimulationState& s, const std::array<double, 3>& centre, double r_virial);
 double liquid_plane_normal_stress(const SimulationState& s, const std::array<double, 3>& centre, double r_disk,
                                   int axis = 2);
+// The first two in physical units (× the particle mass); the profile adds W_aa per unit particle
+// mass to BINS (its caller multiplies by the mass, with the kinetic part it adds).
 void add_liquid_virial_profile(const SimulationState& s, int axis, double lo, double width,
                                std::vector<std::array<double, 3>>& bins);
 

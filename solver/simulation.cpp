@@ -44,13 +44,23 @@ const std::vector<std::string> kTimeStepLimits = {"sound_speed", "viscous", "acc
 
 void configure_model(const Params& prm, SimulationState& s) {
   s.threads = static_cast<int>(prm.integer("threads"));
-  s.model.viscosity = prm.real("fluid.viscosity");
+  // The particle mass m = ρ₀/n (physics version 11; forces.hpp): the solver's sums run per unit
+  // particle mass on the number density, so every constant with mass in its unit is divided by m
+  // here — μ, the EOS's pressure and density scales, the attraction's K — and the accelerations are
+  // those of the mass-m liquid (gravity, the wall core and every velocity are per unit mass already).
+  const double mass = particle_mass(prm);
+  s.model.particle_mass = mass;
+  s.model.viscosity = prm.real("fluid.viscosity") / mass;
   s.model.visc_eps2 = prm.real("fluid.viscosity_epsilon2");
   s.model.s_ff = prm.real("fluid.s_ff");
   s.model.eos.kind = parse_eos_kind(prm.choice("fluid.eos"));
   s.model.cohesion.kind = parse_cohesion_kind(prm.choice("fluid.cohesion"));
   s.model.cohesion.kernel = parse_attraction_kernel(prm.choice("fluid.attraction_kernel"));
   s.model.cohesion.strength = prm.real("fluid.cohesion_strength");
+  // eq. (5) in mass density: P(ρ) per unit particle mass is P(m n)/m, the same van der Waals form
+  // on n with ρ_s and P_s divided by m (its sound speed is unchanged).
+  s.model.eos.rho_s /= mass;
+  s.model.eos.p_s /= mass;
   s.model.cohesion.configure(s.model.eos.a, s.model.eos.p_s, s.model.eos.rho_s);
   if (s.model.cohesion.kind == CohesionKind::VdwPair) {
     // vdw_pair splits eq. (5): its repulsive term is the SPH pressure, its attraction the pair sum.
@@ -61,25 +71,25 @@ void configure_model(const Params& prm, SimulationState& s) {
                                                                            "for the other equations of state"}});
     s.model.eos.kind = EosKind::VanDerWaalsRepulsive;
   }
-  // The vdW liquid branch is cut where its own pressure vanishes (39.206 for the defaults), so P
-  // is continuous whatever fluid.density sets the lattice to; the other EOS cut at fluid.density.
+  // The vdW liquid branch is cut where its own pressure vanishes (39.206 m⁻¹ for the defaults), so P
+  // is continuous whatever fluid.density is; the other EOS cut at fluid.density (n at m = ρ₀/n).
   const bool vdw = s.model.eos.kind == EosKind::VanDerWaals || s.model.eos.kind == EosKind::VanDerWaalsRepulsive;
-  s.model.eos.rho0 = vdw ? s.model.eos.liquid_zero_pressure_density() : prm.real("fluid.density");
+  s.model.eos.rho0 = vdw ? s.model.eos.liquid_zero_pressure_density() : prm.real("fluid.density") / mass;
   s.model.eos.c0 = prm.real("fluid.sound_speed");
   s.time_step.cfl = prm.real("cfl");
   s.time_step.fixed_dt = prm.real("time_step.fixed");
   s.time_step.dt_floor = prm.real("time_step.floor");
-  s.time_step.spacing = std::cbrt(1.0 / prm.real("fluid.density"));
+  s.time_step.spacing = lattice_spacing(prm);
   s.neighbors.skin = prm.real("neighbors.skin");
   // The long-range attraction is the long_range model's cohesion, and only its.
   s.far_attraction.strength =
-      s.model.cohesion.kind == CohesionKind::LongRange ? prm.real("fluid.far_attraction") : 0.0;
+      s.model.cohesion.kind == CohesionKind::LongRange ? prm.real("fluid.far_attraction") / mass : 0.0;
   s.far_attraction.range = prm.real("fluid.far_range");
   set_wall_weight_map(prm, s.far_attraction);
   s.far_attraction.repulsion_exponent = prm.real("fluid.far_repulsion");
   s.far_attraction.repulsion_wall_weight = prm.real("fluid.far_repulsion_wall_weight");
   s.far_attraction.repulsion_density =
-      prm.real("fluid.far_repulsion_density") > 0.0 ? prm.real("fluid.far_repulsion_density") : s.model.eos.rho0;
+      prm.real("fluid.far_repulsion_density") > 0.0 ? prm.real("fluid.far_repulsion_density") / mass : s.model.eos.rho0;
   s.wall_core.strength = scene_wall_core_strength(prm);
   s.wall_core.range = prm.real("fluid.wall_core_range") * s.time_step.spacing;
 }
@@ -97,8 +107,10 @@ void sample(const Scene& scene, const Params& prm, SimulationState& s) {
   const DensityRange dr = fluid_density_range(s.particles);
   // Energy budget (energy.hpp): the dissipated energy −∫ P_visc dt by the trapezoid rule over
   // samples, kept in scene_state so a restarted run continues the same integral.
+  // Energies and densities in mass units: the sums are per unit particle mass (forces.hpp).
+  const double m = s.model.particle_mass;
   const EnergyBudget e = energy_budget(s);
-  const double power = viscous_power(s);
+  const double power = m * viscous_power(s);
   auto& work = s.scene_state["energy.viscous_work"];
   if (s.scene_state.count("energy.time_last"))
     work -= 0.5 * (power + s.scene_state["energy.power_last"]) * (s.time - s.scene_state["energy.time_last"]);
@@ -107,12 +119,12 @@ void sample(const Scene& scene, const Params& prm, SimulationState& s) {
   std::vector<double> row = {s.time,
                              static_cast<double>(s.step),
                              s.dt,
-                             e.kinetic,
-                             dr.min,
-                             dr.max,
+                             m * e.kinetic,
+                             m * dr.min,
+                             m * dr.max,
                              c.c_max > 0.0 ? c.v_max / c.c_max : 0.0,
-                             e.total(),
-                             e.pair,
+                             m * e.total(),
+                             m * e.pair,
                              work};
   scene.sample(prm, s, row);
   s.series.rows.push_back(std::move(row));

@@ -17,13 +17,14 @@ Instability make(const SimulationState& s, std::string quantity, long particle, 
 std::optional<Instability> check_stability(const SimulationState& s) {
   const Particles& p = s.particles;
   const double rho_max = s.model.eos.max_valid_density();
+  const double m = s.model.particle_mass;  // densities reported in mass units (forces.hpp)
   for (std::size_t i = 0; i < p.size(); ++i) {
     const long id = static_cast<long>(p.id[i]);
     if (!std::isfinite(p.rho[i]) || !std::isfinite(p.p[i]))
-      return make(s, "density", id, p.rho[i], "density or pressure is not finite");
+      return make(s, "density", id, m * p.rho[i], "density or pressure is not finite");
     if (p.rho[i] > rho_max)
-      return make(s, "density", id, p.rho[i],
-                  "density beyond the equation of state's valid range (max " + std::to_string(rho_max) + ")");
+      return make(s, "density", id, m * p.rho[i],
+                  "density beyond the equation of state's valid range (max " + std::to_string(m * rho_max) + ")");
     if (i >= p.n_fluid()) continue;
     if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.z[i]))
       return make(s, "position", id, p.x[i], "position is not finite");

@@ -56,6 +56,8 @@ WallForces forces_on_walls(const Particles& p, const NeighborList& nl, const For
         f[2] -= fr * dz;
       }
   }
+  // The sums are per unit particle mass (forces.hpp): the force is m times them.
+  for (int a = 0; a < 3; ++a) out.below[a] *= m.particle_mass, out.above[a] *= m.particle_mass;
   return out;
 }
 

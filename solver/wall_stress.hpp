@@ -13,7 +13,8 @@
 namespace fracsph::solver {
 
 struct WallForces {
-  // Σ of the forces by the fluid on the wall particles with z < split and with z ≥ split (m = 1).
+  // Σ of the forces by the fluid on the wall particles with z < split and with z ≥ split (times the particle mass m: a
+  // force, not per unit mass).
   double below[3] = {0.0, 0.0, 0.0};
   double above[3] = {0.0, 0.0, 0.0};
 };

@@ -9,7 +9,8 @@
 study: liquid-model-poiseuille
 scene: poiseuille_channel
 threads: 1
-wall: {velocity_model: extrapolated}
+fluid: {number_density: 39.2, eos: van_der_waals}  # physics versions 1-10: particle mass 1, the vdW EOS
+wall: {velocity_model: extrapolated, layers: 5}
 stop: {end_time: 300}
 grid:
   body_force: [1.0e-4, 1.6e-3]

@@ -5,7 +5,8 @@
 # its RMS 0.6 h drops did not move up to 1.5, its s_fs 0.01 drops were too fast for a subsonic v∞
 # fit or left the domain, and its rough set-ups had not settled by settle.max_time 600 (height
 # drift 5.6-17.6% over the window), so the fit excluded them. Here:
-#   - one roughness that lets drops move (RMS 0.3 h, the one lattice spacing the lattice shows;
+#   - one roughness that lets drops move (RMS 0.4 h from physics version 11, just above its lattice
+#     spacing 0.368 h, the least the lattice shows; 0.3 h, one spacing of 0.294 h, before;
 #     Hurst 0.8 and roll-off 4 h as before, seed 3) beside the flat wall;
 #   - the two slowest walls of Fig. 5 (s_fs 0.03, ~75-80 deg, and 0.04, ~51 deg), whose flat drops
 #     stay subsonic over more of the range (the reduced Fig. 5 fitted both);
@@ -30,5 +31,5 @@ grid:
   wall.s_fs: [0.03, 0.04]
 cases:
   - {name: flat}
-  - {name: rms-0.3h, wall.surface: self_affine, wall.roughness_rms_h: 0.3}
+  - {name: rms-0.4h, wall.surface: self_affine, wall.roughness_rms_h: 0.4}
 fit: {law: ca_vs_bo_sin_alpha, group_by: [case, wall.s_fs]}

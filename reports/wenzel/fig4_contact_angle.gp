@@ -16,11 +16,16 @@ $d1 << EOD
 0.032 83.13769714314024
 0.032 60.86785146277472
 0.02 116.20874470709137
+0.02 180
 EOD
 $d2 << EOD
+0.02 148.10437235354567 31.895627646454425
+EOD
+$d3 << EOD
 0.001 130 10
 0.03 60 0
 0.05 25 0
 EOD
 plot $d1 using 1:2 with points pt 5 ps 1.2 lc rgb '#0072b2' title 'R / h = 5', \
-     $d2 using 1:2:3 with yerrorlines lw 2 dt 2 pt 6 ps 1.2 lc rgb '#444444' title 'paper: 120–140° at s_fs = 0.001, 60° at 0.03, 25° at 0.05'
+     $d2 using 1:2:3 with yerrorbars pt 7 ps 1.2 lc rgb '#000000' title 'mean per system (settled drops)', \
+     $d3 using 1:2:3 with yerrorlines lw 2 dt 2 pt 6 ps 1.2 lc rgb '#444444' title 'paper: 120–140° at s_fs = 0.001, 60° at 0.03, 25° at 0.05'

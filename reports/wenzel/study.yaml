@@ -22,6 +22,9 @@
 # machine at physics version 10: up to ~70 min each (a drop that has not settled by settle.max_time
 # decides at t = 2650: ~40 000 steps); a Slurm job array, or several sessions: a campaign resumes
 # (on another machine from an archive: fracsph archive, run --import; scripts/long-campaigns.sh).
+# The rough drops do not settle from a sphere by settle.max_time (seeds 1-3 of 0.032 still
+# spreading at t = 2650, session 23); settle.max_time stays 2500 (a longer one changes their ids
+# and would not suffice for seed 2): README, "Roughness checks and studies".
 #   fracsph run studies/wenzel.yaml -j 2 && fracsph report campaigns/wenzel
 study: wenzel
 scene: inclined_wall

@@ -54,7 +54,7 @@ class CouetteFlow : public Scene {
         D::integer("initial.seed", 1, 0, 1e9, "seed of the jitter"),
         D::real("fluid.viscosity", 1.0, 1e-6, 1e4, "dynamic viscosity mu: high, so the flow develops quickly"),
         D::real("wall.s_fs", 0.05, 0.0, 1.0, "fluid-solid strength s_fs of eq. (3)"),
-        D::integer("wall.layers", 5, 1, 40, "wall thickness in lattice layers"),
+        D::integer("wall.layers", 4, 1, 40, "wall thickness in lattice layers (5 up to physics version 10)"),
         D::choice("wall.velocity_model", "extrapolated", {"zero", "extrapolated"},
                   "wall velocity in the viscous term: the wall's own (zero), or Adami's 2 u_w minus the fluid's"),
         D::real("relax.time", 0.0, 0.0, 1e8,

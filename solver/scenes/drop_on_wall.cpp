@@ -22,15 +22,19 @@ std::vector<ParamDecl> drop_on_wall_parameters() {
       D::choice("gravity_mode", "by_g", {"by_g", "by_radius"},
                 "by_g: g from Bo at the given radius; by_radius: radius from Bo at the given g (paper Sec. IV)"),
       D::real("gravity", 1.139e-4, 1e-8, 1.0, "|g| for gravity_mode by_radius (the paper's 0.0001139)"),
-      D::real("fluid.surface_tension", 0.2505, 0.01, 10.0,
+      D::real("fluid.surface_tension", 0.2482, 0.01, 10.0,
               "measured sigma used to turn Bo into g and v into Ca: the default liquid's sigma on a planar film "
-              "(liquid_slab, Kirkwood-Buff; physics version 7, fluid.far_attraction 0.0022; "
-              "reports/calibration-surface-tension). Versions 5-6 held 0.258 from eq. (6)-(7), whose sphere R - h "
+              "(liquid_slab, Kirkwood-Buff; physics version 11, fluid.far_attraction 0.0079282 at 20 particles per "
+              "h^3, linear EOS: 0.2482; versions 7-10, 0.0022 at 39.2, vdW EOS: 0.2505; "
+              "reports/calibration-surface-tension). Versions 5-6 "
+              "held 0.258 from eq. (6)-(7), whose sphere R - h "
               "still holds the long_range liquid's surface zone, for a liquid whose planar sigma was 0.110"),
       D::real("wall.s_fs", 0.03, 0.0, 1.0,
               "fluid-solid strength s_fs: of the pairwise force, eq. (3), or (long_range) the wall weight "
               "w from it (fluid.far_wall_s_ref, fluid.far_wall_s_knee, fluid.far_wall_knee_slope)"),
-      D::integer("wall.layers", 5, 1, 40, "wall thickness in lattice layers (5 layers = 1.18 h >= support)"),
+      D::integer("wall.layers", 4, 1, 40,
+                 "wall thickness in lattice layers (4 layers = 1.10 h >= support at fluid.number_density 20; physics "
+                 "versions up to 10: 5 layers at 39.2, 1.18 h)"),
       D::choice("wall.surface", "flat", {"flat", "self_affine", "height_map"},
                 "the wall's top: flat, a Gaussian self-affine surface (solver/rough_surface.hpp), periodic on "
                 "the wall, or a surface from a file (wall.height_map); wall.layers thick under it"),
@@ -173,7 +177,7 @@ std::vector<ParamError> drop_on_wall_check(const Params& prm, double periodic_le
     }
     try {
       const HeightMap map = read_height_map(path);
-      const double spacing = std::cbrt(1.0 / prm.real("fluid.density"));
+      const double spacing = lattice_spacing(prm);
       const double period =
           static_cast<double>(map.nx) * prm.real("wall.height_map_spacing") * prm.real("wall.height_map_unit_h");
       if (periodic_length_x > 1e4)
@@ -197,12 +201,14 @@ std::vector<ParamError> drop_on_wall_check(const Params& prm, double periodic_le
     }
   }
   if (prm.choice("wall.surface") == "self_affine") {
-    const double spacing = std::cbrt(1.0 / prm.real("fluid.density")), rms = prm.real("wall.roughness_rms_h");
+    const double spacing = lattice_spacing(prm), rms = prm.real("wall.roughness_rms_h");
     if (rms < spacing)
-      errors.push_back({"wall.roughness_rms_h",
-                        "'wall.roughness_rms_h' must be at least the lattice spacing " + format_number(spacing) +
-                            " h (of fluid.density) with wall.surface self_affine, up to 20: a smaller relief does "
-                            "not show on the particle lattice; got " + format_number(rms)});
+      errors.push_back(
+          {"wall.roughness_rms_h",
+           "'wall.roughness_rms_h' must be at least the lattice spacing " + format_number(spacing) +
+               " h (of fluid.number_density) with wall.surface self_affine, up to 20: a smaller relief does "
+               "not show on the particle lattice; got " +
+               format_number(rms)});
   }
   return errors;
 }
@@ -306,7 +312,7 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
   const double cz = spacing + std::floor(d.radius / spacing) * spacing;
   const double centre[3] = {0.0, 0.0, cz};
   add_lattice_sphere(s.particles, d.radius, spacing, centre);
-  d.volume = static_cast<double>(s.particles.n_fluid()) / prm.real("fluid.density");
+  d.volume = static_cast<double>(s.particles.n_fluid()) / prm.real("fluid.number_density");
   d.gravity = gravity_for(prm, d.volume);
 
   // Footprint: as far as the drop can spread. Young–Dupré (physics.md), cos θ ≈ 2 w − 1 with w the
@@ -375,7 +381,7 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
     clip_fluid_below(s.particles, d.wall, bottoms, s.neighbors.box);
     if (s.particles.n_fluid() == 0)
       throw InvalidParameters({ParamError{"fracture.aperture_h", "'fracture.aperture_h' leaves no room for the drop"}});
-    d.volume = static_cast<double>(s.particles.n_fluid()) / prm.real("fluid.density");
+    d.volume = static_cast<double>(s.particles.n_fluid()) / prm.real("fluid.number_density");
     d.gravity = gravity_for(prm, d.volume);
   }
   if (relief.empty())

@@ -116,7 +116,7 @@ class InclinedWall : public Scene {
     try {
       const double period = static_cast<double>(read_height_map(prm.file("wall.height_map")).nx) *
                             prm.real("wall.height_map_spacing") * prm.real("wall.height_map_unit_h");
-      const double spacing = std::cbrt(1.0 / prm.real("fluid.density"));
+      const double spacing = lattice_spacing(prm);
       return (std::round(std::ceil(base / period) * period / spacing) - 0.5) * spacing;
     } catch (const HeightMapError&) {
       return base;  // check() reports the file

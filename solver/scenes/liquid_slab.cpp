@@ -53,7 +53,7 @@ class LiquidSlab final : public Scene {
 
   // The film must have a core: at least 2 measure.core_depth + h thick as built (whole layers).
   std::vector<ParamError> check(const Params& prm) const override {
-    const double dx = std::cbrt(1.0 / prm.real("fluid.density")), depth = prm.real("measure.core_depth");
+    const double dx = lattice_spacing(prm), depth = prm.real("measure.core_depth");
     const double thickness = static_cast<double>(std::max(2L, std::lround(prm.real("film_h") / dx))) * dx;
     if (thickness >= 2.0 * depth + 1.0) return {};
     std::ostringstream m;
@@ -121,10 +121,13 @@ class LiquidSlab final : public Scene {
     out.scalars["cell_length"] = s.scene_state.at("length");
     out.texts["surface_tension_method"] =
         "Kirkwood-Buff: sigma = (W_zz - (W_xx + W_yy)/2) / (2 A) from the static virial W_aa of every fluid pair "
-        "(pressure, pair and far-attraction forces) plus the kinetic part sum m v_a^2, A = cell_length^2 (box_h in "
+        "(pressure, pair and far-attraction forces) plus the kinetic part sum m v_a^2 (m the particle mass), A = "
+        "cell_length^2 (box_h in "
         "whole lattice spacings); window means after set-up. pressure_*_core: W_zz and (W_xx + W_yy)/2 (static) of "
         "the pairs with midpoints deeper than measure.core_depth below both equimolar surfaces (the film's mean z +- "
-        "N / (2 fluid.density A)), over that volume (0 in a film at rest). film_thickness = N / (core_density A)";
+        "N / (2 fluid.number_density A)), over that volume (0 in a film at rest). film_thickness = N m / (core_density "
+        "A), "
+        "m the particle mass";
   }
 
  private:
@@ -151,14 +154,15 @@ class LiquidSlab final : public Scene {
     const double length = s.scene_state.at("length"), area = length * length;
     // The core: pair midpoints deeper than measure.core_depth below both equimolar surfaces, placed
     // at the bulk density from the mid-plane (so that no single outlying particle moves them).
-    const double half = 0.5 * static_cast<double>(nf) / (prm.real("fluid.density") * area);
+    const double half = 0.5 * static_cast<double>(nf) / (prm.real("fluid.number_density") * area);
+    const double m = s.model.particle_mass;  // the virial sums are per unit particle mass
     const double depth = prm.real("measure.core_depth"), core_lo = mid - half + depth, core_hi = mid + half - depth;
     if (core_hi > core_lo) {
       std::vector<VirialDiagonal> core(1, VirialDiagonal{});
       add_liquid_virial_profile(s, 2, core_lo, core_hi - core_lo, core);
       const double volume = (core_hi - core_lo) * area;
-      f.p_normal_core = core[0][2] / volume;
-      f.p_tangential_core = 0.5 * (core[0][0] + core[0][1]) / volume;
+      f.p_normal_core = m * core[0][2] / volume;
+      f.p_tangential_core = m * 0.5 * (core[0][0] + core[0][1]) / volume;
       std::size_t in_core = 0;
       double rho = 0.0;
       for (std::size_t i = 0; i < nf; ++i)
@@ -167,21 +171,23 @@ class LiquidSlab final : public Scene {
           rho += p.rho[i];
         }
       if (in_core > 0) {
-        f.core_density = rho / static_cast<double>(in_core);
-        f.thickness = static_cast<double>(nf) / (f.core_density * area);  // particle mass 1
+        const double n_core = rho / static_cast<double>(in_core);  // particles per h³
+        f.core_density = m * n_core;
+        f.thickness = static_cast<double>(nf) / (n_core * area);
       }
     }
     // Every pair: one bin reaching past the film on both sides.
     const double lo = zmin - 4.0, span = zmax - zmin + 8.0;
     std::vector<VirialDiagonal> all(1, VirialDiagonal{});
     add_liquid_virial_profile(s, 2, lo, span, all);
-    // The kinetic part Σ m v_a² (mass 1): nothing at rest, and isotropic motion cancels.
+    // The kinetic part Σ v_a² (per unit particle mass, as the static part): nothing at rest, and
+    // isotropic motion cancels.
     for (std::size_t i = 0; i < nf; ++i) {
       all[0][0] += p.vx[i] * p.vx[i];
       all[0][1] += p.vy[i] * p.vy[i];
       all[0][2] += p.vz[i] * p.vz[i];
     }
-    f.surface_tension = (all[0][2] - 0.5 * (all[0][0] + all[0][1])) / (2.0 * area);
+    f.surface_tension = m * (all[0][2] - 0.5 * (all[0][0] + all[0][1])) / (2.0 * area);
     return f;
   }
 };

@@ -24,7 +24,7 @@ std::vector<ParamDecl> flow_parameters(double default_g, double default_end_time
               "driving acceleration g along x (film: |g|, tilted by inclination_deg)"),
       D::real("fluid.viscosity", 1.0, 1e-6, 1e4, "dynamic viscosity mu: high, so the flow develops quickly"),
       D::real("wall.s_fs", 0.05, 0.0, 1.0, "fluid-solid strength s_fs of eq. (3)"),
-      D::integer("wall.layers", 5, 1, 40, "wall thickness in lattice layers"),
+      D::integer("wall.layers", 4, 1, 40, "wall thickness in lattice layers (5 up to physics version 10)"),
       D::choice("wall.velocity_model", "zero", {"zero", "extrapolated"}, "wall velocity in the viscous term"),
       D::real("relax.time", 0.0, 0.0, 1e8, "set-up damping (none needed: the lattice fills the gap)"),
       D::real("stop.end_time", default_end_time, 0.0, 1e8,

@@ -66,7 +66,7 @@ class ZeroGravityDroplet final : public Scene {
     const double p0 = liquid_virial_pressure(s, c, rv);
     row.push_back(p0);
     row.push_back(size.radius);
-    row.push_back(size.interior_density);
+    row.push_back(s.model.particle_mass * size.interior_density);  // in mass units
     row.push_back(0.5 * size.radius * p0);  // eq. (6)
     // The core's pressure: NaN where the drop has no core (R − core_depth below h/2).
     const double rc = size.radius - prm.real("measure.core_depth");
@@ -76,7 +76,7 @@ class ZeroGravityDroplet final : public Scene {
   std::optional<std::string> stop_reason(const Params& prm, const SimulationState& s) const override {
     const double tol = prm.real("stop.equilibrium_kinetic_energy");
     if (tol <= 0.0 || s.time < prm.real("relax.time") || s.particles.n_fluid() == 0) return std::nullopt;
-    const double ke = kinetic_energy(s.particles) / static_cast<double>(s.particles.n_fluid());
+    const double ke = s.model.particle_mass * kinetic_energy(s.particles) / static_cast<double>(s.particles.n_fluid());
     if (ke < tol) return "equilibrium";
     return std::nullopt;
   }
@@ -105,7 +105,8 @@ class ZeroGravityDroplet final : public Scene {
     out.scalars["measure_samples"] = static_cast<double>(p0.count);
     out.texts["surface_tension_method"] =
         "Young-Laplace sigma = R P0 / 2 (eq. 6); P0 virial pressure (eq. 7) over pairs with midpoint within "
-        "R - measure.virial_depth (default h) of the centre of mass; R = (3N/(4 pi rho_interior))^(1/3); window means "
+        "R - measure.virial_depth (default h) of the centre of mass; R = (3 N m/(4 pi rho_interior))^(1/3) (m the "
+        "particle mass); window means "
         "after set-up. "
         "surface_tension_core = R P_core / 2 with P_core over R - measure.core_depth (the core beyond the surface "
         "zone; "

@@ -10,7 +10,10 @@
 // 2026-12-23 with `fracsph simulate`: sessile 76.98° (hull fit, settled at t = 510), inclined
 // 76.57° (settled at t = 513): 0.41° apart. Version 6 (the sessile drop settles by its base radius
 // as well, at Bo = 0 the same settle time here, and is measured over the stop.window after it):
-// sessile 76.36°, 0.21° apart. On physics version 2 inclined drops began to slide before they had
+// sessile 76.36°, 0.21° apart. Physics version 11 (20 particles per h³): R = 2.5 h, the version-10
+// drop's 1 357 particles (R = 2 h holds 691 there: sessile 77.51°, inclined 73.97°, 3.5° apart,
+// measured 2026-12-25): sessile 79.61° (settled at t = 438), inclined 78.70° (t = 429), 0.91° apart.
+// On physics version 2 inclined drops began to slide before they had
 // spread: 117.8° against 71–75° for sessile drops.
 #include <gtest/gtest.h>
 
@@ -23,10 +26,9 @@
 using namespace fracsph::solver;
 
 TEST(Settle, InclinedDropStaticAngleWithinThreeDegreesOfSessileAtBondZero) {
-  const std::map<std::string, ParamValue> common = {{"droplet_radius_h", 2.0}, {"bond", 0.0},
-                                                    {"fluid.s_ff", 0.05},      {"fluid.viscosity", 0.03},
-                                                    {"wall.s_fs", 0.03},       {"stop.end_time", 900.0},
-                                                    {"threads", 1.0}};
+  const std::map<std::string, ParamValue> common = {
+      {"droplet_radius_h", 2.5}, {"bond", 0.0},   {"fluid.s_ff", 0.05}, {"fluid.viscosity", 0.03}, {"wall.s_fs", 0.03},
+      {"stop.end_time", 900.0},  {"threads", 1.0}};
   SceneSpec sessile{"sessile_droplet", common}, inclined{"inclined_wall", common};
   inclined.values["inclination_deg"] = 60.0;
   inclined.values["wall.velocity_model"] = std::string("extrapolated");

@@ -65,36 +65,34 @@ TEST(ShearWave, LiquidDecaysAtNuKSquaredWithoutOscillating) {
   EXPECT_EQ(r.scalars.at("amplitude_sign_changes"), 0.0);
 }
 
-// Known deviation at the paper's viscosity, kept failing rather than loosened. Measured with the
-// candidate of physics version 5 (K = 0.0011, 2026-12-21, `fracsph simulate`, one thread): no sign
-// change, the fit +17.0% of ν k² = 0.00135, the same as plain SPH at its zero-pressure density
-// (+16.6%, the control's own error at this viscosity and resolution, outside 5% too). The liquid
-// of version 4 oscillated here (5 sign changes, +139%), as plain SPH filled at its interior
-// density 40.13 does: the elasticity was the SPH background pressure's. docs/liquid-model.md.
-// Physics version 10 (session 20): +17.10%, no sign change. The excess is additive in μ, not a
-// fraction of it (though not a true viscosity: it grows with U and falls as k^1.4): +0.46%, +1.79%, +5.15% at μ = 1,
-// 0.3, 0.1, i.e. ε + Δμ/μ with Δμ ≈ 0.0052 (the same at half the time step; 0.0039 at U = 0.003), which is 17% of the
-// paper's μ.
-TEST(ShearWave, DISABLED_LiquidDecaysAtNuKSquaredAtThePapersViscosity) {
-  // μ = 0.03 (the paper's): ν k² = 1.35e-3 in the 4.8 h box, three decay times ≈ 2340 time units,
-  // too long for the test suite (~20 min on one core); the study liquid-model-shear-wave runs it.
+// At the paper's viscosity (μ = 0.03, ν k² = 1.35e-3 in the 4.8 h box, three decay times by
+// t ≈ 2340). A known deviation up to physics version 10, kept failing there: the liquid at 39.2
+// particles per h³ (particle mass 1) decayed +17.10% fast (version 5's candidate +17.0%, plain SPH
+// at its zero-pressure density +16.6%: the discretisation's own error at this Reynolds number, not
+// the cohesion); the excess was additive in μ (+0.46%, +1.79%, +5.15% at μ = 1, 0.3, 0.1) and went
+// with the packing's number density (below). Physics version 11 moves the liquid to 20 particles
+// per h³ at the same mass density 39.2 (particle mass 1.96) with the linear EOS (docs/liquid-model.md,
+// "Physics version 11"): −0.98% of ν k², no sign change (measured 2026-12-25 as the equivalent
+// mass-1 liquid). With the van der Waals branch instead, the same liquid decays +24.6% fast.
+TEST(ShearWave, LiquidDecaysAtNuKSquaredAtThePapersViscosity) {
   const RunResult r = wave(true, 0.03, 0.01, 2450.0);
   ASSERT_EQ(r.status, "ok") << r.reason;
   EXPECT_NEAR(r.scalars.at("decay_rate_rel_error"), 0.0, 0.05);
   EXPECT_EQ(r.scalars.at("amplitude_sign_changes"), 0.0);
 }
 
-// What the excess above is (session 23, studies/liquid-model-shear-wave-packing.yaml,
+// What the version-10 excess was (session 23, studies/liquid-model-shear-wave-packing.yaml,
 // docs/liquid-model.md): the packing's neighbour number. Plain SPH at the paper's ν = 0.03/39.2
-// (μ scaled with the density, the same Re and decay time), the linear EOS cut at ρ0 = the
-// number density, c0 = 1: +16.35% at 39.2 per h³ (164 neighbours in the kernel's support),
+// (particle mass 1, μ scaled with the density: the same Re and decay time), the linear EOS cut at
+// ρ0 = the number density, c0 = 1: +16.35% at 39.2 per h³ (164 neighbours in the kernel's support),
 // −0.26% at 20 (84). At ν = 0.1/39.2: −3.6% at 15, +0.4% at 20, +2.8% at 25, +5.8/6.5% at 30
-// (two seeds), +5.4/6.3% at 39.2. This checks the cheap end: at 20 per h³ the paper's viscosity
-// decays at ν k² within 5% (~70 s on one core); physics version 10's model stays at 39.2 (the
-// disabled test above) until a recalibration moves it.
-TEST(ShearWave, PlainSphAtTwentyPerCubicHDecaysAtNuKSquaredAtThePapersViscosity) {
-  const RunResult r =
-      wave(false, 0.03 * 20.0 / 39.2, 0.01, 2450.0, {{"fluid.eos", std::string("linear")}, {"fluid.density", 20.0}});
+// (two seeds), +5.4/6.3% at 39.2. Here the same control on version 11: 20 per h³ of mass 1.96,
+// the paper's μ = 0.03 in mass units (the same ν), the linear EOS cut at ρ₀ = 39.2, c₀ = 1 (the
+// default from version 11, named so that the control stays plain SPH's packing study's; ~70 s on
+// one core). With the van der Waals branch instead plain SPH decays +26.4% fast (measured
+// 2026-12-25, no sign change), as the liquid does (+24.6%).
+TEST(ShearWave, PlainSphDecaysAtNuKSquaredAtThePapersViscosity) {
+  const RunResult r = wave(false, 0.03, 0.01, 2450.0, {{"fluid.eos", std::string("linear")}});
   ASSERT_EQ(r.status, "ok") << r.reason;
   EXPECT_NEAR(r.scalars.at("decay_rate_rel_error"), 0.0, 0.05);
   EXPECT_EQ(r.scalars.at("amplitude_sign_changes"), 0.0);

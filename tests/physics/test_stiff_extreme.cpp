@@ -76,7 +76,7 @@ TEST(StiffExtreme, FullyWettingWallHoldsItsFilm) {
   const auto r = nlohmann::json::parse(in);
   EXPECT_EQ(r.at("status"), "ok") << r.value("reason", "");
   EXPECT_EQ(r.at("fluid_in_wall").get<double>(), 0.0) << "fluid deeper than a quarter spacing into the wall";
-  const double spacing = std::cbrt(1.0 / 39.2);
+  const double spacing = std::cbrt(1.0 / 20.0);  // fluid.number_density
   EXPECT_LT(r.at("droplet_height").get<double>(), 1.5 * spacing) << "not spread to a film of one layer";
   // And spread over the wall: at least as far along the slope as a one-layer disc of its particles
   // (N spacing² of area: 7.5 h across for 515), not held in the footprint of a cap (version 9: 9.12 h).

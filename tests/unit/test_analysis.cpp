@@ -687,7 +687,7 @@ TEST(Report, BuildsFromARealCampaignWithOneMarkerPerDoneJob) {
     // The pairwise force of eq. (3): drops this small and short relax to a positive σ with it
     // (the long_range liquid's range 2 h exceeds them).
     std::ofstream(dir / "tiny.yaml") << "study: tiny-fig2\nscene: zero_gravity_droplet\nrelax: {time: 4}\n"
-                                        "fluid: {cohesion: pairwise_spline}\n"
+                                        "fluid: {cohesion: pairwise_spline, number_density: 39.2, eos: van_der_waals}\n"
                                         "stop: {end_time: 8}\ngrid:\n  droplet_radius_h: [1.2, 1.4, 1.6]\n";
   }
   const auto run = fracsph::testing::run_fracsph("run " + (dir / "tiny.yaml").string() + " -j 2 --quiet --dir " +
@@ -806,10 +806,11 @@ TEST(Report, WenzelTableSetsRoughWallAnglesBesideArccosRCosThetaFlat) {
 TEST(Report, FlowCurveListsEveryLevelWithItsViscosityAndEachCaseItsBinghamLines) {
   const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "flow_curve");
   {
-    std::ofstream(dir / "study.yaml") << "study: flow-curve-check\nscene: couette_flow\nfluid: {viscosity: 2.0}\n"
-                                         "ramp: {levels: 3}\n"
-                                         "cases:\n  - {name: newtonian, fluid.cohesion: pairwise_spline}\n"
-                                         "  - {name: bingham, fluid.cohesion: long_range}\n";
+    std::ofstream(dir / "study.yaml")
+        << "study: flow-curve-check\nscene: couette_flow\nfluid: {viscosity: 2.0}\n"
+           "ramp: {levels: 3}\n"
+           "cases:\n  - {name: newtonian, fluid.cohesion: pairwise_spline, fluid.number_density: 39.2}\n"
+           "  - {name: bingham, fluid.cohesion: long_range}\n";
   }
   const auto study = campaign::load_study((dir / "study.yaml").string());
   campaign::Store store((dir / "campaign.db").string());

@@ -158,9 +158,11 @@ TEST(Eos, RepulsiveVanDerWaalsTermIsEq5WithoutItsAttraction) {
 }
 
 TEST(Cohesion, VdwPairRefusesAnotherEquationOfStateNamingTheKey) {
-  SceneSpec spec{
-      "zero_gravity_droplet",
-      {{"fluid.cohesion", std::string("vdw_pair")}, {"fluid.eos", std::string("linear")}, {"stop.end_time", 1.0}}};
+  SceneSpec spec{"zero_gravity_droplet",
+                 {{"fluid.cohesion", std::string("vdw_pair")},
+                  {"fluid.eos", std::string("linear")},
+                  {"fluid.number_density", 39.2},  // particle mass 1, where vdw_pair is defined
+                  {"stop.end_time", 1.0}}};
   try {
     run_scene(spec);
     FAIL() << "accepted vdw_pair with a linear EOS";

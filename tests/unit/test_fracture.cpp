@@ -16,7 +16,7 @@
 using namespace fracsph::solver;
 
 namespace {
-const double kSpacing = std::cbrt(1.0 / 39.2);
+const double kSpacing = std::cbrt(1.0 / 20.0);  // fluid.number_density
 
 void build(const std::map<std::string, ParamValue>& values, SimulationState& s) {
   Params prm;
@@ -49,7 +49,7 @@ TEST(Fracture, FlatWallsStandAtTheApertureInWholeSpacingsWithTheFluidBetween) {
   SimulationState s;
   build({{"droplet_radius_h", 1.5}, {"fracture.aperture_h", 6.0}}, s);
   const double b = s.scene_state.at("aperture");
-  EXPECT_NEAR(b, std::round(6.0 / kSpacing) * kSpacing, 1e-12);  // 20 spacings = 5.888 h
+  EXPECT_NEAR(b, std::round(6.0 / kSpacing) * kSpacing, 1e-12);  // 16 spacings = 5.894 h
   const auto cols = columns(s);
   ASSERT_FALSE(cols.empty());
   for (const auto& [k, c] : cols) {
@@ -80,7 +80,7 @@ TEST(Fracture, ADropWiderThanTheGapStartsAsABridgeOneSpacingFromEachWall) {
   for (std::size_t i = 0; i < wide.particles.n_fluid(); ++i) top = std::max(top, wide.particles.z[i]);
   EXPECT_NEAR(upper_site - top, kSpacing, 1e-9);
   // The volume that sets g is the drop's as built.
-  EXPECT_NEAR(wide.scene_state.at("volume"), static_cast<double>(wide.particles.n_fluid()) / 39.2, 1e-12);
+  EXPECT_NEAR(wide.scene_state.at("volume"), static_cast<double>(wide.particles.n_fluid()) / 20.0, 1e-12);
 }
 
 TEST(Fracture, MatchedRoughWallsKeepTheLocalApertureAndShiftedOnesVaryIt) {

@@ -12,17 +12,20 @@ using namespace fracsph::solver;
 
 TEST(LiquidSlab, BuildsAFilmOfWholeLayersInAPeriodicCellAndReportsItsResults) {
   const RunResult r =
-      run_scene({"liquid_slab", {{"box_h", 4.4}, {"film_h", 7.0}, {"stop.end_time", 0.5}, {"threads", 1.0}}});
+      run_scene({"liquid_slab", {{"box_h", 4.4}, {"film_h", 7.4}, {"stop.end_time", 0.5}, {"threads", 1.0}}});
   ASSERT_EQ(r.status, "ok") << r.reason;
-  const double dx = std::cbrt(1.0 / 39.2);
-  const long n = std::lround(4.4 / dx), layers = std::lround(7.0 / dx);
+  const double dx = std::cbrt(1.0 / 20.0);  // fluid.number_density
+  const long n = std::lround(4.4 / dx), layers = std::lround(7.4 / dx);
   EXPECT_EQ(r.scalars.at("n_particles"), static_cast<double>(n * n * layers));
   EXPECT_NEAR(r.scalars.at("film_thickness_built"), static_cast<double>(layers) * dx, 1e-12);
   for (const char* k :
        {"surface_tension", "pressure_normal_core", "pressure_tangential_core", "core_density", "film_thickness"})
     EXPECT_TRUE(r.scalars.count(k) && std::isfinite(r.scalars.at(k))) << k;
-  // A lattice at rest before it relaxes: the film's thickness from its core density is the built one.
-  EXPECT_NEAR(r.scalars.at("film_thickness"), r.scalars.at("film_thickness_built"), 0.05);
+  // A lattice at rest before it relaxes: the film's thickness from its core density is the built one,
+  // within the kernel sum's error on the lattice (the quintic's Σ W on the simple-cubic lattice of
+  // 20 per h³ is 1.1% above 20: thickness 7.289 h against 7.368 h built; 0.1% at 39.2).
+  EXPECT_NEAR(r.scalars.at("film_thickness"), r.scalars.at("film_thickness_built"),
+              0.015 * r.scalars.at("film_thickness_built"));
 }
 
 TEST(LiquidSlab, ACellNarrowerThanTheAttractionsRangeIsRefusedNamingTheKey) {

@@ -11,29 +11,33 @@
 
 #include "solver/simulation.hpp"
 #include "tests/support/bitwise_runs.hpp"
+#include "tests/support/version10_liquid.hpp"
 
 using namespace fracsph::solver;
 
 namespace {
 // A small drop pulled hard down a vertical wall, sampled every step, from rest on the wall
-// (no settling), with a short velocity window.
+// (no settling), with a short velocity window; on the liquid of physics versions 7-10
+// (version10_liquid.hpp), on which these stops' timings were set.
 SceneSpec fast_drop(double max_mach, double max_steps) {
-  return SceneSpec{"inclined_wall",
-                   {{"droplet_radius_h", 1.2},
-                    {"wall.length_h", 4.6},
-                    {"wall.velocity_model", std::string("extrapolated")},
-                    {"ramp.s_fs_time", 0.5},
-                    {"relax.time", 1.0},
-                    {"settle.max_time", 0.0},
-                    {"ramp.gravity_time", 0.5},
-                    {"bond", 3.0},
-                    {"inclination_deg", 90.0},
-                    {"measure.last_velocity_window", 1.0},
-                    {"stop.max_mach", max_mach},
-                    {"stop.end_time", 1e6},
-                    {"stop.max_steps", max_steps},
-                    {"output.sample_every", 1.0},
-                    {"neighbors.skin", 0.05}}};
+  SceneSpec s{"inclined_wall",
+              {{"droplet_radius_h", 1.2},
+               {"wall.length_h", 4.6},
+               {"wall.velocity_model", std::string("extrapolated")},
+               {"ramp.s_fs_time", 0.5},
+               {"relax.time", 1.0},
+               {"settle.max_time", 0.0},
+               {"ramp.gravity_time", 0.5},
+               {"bond", 3.0},
+               {"inclination_deg", 90.0},
+               {"measure.last_velocity_window", 1.0},
+               {"stop.max_mach", max_mach},
+               {"stop.end_time", 1e6},
+               {"stop.max_steps", max_steps},
+               {"output.sample_every", 1.0},
+               {"neighbors.skin", 0.05}}};
+  fracsph::testing::use_version10_liquid(s.values);
+  return s;
 }
 
 // Row equality bit for bit (the rows hold NaN for angles not measured).

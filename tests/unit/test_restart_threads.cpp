@@ -8,6 +8,7 @@
 #include "solver/io_hdf5.hpp"
 #include "solver/simulation.hpp"
 #include "tests/support/bitwise_runs.hpp"
+#include "tests/support/version10_liquid.hpp"
 
 using namespace fracsph::solver;
 using fracsph::testing::bitwise_equal;
@@ -163,20 +164,22 @@ TEST(Restart, WallSceneOnAPeriodicWallEqualsContinuousRun) {
 TEST(Restart, DropRestartedWhileSettlingEqualsContinuousRun) {
   for (double tolerance : {1.0, 0.0}) {
     auto spec = [&] {
-      return SceneSpec{"inclined_wall",
-                       {{"droplet_radius_h", 1.2},
-                        {"wall.length_h", 4.6},
-                        {"ramp.s_fs_time", 0.5},
-                        {"relax.time", 1.0},
-                        {"settle.window", 1.0},
-                        {"settle.tolerance", tolerance},
-                        {"settle.max_time", 1.5},
-                        {"ramp.gravity_time", 0.5},
-                        {"bond", 3.0},
-                        {"stop.end_time", 1e6},
-                        {"stop.max_steps", 110.0},
-                        {"output.sample_every", 1.0},
-                        {"neighbors.skin", 0.05}}};
+      SceneSpec s{"inclined_wall",
+                  {{"droplet_radius_h", 1.2},
+                   {"wall.length_h", 4.6},
+                   {"ramp.s_fs_time", 0.5},
+                   {"relax.time", 1.0},
+                   {"settle.window", 1.0},
+                   {"settle.tolerance", tolerance},
+                   {"settle.max_time", 1.5},
+                   {"ramp.gravity_time", 0.5},
+                   {"bond", 3.0},
+                   {"stop.end_time", 1e6},
+                   {"stop.max_steps", 110.0},
+                   {"output.sample_every", 1.0},
+                   {"neighbors.skin", 0.05}}};
+      fracsph::testing::use_version10_liquid(s.values);  // its step counts were set on it
+      return s;
     };
     const RunResult straight = run_scene(spec());
     ASSERT_EQ(straight.status, "ok") << straight.reason;
@@ -219,6 +222,7 @@ SceneSpec candidate_drop(int threads, Candidate kind) {
   } else {
     s.values["fluid.cohesion"] = std::string("density_difference");
     s.values["fluid.cohesion_strength"] = 0.001;
+    s.values["fluid.number_density"] = 39.2;  // particle mass 1, where the candidate is defined
   }
   s.values["stop.max_steps"] = 60.0;
   return s;

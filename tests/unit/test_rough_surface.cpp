@@ -175,7 +175,7 @@ TEST(RoughSurface, ADropSceneBuildsOnARoughWallAndReportsItsRoughness) {
   } catch (const InvalidParameters& e) {
     ASSERT_EQ(e.errors().size(), 1u);
     EXPECT_EQ(e.errors()[0].key, "wall.roughness_rms_h");
-    EXPECT_NE(e.errors()[0].message.find("at least the lattice spacing 0.2943"), std::string::npos)
+    EXPECT_NE(e.errors()[0].message.find("at least the lattice spacing 0.3684"), std::string::npos)
         << e.errors()[0].message;
   }
 }

@@ -14,6 +14,7 @@
 #include "solver/wall_core.hpp"
 #include "solver/walls.hpp"
 #include "tests/support/bitwise_runs.hpp"
+#include "tests/support/version10_liquid.hpp"
 
 using namespace fracsph::solver;
 
@@ -79,15 +80,17 @@ TEST(WallCore, StrengthGrowsFromTheOnsetAndIsZeroBelowIt) {
 // version 9").
 TEST(WallCore, AWallBelowTheOnsetKeepsItsBits) {
   auto spec = [](double s_fs, double core, double steps = 500.0) {
-    return SceneSpec{"sessile_droplet",
-                     {{"droplet_radius_h", 1.2},
-                      {"wall.s_fs", s_fs},
-                      {"relax.time", 5.0},
-                      {"ramp.s_fs_time", 5.0},
-                      {"stop.end_time", 1e6},
-                      {"stop.max_steps", steps},
-                      {"output.sample_every", 50.0},
-                      {"fluid.wall_core", core}}};
+    SceneSpec s{"sessile_droplet",
+                {{"droplet_radius_h", 1.2},
+                 {"wall.s_fs", s_fs},
+                 {"relax.time", 5.0},
+                 {"ramp.s_fs_time", 5.0},
+                 {"stop.end_time", 1e6},
+                 {"stop.max_steps", steps},
+                 {"output.sample_every", 50.0},
+                 {"fluid.wall_core", core}}};
+    fracsph::testing::use_version10_liquid(s.values);  // its step counts were set on it
+    return s;
   };
   fracsph::testing::expect_identical(run_scene(spec(0.03, 0.01)), run_scene(spec(0.03, 0.0)));
   // 250 steps: the core's D is fixed from the start by the target s_fs (not by the ramp); without

@@ -48,9 +48,9 @@ TEST(Walls, SessileSceneBuildsFootprintAndNoFluidBelowTheWall) {
   EXPECT_EQ(r.scalars.at("fluid_below_wall"), 0.0);
   EXPECT_EQ(r.scalars.at("fluid_in_wall"), 0.0);
   EXPECT_GT(r.scalars.at("gravity"), 0.0);
-  // Eq. (8): Bo = ρ g V^(2/3) / σ with V = N/ρ.
-  const double n = r.scalars.at("n_particles"), v = n / 39.2;
-  EXPECT_NEAR(39.2 * r.scalars.at("gravity") * std::cbrt(v * v) / 0.2505, 0.5, 1e-9);  // fluid.surface_tension
+  // Eq. (8): Bo = ρ g V^(2/3) / σ with ρ = fluid.density 39.2 and V = N/n (fluid.number_density 20).
+  const double n = r.scalars.at("n_particles"), v = n / 20.0;
+  EXPECT_NEAR(39.2 * r.scalars.at("gravity") * std::cbrt(v * v) / 0.2482, 0.5, 1e-9);  // fluid.surface_tension
 }
 
 TEST(Walls, GravityModeByRadiusDerivesTheRadiusFromBond) {
