@@ -93,7 +93,7 @@ find_package(Threads REQUIRED)
 # 11: the liquid at 20 particles per h^3 of mass 1.96 (fluid.number_density; 39.2 of mass 1
 #    before) at the same mass density 39.2, mu and sigma in mass units; physics.md's linear EOS
 #    (c0 = 1) instead of the vdW branch; K = 0.0079282 (sigma 0.2482 on the film), 4 wall layers
-#    (the same 1.1 h); the shear wave at the paper's mu within 1% (17% fast before). Every scene
+#    (1.10 h between the outer planes; 1.18 h before); the shear wave at the paper's mu within 1% (17% fast before). Every scene
 #    changes (docs/liquid-model.md, "Physics version 11").
 set(FRACSPH_PHYSICS_VERSION 11)
 configure_file(solver/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/solver/version.hpp @ONLY)

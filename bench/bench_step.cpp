@@ -36,9 +36,9 @@ namespace {
 
 const double kSpacing = std::cbrt(1.0 / 39.2);
 
-void finish_setup(SimulationState& s, int threads) {
+void finish_setup(SimulationState& s, int threads, double spacing = kSpacing) {
   s.threads = threads;
-  s.time_step.spacing = kSpacing;
+  s.time_step.spacing = spacing;
   rebuild_neighbor_list(s.particles, s.neighbors, threads);
   evaluate_forces(s, 0.0);
   s.dt = choose_time_step(s).dt;
@@ -60,8 +60,9 @@ void liquid_cube(SimulationState& s, long side, int threads) {
   finish_setup(s, threads);
 }
 
-void periodic_liquid(SimulationState& s, long side, int threads) {
-  const double d = kSpacing, len = static_cast<double>(side) * d;
+// SPACING: the lattice's (the default state's 39.2 per h³ unless a configured liquid gives its own).
+void periodic_liquid(SimulationState& s, long side, int threads, double spacing = kSpacing) {
+  const double d = spacing, len = static_cast<double>(side) * d;
   for (long i = 0; i < side; ++i)
     for (long j = 0; j < side; ++j)
       for (long k = 0; k < side; ++k) s.particles.add(ParticleKind::Fluid, (i + 0.5) * d, (j + 0.5) * d, (k + 0.5) * d);
@@ -84,7 +85,7 @@ void periodic_liquid(SimulationState& s, long side, int threads) {
     p.vy[i] -= m[1] * inv_n;
     p.vz[i] -= m[2] * inv_n;
   }
-  finish_setup(s, threads);
+  finish_setup(s, threads, d);
 }
 
 double mean_neighbours_within_h(const SimulationState& s) {
@@ -286,7 +287,8 @@ void long_range_liquid(SimulationState& s, long side, int threads) {
   configure_model(prm, s);
   if (s.model.cohesion.kind != CohesionKind::LongRange || !s.far_attraction.on())
     throw std::runtime_error("the default liquid is no longer long_range: BM_WholeStepLongRange needs a look");
-  periodic_liquid(s, side, threads);
+  // At the liquid's own number density (physics version 11: 20 per h³, not the default state's 39.2).
+  periodic_liquid(s, side, threads, s.time_step.spacing);
 }
 
 // The attraction pass alone (its list built, positions packed by the pass itself).

@@ -59,8 +59,8 @@ void configure_model(const Params& prm, SimulationState& s) {
   s.model.cohesion.strength = prm.real("fluid.cohesion_strength");
   // eq. (5) in mass density: P(ρ) per unit particle mass is P(m n)/m, the same van der Waals form
   // on n with ρ_s and P_s divided by m (its sound speed is unchanged).
-  s.model.eos.rho_s /= mass;
-  s.model.eos.p_s /= mass;
+  s.model.eos.rho_s = EquationOfState{}.rho_s / mass;  // from the defaults: configure_model may run again
+  s.model.eos.p_s = EquationOfState{}.p_s / mass;
   s.model.cohesion.configure(s.model.eos.a, s.model.eos.p_s, s.model.eos.rho_s);
   if (s.model.cohesion.kind == CohesionKind::VdwPair) {
     // vdw_pair splits eq. (5): its repulsive term is the SPH pressure, its attraction the pair sum.

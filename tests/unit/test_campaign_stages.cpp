@@ -147,8 +147,11 @@ TEST(CampaignStages, SharedSetupsGiveTheBitsOfAnUnstagedCampaignAndSaySoInStatus
 TEST(CampaignStages, KillNineDuringSetupsAndRunsThenResumeEqualsUnstaged) {
   const fs::path d = fracsph::testing::scratch_dir("fracsph_stages", "kill");
   const fs::path dir = d / "c";
-  const std::string s = write(d / "s.yaml", staged_study("")).string();
-  CliRun r = run_fracsph("run " + write(d / "p.yaml", staged_study("share_setup: false\n")).string() +
+  // Runs of 400 steps, so that the campaign lasts long enough on an idle machine to be killed
+  // often (at 110 steps it took under a second and was done after two kills, session 24; at
+  // 1 100 two of its drops go unstable, at steps 543 and 864).
+  const std::string s = write(d / "s.yaml", staged_study("", 400)).string();
+  CliRun r = run_fracsph("run " + write(d / "p.yaml", staged_study("share_setup: false\n", 400)).string() +
                          " -j 2 --quiet --dir " + (d / "plain").string());
   ASSERT_EQ(r.code, 0) << r.output;
   std::mt19937 rng(2026u);  // fixed: a failure can be rerun as it was

@@ -26,7 +26,7 @@ using namespace fracsph::solver;
 namespace fs = std::filesystem;
 
 namespace {
-const double kSpacing = std::cbrt(1.0 / 39.2);
+const double kSpacing = std::cbrt(1.0 / 20.0);  // fluid.number_density
 
 std::string write(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;
@@ -145,10 +145,10 @@ TEST(HeightMap, ShippedExampleIsTheSurfaceItsHeaderStates) {
 }
 
 TEST(HeightMap, AWallsColumnTopsFollowTheMapAndAPeriodThatDoesNotFitIsRefused) {
-  // A sine along the slope, 1 h high, over a period of 60 lattice spacings, on an inclined wall
+  // A sine along the slope, 1 h high, over a period of 48 lattice spacings (17.68 h), on an inclined wall
   // of exactly that period: each column's top is the site nearest the map's height there.
   const fs::path d = fracsph::testing::scratch_dir("fracsph_map", "wall");
-  const double period = 60.0 * kSpacing;
+  const double period = 48.0 * kSpacing;
   std::string csv;
   for (int j = 0; j < 2; ++j)
     for (int i = 0; i < 40; ++i)
@@ -171,7 +171,7 @@ TEST(HeightMap, AWallsColumnTopsFollowTheMapAndAPeriodThatDoesNotFitIsRefused) {
     const long k = std::lround(2.0 * p.x[i] / kSpacing);
     top[k] = top.count(k) ? std::max(top[k], p.z[i]) : p.z[i];
   }
-  ASSERT_EQ(top.size(), 60u);
+  ASSERT_EQ(top.size(), 48u);
   double highest = -1e9, lowest = 1e9;
   for (const auto& [k, z] : top) {
     const double u = 0.5 * k * kSpacing / period;  // of the period: the map's origin is the drop's axis
@@ -192,7 +192,7 @@ TEST(HeightMap, AWallsColumnTopsFollowTheMapAndAPeriodThatDoesNotFitIsRefused) {
   EXPECT_EQ(errors[0].key, "wall.height_map");
   EXPECT_NE(errors[0].message.find("must divide the wall's period"), std::string::npos) << errors[0].message;
   // The default period adopts the map's: whole periods from 4 R + 10 h on (R = 2: 18 h, just over
-  // one period of 17.66 h, so two), to within half a lattice spacing.
+  // one period of 17.68 h, so two), to within half a lattice spacing.
   auto automatic = values;
   automatic.erase("wall.length_h");
   automatic["droplet_radius_h"] = 2.0;

@@ -161,7 +161,7 @@ TEST(RoughSurface, ADropSceneBuildsOnARoughWallAndReportsItsRoughness) {
   EXPECT_NEAR(r.scalars.at("wall_roughness_rms"), 0.6, 1e-9);
   EXPECT_GT(r.scalars.at("wall_roughness_ratio"), 1.01);
   // The built tops follow the surface to within the lattice's rounding (±Δ/2: RMS error ≤ Δ/√12).
-  EXPECT_NEAR(r.scalars.at("wall_roughness_rms_lattice"), 0.6, 0.2944 / std::sqrt(12.0) + 0.02);
+  EXPECT_NEAR(r.scalars.at("wall_roughness_rms_lattice"), 0.6, std::cbrt(1.0 / 20.0) / std::sqrt(12.0) + 0.02);
   // A flat wall reports no roughness.
   spec.values["wall.surface"] = std::string("flat");
   EXPECT_EQ(run_scene(spec).scalars.count("wall_roughness_ratio"), 0u);
