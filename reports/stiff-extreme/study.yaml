@@ -31,7 +31,8 @@ cases:
   # (w = 1.74: s_fs 0.18 under physics version 10's map of s_fs to the wall weight, 0.1 before.)
   - {name: fully-wetting, wall.s_fs: 0.18, expect: {status: ok}}
   # Must be caught: the EOS exactly as printed (rho b / m > 1 at the liquid density), and a
-  # fixed time step ten times the stable one (~0.054 here, sound-speed limit). The version-3
+  # fixed time step ten times the stable one of physics version 10 (~0.054 at 39.2 per h^3,
+  # sound-speed limit; about 6 times version 11's ~0.09 at 20 per h^3, caught all the same). The version-3
   # liquid runs that step to the end without diverging, so the guard compares a fixed step with
   # the acoustic limit spacing/(c + |v|) (solver/stability.cpp).
   - {name: printed-eos, fluid.eos: van_der_waals_printed, expect: {status: unstable, guard: density}}
