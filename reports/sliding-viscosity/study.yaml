@@ -2,10 +2,12 @@
 # studies/convergence-sliding-resolution.yaml at R = 2 h (Bo = 1, alpha = 60 deg, s_fs = 0.03) at
 # mu = 0.03 (the paper's), 0.1, 0.3 and 1. In creeping flow Ca / (Bo sin alpha) does not depend
 # on mu (its drag is linear in mu v); docs/sliding-speed-estimate.md estimates 0.07-0.12 there
-# for this 75 deg drop, and about 0.02 at mu = 0.03, where the drop runs at Re ~ 500 and a wall
+# for this 75-79 deg drop, and about 0.02 at mu = 0.03, where the drop runs at Re ~ 500 (base
+# radius) and a wall
 # boundary layer carries most of the drag. Our drops at mu = 0.03 measure 0.0208; a value at
 # mu = 1 well below the creeping-flow estimate is a friction of the particle model's own.
-# Each viscosity settles its own drop (4 set-ups). About 2 core-hours on physics version 10.
+# Each viscosity settles its own drop. 1928 s of job time on physics version 10. One drop per
+# mu, so the fit section has no line; K for every drop: `--what results` (ca_over_bo_sin_alpha).
 #   fracsph run studies/sliding-viscosity.yaml -j 2
 #   fracsph export campaigns/sliding-viscosity --what velocities --format md
 study: sliding-viscosity
