@@ -2,6 +2,8 @@
 // Test support: a small study whose jobs share set-ups (campaign/stages.hpp).
 #include <string>
 
+#include "tests/support/version10_liquid.hpp"
+
 namespace fracsph::testing {
 
 // Four small sliding drops, two strengths s_fs × two Bond numbers: two set-ups, each shared by
@@ -15,9 +17,8 @@ inline std::string staged_study(const std::string& extra, int max_steps = 110) {
          "inclination_deg: 50\nstop: {end_time: 1000000, max_steps: " +
          std::to_string(max_steps) +
          "}\noutput.sample_every: 1\n"
-         "neighbors.skin: 0.05\nfluid.number_density: 39.2\nfluid.eos: van_der_waals\nfluid.far_attraction: 0.0022\n"
-         "fluid.surface_tension: 0.2505\nwall.layers: 5\n" +
-         extra + "grid:\n  wall.s_fs: [0.02, 0.03]\n  bond: [1.0, 3.0]\n";
+         "neighbors.skin: 0.05\n" +
+         version10_liquid_yaml() + extra + "grid:\n  wall.s_fs: [0.02, 0.03]\n  bond: [1.0, 3.0]\n";
 }
 
 }  // namespace fracsph::testing
