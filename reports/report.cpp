@@ -739,10 +739,16 @@ std::vector<std::string> summary_items(const CampaignData& c) {
   // The campaign's own wall clock: the time while at least one job ran, the union of the jobs'
   // (and set-ups') start-to-finish spans, so the sittings of a resumed campaign without the gaps
   // between them (of each job its last attempt: an interrupted attempt before it is not counted).
+  // A job back to pending after an interrupted attempt keeps that attempt's span: it is counted,
+  // and named apart from the jobs whose last attempt finished the job.
   std::vector<std::pair<double, double>> spans;
+  std::size_t interrupted = 0;
   for (const auto* list : {&c.setups, &c.jobs})
     for (const auto& j : *list)
-      if (j.started > 0 && j.finished >= j.started) spans.emplace_back(j.started, j.finished);
+      if (j.started > 0 && j.finished >= j.started) {
+        spans.emplace_back(j.started, j.finished);
+        if (j.state == "pending" || j.state == "running" || j.state == "cancelled") ++interrupted;
+      }
   if (!spans.empty()) {
     std::sort(spans.begin(), spans.end());
     double busy = 0, lo = spans.front().first, hi = spans.front().second, end = hi;
@@ -752,9 +758,13 @@ std::vector<std::string> summary_items(const CampaignData& c) {
       end = std::max(end, b);
     }
     busy += hi - lo;
+    const std::string attempts = interrupted == 0 ? std::to_string(spans.size()) + " finished jobs"
+                                                  : std::to_string(spans.size()) + " jobs' last attempts (" +
+                                                        std::to_string(spans.size() - interrupted) + " finished, " +
+                                                        std::to_string(interrupted) + " interrupted and not yet rerun)";
     items.push_back("Campaign wall clock: " + fmt(busy, 5) + " s (" + fmt(busy / 3600.0, 3) + " h) while any of its " +
-                    std::to_string(spans.size()) +
-                    " finished jobs ran (the union of their last attempts' start-to-finish spans, set-ups included: "
+                    attempts +
+                    " ran (the union of their last attempts' start-to-finish spans, set-ups included: "
                     "its sittings without the gaps between them); " +
                     fmt((end - spans.front().first) / 3600.0, 3) + " h from the first start to the last finish");
   }

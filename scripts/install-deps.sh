@@ -6,6 +6,7 @@ packages=(g++ cmake make git pkg-config
   libeigen3-dev libsqlite3-dev sqlite3 libhdf5-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox  # renders the report plots (SVG, PNG)
+  python3-numpy python3-h5py  # scripts/relief-under-drop.py reads the wall of a checkpoint
   clang libclang-rt-14-dev  # clang + its runtime: the libFuzzer run of scripts/test.sh
   slurmctld slurmd slurm-client munge)  # the one-node Slurm cluster of the Slurm tests
 missing=()

@@ -42,6 +42,13 @@ std::vector<ParamDecl> drop_on_wall_parameters() {
       D::integer("wall.layers", 4, 1, 40,
                  "wall thickness in lattice layers (4 layers = 1.10 h >= support at fluid.number_density 20; physics "
                  "versions up to 10: 5 layers at 39.2, 1.18 h)"),
+      D::real("wall.jitter", 0.0, 0.0, 0.2,
+              "random displacement of each wall site, per axis, uniform in +-jitter lattice spacings (a seeded "
+              "hash, wall.jitter_seed): an amorphous wall instead of the cubic lattice (issue 13: the wall's "
+              "share in the contact line's friction and hysteresis, studies/wall-jitter-*.yaml); the wall's mean "
+              "surface stays where it was; 0 = the lattice, physics version 11's wall. At most 0.2: at 0.25 wall "
+              "sites come so close that their density leaves the EOS's range at the first step"),
+      D::integer("wall.jitter_seed", 1, 0, 2147483647, "seed of wall.jitter's displacements"),
       D::choice("wall.surface", "flat", {"flat", "self_affine", "height_map"},
                 "the wall's top: flat, a Gaussian self-affine surface (solver/rough_surface.hpp), periodic on "
                 "the wall, or a surface from a file (wall.height_map); wall.layers thick under it"),
@@ -180,6 +187,22 @@ std::vector<double> wall_surface_heights(const Params& prm, const FlatWall& w, l
     }
   for (double& v : h) v -= mean;
   return h;
+}
+
+// wall.jitter: every wall site from FIRST on displaced per axis by AMPLITUDE times lattice_jitter
+// of its index among them (the walls' build order, the same for any thread count) and the seed,
+// x wrapped into the period on a periodic wall. Only the sites move: the mean surface, the
+// footprint and the diagnostics' wall_surface stay the lattice's.
+void jitter_wall_sites(Particles& p, std::size_t first, double amplitude, std::uint64_t seed, const Periodicity& box) {
+  for (std::size_t i = first; i < p.size(); ++i) {
+    const auto site = static_cast<std::uint64_t>(i - first);
+    p.x[i] = box.wrap(0, p.x[i] + amplitude * lattice_jitter(seed, site, 0));
+    p.y[i] += amplitude * lattice_jitter(seed, site, 1);
+    p.z[i] += amplitude * lattice_jitter(seed, site, 2);
+    p.x_ref[i] = p.x[i];
+    p.y_ref[i] = p.y[i];
+    p.z_ref[i] = p.z[i];
+  }
 }
 
 RoughWall rough_wall_relief(const Params& prm, const FlatWall& w, double reach) {
@@ -484,6 +507,7 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
     d.volume = static_cast<double>(s.particles.n_fluid()) / prm.real("fluid.number_density");
     d.gravity = gravity_for(prm, d.volume);
   }
+  const std::size_t first_wall = s.particles.size();
   if (relief.empty())
     add_flat_wall(s.particles, d.wall);
   else
@@ -512,6 +536,9 @@ DropOnWall build_drop_on_wall(const Params& prm, SimulationState& s, double peri
     s.scene_state["upper_surface"] = upper_surface;
     s.scene_state["aperture"] = upper_surface - surface;
   }
+  if (const double jitter = prm.real("wall.jitter"); jitter > 0.0)
+    jitter_wall_sites(s.particles, first_wall, jitter * spacing,
+                      static_cast<std::uint64_t>(prm.integer("wall.jitter_seed")), s.neighbors.box);
   compute_wall_base_density(s.particles, s.neighbors.box, s.threads);
 
   // A fluid particle beyond the footprint edge has run off the wall or bounced far away.

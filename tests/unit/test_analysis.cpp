@@ -441,6 +441,18 @@ TEST(Report, HeaderStatesTheCampaignsWallClockWithoutTheGapsBetweenSittings) {
   EXPECT_NE(md.find("Campaign wall clock: 300 s (0.0833 h) while any of its 3 finished jobs ran"), std::string::npos)
       << md.substr(0, 1200);
   EXPECT_NE(md.find("0.278 h from the first start to the last finish"), std::string::npos) << md.substr(0, 1200);
+  // An attempt interrupted by a stop leaves its job pending with the attempt's span: counted, and
+  // named as interrupted, not as a finished job.
+  {
+    campaign::Store store((dir / "campaign.db").string());
+    store.db().exec("UPDATE jobs SET state = 'pending' WHERE seq = (SELECT MIN(seq) + 2 FROM jobs)");
+  }
+  ASSERT_EQ(fracsph::testing::run_fracsph("report " + dir.string()).code, 0);
+  const auto again = slurp(dir / "report" / "report.md");
+  EXPECT_NE(again.find("Campaign wall clock: 300 s (0.0833 h) while any of its 3 jobs' last attempts (2 finished, 1 "
+                       "interrupted and not yet rerun) ran"),
+            std::string::npos)
+      << again.substr(0, 1200);
   fs::remove_all(dir);
 }
 

@@ -18,6 +18,8 @@ TEST(ShippedStudies, AllValidWithTheirJobCounts) {
                                                        {"roughness.yaml", 36},
                                                        {"roughness-pinning.yaml", 28},
                                                        {"wenzel.yaml", 16},
+                                                       {"wall-jitter-sliding.yaml", 15},
+                                                       {"wall-jitter-hysteresis.yaml", 12},
                                                        {"liquid-model-shear-wave-packing.yaml", 18},
                                                        {"sliding-viscosity.yaml", 4},
                                                        {"convergence-sliding-fixed-oh.yaml", 4},
