@@ -587,42 +587,56 @@ std::optional<Section> sliding_section(const CampaignData& c, const std::vector<
 }
 
 std::optional<Section> convergence_section(const CampaignData& c, std::vector<Plot>& plots) {
-  auto cs = convergence_series(c);
-  if (!cs) return std::nullopt;
+  const auto series = convergence_series(c);
+  if (series.empty()) return std::nullopt;
+  const auto& first = series.front();
+  const bool grouped = !first.group_key.empty();
   Section s;
-  s.title = "Error against run time: " + display_column(cs->quantity) + " over " + display_column(cs->axis);
-  s.text = "Relative error of " + cs->quantity + " against the finest level (" + cs->axis + " = " +
-           fmt(cs->levels.back().axis_value) + "), against the wall time each run took.";
-  if (cs->observed_order && cs->extrapolated)
-    s.text += " Richardson extrapolation from the three finest levels: observed order " + fmt(*cs->observed_order, 3) +
-              ", extrapolated " + cs->quantity + " = " + fmt(*cs->extrapolated, 5) + ".";
-  else if (cs->levels.size() >= 3)
-    s.text +=
-        " The three finest levels do not converge monotonically (or their differences grow under refinement, "
-        "so they fit no order p > 0): no Richardson estimate.";
+  s.title = "Error against run time: " + display_column(first.quantity) + " over " + display_column(first.axis);
+  s.text = "Relative error of " + first.quantity + " against the finest level of " +
+           (grouped ? "each series (one per " + first.group_key + ")" : "the series") +
+           ", against the wall time each run took.";
   Table t;
   t.title = "Error against run time";
-  t.columns = {cs->axis,       cs->quantity, "relative_error_vs_finest", "relative_error_vs_extrapolated",
-               "wall_seconds", "job"};
-  Series err;
-  err.title = "relative error vs finest";
-  for (const auto& l : cs->levels) {
-    std::optional<double> vs_ext;
-    if (cs->extrapolated && *cs->extrapolated != 0)
-      vs_ext = std::abs(l.quantity - *cs->extrapolated) / std::abs(*cs->extrapolated);
-    t.add_row({l.axis_value, l.quantity, l.relative_error, number_cell(vs_ext), l.wall_seconds, l.job});
-    if (l.relative_error > 0) err.x.push_back(l.wall_seconds), err.y.push_back(l.relative_error);
+  if (grouped) t.columns.push_back(first.group_key);
+  for (const auto& col :
+       {first.axis, first.quantity, std::string("relative_error_vs_finest"),
+        std::string("relative_error_vs_extrapolated"), std::string("wall_seconds"), std::string("job")})
+    t.columns.push_back(col);
+  std::vector<Series> errors;
+  for (const auto& cs : series) {
+    const std::string which = grouped ? " At " + cs.group_key + " = " + cs.group_value + " (finest " + cs.axis + " = " +
+                                            fmt(cs.levels.back().axis_value) + "):"
+                                      : " Finest " + cs.axis + " = " + fmt(cs.levels.back().axis_value) + ".";
+    if (cs.observed_order && cs.extrapolated)
+      s.text += which + " Richardson extrapolation from the three finest levels: observed order " +
+                fmt(*cs.observed_order, 3) + ", extrapolated " + cs.quantity + " = " + fmt(*cs.extrapolated, 5) + ".";
+    else if (cs.levels.size() >= 3)
+      s.text += which +
+                " the three finest levels do not converge monotonically (or their differences grow under "
+                "refinement, so they fit no order p > 0): no Richardson estimate.";
+    else if (grouped)
+      s.text += which + " two levels, no Richardson estimate.";
+    Series err;
+    err.title = grouped ? cs.group_key + " = " + cs.group_value : "relative error vs finest";
+    for (const auto& l : cs.levels) {
+      std::optional<double> vs_ext;
+      if (cs.extrapolated && *cs.extrapolated != 0)
+        vs_ext = std::abs(l.quantity - *cs.extrapolated) / std::abs(*cs.extrapolated);
+      std::vector<Cell> row;
+      if (grouped) row.push_back(Cell{cs.group_value});
+      for (Cell cell : {Cell{l.axis_value}, Cell{l.quantity}, Cell{l.relative_error}, number_cell(vs_ext),
+                        Cell{l.wall_seconds}, Cell{l.job}})
+        row.push_back(cell);
+      t.add_row(std::move(row));
+      if (l.relative_error > 0) err.x.push_back(l.wall_seconds), err.y.push_back(l.relative_error);
+    }
+    if (!err.x.empty()) errors.push_back(std::move(err));
   }
-  if (!err.x.empty()) {
-    plots.push_back({"convergence",
-                     "Error against run time (" + display_column(cs->axis) + ")",
-                     "wall time (s)",
-                     "relative error of " + display_column(cs->quantity),
-                     true,
-                     true,
-                     std::nullopt,
-                     std::nullopt,
-                     {err}});
+  if (!errors.empty()) {
+    plots.push_back({"convergence", "Error against run time (" + display_column(first.axis) + ")", "wall time (s)",
+                     "relative error of " + display_column(first.quantity), true, true, std::nullopt, std::nullopt,
+                     std::move(errors)});
     s.plots.push_back("convergence");
   }
   s.tables.push_back(std::move(t));
@@ -829,21 +843,9 @@ std::string expectation_mismatch(const JobRecord& j) {
   return out;
 }
 
-std::optional<ConvergenceSeries> convergence_series(const CampaignData& c) {
-  if (!c.study.convergence) return std::nullopt;
-  const auto& spec = *c.study.convergence;
-  ConvergenceSeries cs;
-  cs.quantity = spec.quantity;
-  cs.axis = spec.axis;
-  for (const auto& j : c.jobs) {
-    if (j.state != "done") continue;
-    auto a = j.number(spec.axis);
-    auto q = j.scalar(spec.quantity);
-    if (!a || !q || !std::isfinite(*q)) continue;
-    cs.levels.push_back({*a, *q, j.wall_seconds, 0.0, j.id});
-  }
-  if (cs.levels.size() < 2) return std::nullopt;
-  const bool max_finest = spec.finest == "max";
+namespace {
+// Sorts CS's levels coarse to fine, their errors against the finest, and Richardson's estimate.
+void finish_convergence_series(ConvergenceSeries& cs, bool max_finest) {
   std::sort(cs.levels.begin(), cs.levels.end(), [&](const auto& a, const auto& b) {
     return max_finest ? a.axis_value < b.axis_value : a.axis_value > b.axis_value;
   });
@@ -884,7 +886,37 @@ std::optional<ConvergenceSeries> convergence_series(const CampaignData& c) {
       }
     }
   }
-  return cs;
+}
+}  // namespace
+
+std::vector<ConvergenceSeries> convergence_series(const CampaignData& c) {
+  std::vector<ConvergenceSeries> out;
+  if (!c.study.convergence) return out;
+  const auto& spec = *c.study.convergence;
+  std::vector<std::string> others;
+  for (const auto& k : c.varying_keys())
+    if (k != spec.axis && k != "threads" && std::find(others.begin(), others.end(), k) == others.end())
+      others.push_back(k);
+  std::vector<ConvergenceSeries> groups;
+  for (const auto& j : c.jobs) {
+    if (j.state != "done") continue;
+    auto a = j.number(spec.axis);
+    auto q = j.scalar(spec.quantity);
+    if (!a || !q || !std::isfinite(*q)) continue;
+    const std::string value = j.group_text(others);
+    auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& s) { return s.group_value == value; });
+    if (g == groups.end()) {
+      groups.push_back({spec.quantity, spec.axis, group_key_text(others), value, {}, std::nullopt, std::nullopt});
+      g = groups.end() - 1;
+    }
+    g->levels.push_back({*a, *q, j.wall_seconds, 0.0, j.id});
+  }
+  for (auto& g : groups)
+    if (g.levels.size() >= 2) {
+      finish_convergence_series(g, spec.finest == "max");
+      out.push_back(std::move(g));
+    }
+  return out;
 }
 
 ReportOutput write_report(const CampaignData& c, const std::vector<ScalingFit>& fits) {

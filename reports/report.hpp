@@ -31,12 +31,17 @@ struct ConvergenceLevel {
 };
 struct ConvergenceSeries {
   std::string quantity, axis;
+  // The study's other varying keys (grid axes, case keys) and this series' values of them, joined
+  // by ", " (empty when the axis is the only one): one series per combination.
+  std::string group_key, group_value;
   std::vector<ConvergenceLevel> levels;  // coarse to fine
   // Richardson extrapolation from the three finest levels (Celik et al. 2008, fixed point for
   // unequal refinement ratios): observed order and extrapolated value, when they exist.
   std::optional<double> observed_order, extrapolated;
 };
-std::optional<ConvergenceSeries> convergence_series(const CampaignData& c);
+// One series per combination of the study's other varying keys, in the order of their first job;
+// those with fewer than two finished levels are left out (none: empty).
+std::vector<ConvergenceSeries> convergence_series(const CampaignData& c);
 
 // A case's verdict against its expectation: empty when met, otherwise what differs.
 std::string expectation_mismatch(const JobRecord& j);

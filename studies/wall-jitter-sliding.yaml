@@ -19,3 +19,5 @@ stop: {terminal_velocity_rel_tol: 0.02, end_time: 3000}
 grid:
   wall.jitter: [0.0, 0.1, 0.2]
   droplet_radius_h: [1.5, 2, 2.5, 3, 4]
+# One series per wall (the report's convergence section groups by the study's other axes).
+convergence: {quantity: ca_over_bo_sin_alpha, axis: droplet_radius_h, finest: max}

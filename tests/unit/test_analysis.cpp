@@ -1117,8 +1117,9 @@ TEST(Convergence, NoRichardsonEstimateWhenTheDifferencesGrowUnderRefinement) {
         {"token", claim->token}, {"result", {{"status", "ok"}, {"surface_tension", q}}}, {"wall_seconds", r}};
     ASSERT_TRUE(store.ingest(claim->id, file, 1));
   }
-  const auto cs = convergence_series(load_campaign(dir.string()));
-  ASSERT_TRUE(cs);
+  const auto series = convergence_series(load_campaign(dir.string()));
+  ASSERT_EQ(series.size(), 1u);
+  const auto* cs = &series[0];
   ASSERT_EQ(cs->levels.size(), 3u);
   EXPECT_FALSE(cs->observed_order) << *cs->observed_order;
   EXPECT_FALSE(cs->extrapolated);
@@ -1146,14 +1147,65 @@ TEST(Convergence, RichardsonRecoversOrderAndLimitOfAKnownSeries) {
                            {"wall_seconds", r * r * r}};
     ASSERT_TRUE(store.ingest(claim->id, file, 1));
   }
-  const auto cs = convergence_series(load_campaign(dir.string()));
-  ASSERT_TRUE(cs);
+  const auto series = convergence_series(load_campaign(dir.string()));
+  ASSERT_EQ(series.size(), 1u);
+  const auto* cs = &series[0];
+  EXPECT_EQ(cs->group_key, "");
   ASSERT_EQ(cs->levels.size(), 3u);
   EXPECT_EQ(cs->levels.back().axis_value, 4.5);
   EXPECT_EQ(cs->levels.back().relative_error, 0.0);
   ASSERT_TRUE(cs->observed_order && cs->extrapolated);
   EXPECT_NEAR(*cs->observed_order, 2.0, 1e-6);
   EXPECT_NEAR(*cs->extrapolated, 0.25, 1e-9);
+  fs::remove_all(dir);
+}
+
+// A convergence axis beside another grid axis (studies/wall-jitter-sliding.yaml: the drop's
+// radius over three walls) gives one series per value of the other: q = A - 0.4 (1/R)^2 with
+// A = 0.25 and 0.5 for fluid.s_ff 0.04 and 0.05, each series recovering order 2 and its own limit
+// (one series over all six levels would mix the two and fit neither), and the report draws
+// and tabulates both.
+TEST(Convergence, OneSeriesPerValueOfTheStudysOtherAxes) {
+  const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "conv-groups");
+  {
+    std::ofstream(dir / "study.yaml")
+        << "study: conv\nscene: zero_gravity_droplet\n"
+           "grid:\n  fluid.s_ff: [0.04, 0.05]\n  droplet_radius_h: [2, 3, 4.5]\n"
+           "convergence: {quantity: surface_tension, axis: droplet_radius_h, finest: max}\n";
+  }
+  const auto study = campaign::load_study((dir / "study.yaml").string());
+  campaign::Store store((dir / "campaign.db").string());
+  store.add_study_version(study);
+  store.insert_jobs(study);
+  while (auto claim = store.claim_next(60)) {
+    const auto job = store.job(claim->id);
+    const double r = job->params.at("droplet_radius_h").get<double>();
+    const double limit = job->params.at("fluid.s_ff").get<double>() == 0.04 ? 0.25 : 0.5;
+    nlohmann::json file = {{"token", claim->token},
+                           {"result", {{"status", "ok"}, {"surface_tension", limit - 0.4 / (r * r)}}},
+                           {"wall_seconds", r * r * r}};
+    ASSERT_TRUE(store.ingest(claim->id, file, 1));
+  }
+  const auto series = convergence_series(load_campaign(dir.string()));
+  ASSERT_EQ(series.size(), 2u);
+  for (const auto& cs : series) {
+    EXPECT_EQ(cs.group_key, "fluid.s_ff");
+    ASSERT_EQ(cs.levels.size(), 3u) << cs.group_value;
+    ASSERT_TRUE(cs.observed_order && cs.extrapolated) << cs.group_value;
+    EXPECT_NEAR(*cs.observed_order, 2.0, 1e-6);
+    EXPECT_NEAR(*cs.extrapolated, cs.group_value == "0.04" ? 0.25 : 0.5, 1e-9) << cs.group_value;
+  }
+  EXPECT_EQ(series[0].group_value, "0.04");
+  EXPECT_EQ(series[1].group_value, "0.05");
+  ASSERT_EQ(fracsph::testing::run_fracsph("report " + dir.string()).code, 0);
+  const auto md = slurp(dir / "report" / "report.md");
+  EXPECT_NE(md.find("At fluid.s_ff = 0.04 (finest droplet_radius_h = 4.5): Richardson extrapolation from the three "
+                    "finest levels: observed order 2, extrapolated surface_tension = 0.25."),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("extrapolated surface_tension = 0.5."), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0.04 | 4.5 | 0.230247 | 0 |"), std::string::npos) << md;  // the group's finest row
+  EXPECT_NE(md.find("| 0.05 | 2 | 0.4 | "), std::string::npos) << md;
   fs::remove_all(dir);
 }
 
