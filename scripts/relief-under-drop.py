@@ -65,11 +65,13 @@ def main():
             subprocess.run([fracsph, "simulate", scene, "--out", out, "--stop-after-steps", "1", "--quiet"] + sets,
                            capture_output=True)
             x, y, top, plane = wall_tops(os.path.join(out, "checkpoint.h5"))
-            results = os.path.join(campaign, "results")
-            with open(os.path.join(results, next(f for f in os.listdir(results) if f.startswith(job)))) as f:
-                record = json.load(f)
-            series, r = record["series"], record["result"]
-            a = series["rows"][-1][series["columns"].index("base_radius")]
+            # The job's stored results, and its last sample's footprint radius and centre (a store
+            # without series, an archive: half the base length, the axis at x = 0).
+            r = dict(db.execute("SELECT name, value FROM results WHERE job = ?", (job,)).fetchall())
+            last = dict(db.execute('SELECT "column", value FROM series WHERE job = ? AND sample = '
+                                   '(SELECT MAX(sample) FROM series WHERE job = ?)', (job, job)).fetchall())
+            a = last.get("base_radius", 0.5 * r["base_length"])
+            cx = last.get("centre_x", 0.0)
             # A column's surface lies half a spacing above its top site, as the mean plane above
             # the mean top (drop_on_wall.cpp); the spacing from the columns' grid.
             xs = np.unique(np.round(x, 6))
@@ -77,12 +79,11 @@ def main():
             relief = top + 0.5 * spacing - plane
             # About the drop's final axis: x its centre of mass (the series' centre_x), y = 0 (no
             # force across the slope moves it; the edge angles assume it too).
-            cx = series["rows"][-1][series["columns"].index("centre_x")]
             rr = np.hypot(x - cx, y)
             inside, ring = rr < a, (rr > 0.85 * a) & (rr < 1.15 * a)
             cells = [relief[inside].mean(), relief[ring].mean()] + [
                 relief[ring & side].mean() for side in (x > cx, x < cx, y > 0, y < 0)]
-            angles = [r.get(k, float("nan")) for k in ("static_contact_angle_advancing_deg",
+            angles = [r.get(k) if r.get(k) is not None else float("nan") for k in ("static_contact_angle_advancing_deg",
                       "static_contact_angle_receding_deg", "static_contact_angle_fit_deg",
                       "static_contact_angle_cap_deg")]
             print(f"| {seq} | {p['wall.s_fs']} | {p.get('wall.roughness_seed', '')} | "
