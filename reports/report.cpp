@@ -1,6 +1,7 @@
 #include "reports/report.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -605,18 +606,22 @@ std::optional<Section> convergence_section(const CampaignData& c, std::vector<Pl
     t.columns.push_back(col);
   std::vector<Series> errors;
   for (const auto& cs : series) {
-    const std::string which = grouped ? " At " + cs.group_key + " = " + cs.group_value + " (finest " + cs.axis + " = " +
-                                            fmt(cs.levels.back().axis_value) + "):"
-                                      : " Finest " + cs.axis + " = " + fmt(cs.levels.back().axis_value) + ".";
+    // "At KEY = VALUE (finest AXIS = A): the estimate." or, one series, "Finest AXIS = A. The estimate."
+    const std::string finest = cs.axis + " = " + fmt(cs.levels.back().axis_value);
+    auto sentence = [&](const std::string& what) {
+      s.text += grouped ? " At " + cs.group_key + " = " + cs.group_value + " (finest " + finest + "): " + what
+                        : " Finest " + finest + ". " +
+                              static_cast<char>(std::toupper(static_cast<unsigned char>(what[0]))) + what.substr(1);
+    };
     if (cs.observed_order && cs.extrapolated)
-      s.text += which + " Richardson extrapolation from the three finest levels: observed order " +
-                fmt(*cs.observed_order, 3) + ", extrapolated " + cs.quantity + " = " + fmt(*cs.extrapolated, 5) + ".";
+      sentence("Richardson extrapolation from the three finest levels: observed order " + fmt(*cs.observed_order, 3) +
+               ", extrapolated " + cs.quantity + " = " + fmt(*cs.extrapolated, 5) + ".");
     else if (cs.levels.size() >= 3)
-      s.text += which +
-                " the three finest levels do not converge monotonically (or their differences grow under "
-                "refinement, so they fit no order p > 0): no Richardson estimate.";
-    else if (grouped)
-      s.text += which + " two levels, no Richardson estimate.";
+      sentence(
+          "the three finest levels do not converge monotonically (or their differences grow under refinement, so "
+          "they fit no order p > 0): no Richardson estimate.");
+    else
+      sentence("two levels, no Richardson estimate.");
     Series err;
     err.title = grouped ? cs.group_key + " = " + cs.group_value : "relative error vs finest";
     for (const auto& l : cs.levels) {
@@ -753,15 +758,17 @@ std::vector<std::string> summary_items(const CampaignData& c) {
   // The campaign's own wall clock: the time while at least one job ran, the union of the jobs'
   // (and set-ups') start-to-finish spans, so the sittings of a resumed campaign without the gaps
   // between them (of each job its last attempt: an interrupted attempt before it is not counted).
-  // A job back to pending after an interrupted attempt keeps that attempt's span: it is counted,
-  // and named apart from the jobs whose last attempt finished the job.
+  // A job back to pending after an attempt that a stop interrupted (or that failed and is retried)
+  // keeps that attempt's span, as a cancelled job its last one: counted, and named apart from the
+  // jobs whose last attempt finished them (done, failed, unstable).
   std::vector<std::pair<double, double>> spans;
-  std::size_t interrupted = 0;
+  std::size_t pending = 0, cancelled = 0;
   for (const auto* list : {&c.setups, &c.jobs})
     for (const auto& j : *list)
       if (j.started > 0 && j.finished >= j.started) {
         spans.emplace_back(j.started, j.finished);
-        if (j.state == "pending" || j.state == "running" || j.state == "cancelled") ++interrupted;
+        pending += j.state == "pending";
+        cancelled += j.state == "cancelled";
       }
   if (!spans.empty()) {
     std::sort(spans.begin(), spans.end());
@@ -772,10 +779,14 @@ std::vector<std::string> summary_items(const CampaignData& c) {
       end = std::max(end, b);
     }
     busy += hi - lo;
-    const std::string attempts = interrupted == 0 ? std::to_string(spans.size()) + " finished jobs"
-                                                  : std::to_string(spans.size()) + " jobs' last attempts (" +
-                                                        std::to_string(spans.size() - interrupted) + " finished, " +
-                                                        std::to_string(interrupted) + " interrupted and not yet rerun)";
+    std::string attempts = std::to_string(spans.size()) + " finished jobs";
+    if (pending + cancelled > 0) {
+      attempts = std::to_string(spans.size()) + " jobs' last attempts (" +
+                 std::to_string(spans.size() - pending - cancelled) + " finished";
+      if (pending > 0) attempts += ", " + std::to_string(pending) + " back to pending, to be rerun";
+      if (cancelled > 0) attempts += ", " + std::to_string(cancelled) + " cancelled";
+      attempts += ")";
+    }
     items.push_back("Campaign wall clock: " + fmt(busy, 5) + " s (" + fmt(busy / 3600.0, 3) + " h) while any of its " +
                     attempts +
                     " ran (the union of their last attempts' start-to-finish spans, set-ups included: "
@@ -893,10 +904,16 @@ std::vector<ConvergenceSeries> convergence_series(const CampaignData& c) {
   std::vector<ConvergenceSeries> out;
   if (!c.study.convergence) return out;
   const auto& spec = *c.study.convergence;
+  // The keys of the other factors that take more than one value (the axis is a factor of its own:
+  // the study refuses a zipped one), threads among them too: a series per thread count (the same
+  // bits, so the same numbers).
   std::vector<std::string> others;
-  for (const auto& k : c.varying_keys())
-    if (k != spec.axis && k != "threads" && std::find(others.begin(), others.end(), k) == others.end())
-      others.push_back(k);
+  for (const auto& f : c.study.factors) {
+    if (f.size() < 2 || std::any_of(f.axes.begin(), f.axes.end(), [&](const auto& a) { return a.key == spec.axis; }))
+      continue;
+    for (const auto& a : f.axes)
+      if (!a.key.empty() && std::find(others.begin(), others.end(), a.key) == others.end()) others.push_back(a.key);
+  }
   std::vector<ConvergenceSeries> groups;
   for (const auto& j : c.jobs) {
     if (j.state != "done") continue;

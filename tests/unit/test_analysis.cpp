@@ -450,9 +450,19 @@ TEST(Report, HeaderStatesTheCampaignsWallClockWithoutTheGapsBetweenSittings) {
   ASSERT_EQ(fracsph::testing::run_fracsph("report " + dir.string()).code, 0);
   const auto again = slurp(dir / "report" / "report.md");
   EXPECT_NE(again.find("Campaign wall clock: 300 s (0.0833 h) while any of its 3 jobs' last attempts (2 finished, 1 "
-                       "interrupted and not yet rerun) ran"),
+                       "back to pending, to be rerun) ran"),
             std::string::npos)
       << again.substr(0, 1200);
+  // A cancelled job's last attempt is named as such (cancel leaves a failed job's span).
+  {
+    campaign::Store store((dir / "campaign.db").string());
+    store.db().exec("UPDATE jobs SET state = 'cancelled' WHERE seq = (SELECT MIN(seq) + 1 FROM jobs)");
+  }
+  ASSERT_EQ(fracsph::testing::run_fracsph("report " + dir.string()).code, 0);
+  const auto third = slurp(dir / "report" / "report.md");
+  EXPECT_NE(third.find("its 3 jobs' last attempts (1 finished, 1 back to pending, to be rerun, 1 cancelled) ran"),
+            std::string::npos)
+      << third.substr(0, 1200);
   fs::remove_all(dir);
 }
 

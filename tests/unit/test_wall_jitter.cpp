@@ -10,6 +10,7 @@
 
 #include "solver/scene.hpp"
 #include "solver/simulation.hpp"
+#include "solver/walls.hpp"
 
 using namespace fracsph::solver;
 
@@ -83,4 +84,34 @@ TEST(WallJitter, IsTheSameWallForOneSeedAndAnotherForAnotherSeed) {
   const std::size_t n = a.particles.size() - a.particles.n_fluid();
   EXPECT_EQ(same, n);
   EXPECT_GT(differs, n - n / 100);  // a hash collision may leave a site where it was, not many
+}
+
+// Between the two walls of a fracture both are amorphous (the upper one too, after its mirroring),
+// and every wall site's fixed wall–wall density is that of the displaced sites: computed after the
+// jitter, as a recomputation on the built state gives it to the bit.
+TEST(WallJitter, MovesBothWallsOfAFractureBeforeTheirWallDensity) {
+  const std::map<std::string, ParamValue> lattice = {{"droplet_radius_h", 1.5}, {"fracture.aperture_h", 6.0}};
+  auto amorphous = lattice;
+  amorphous["wall.jitter"] = 0.15;
+  const auto sa = build("fracture", lattice), sb = build("fracture", amorphous);
+  const Particles &a = sa->particles;
+  Particles &b = sb->particles;
+  ASSERT_EQ(a.size(), b.size());
+  const double upper_first = sb->scene_state.at("upper_wall_first_id");
+  std::size_t moved_lower = 0, moved_upper = 0, upper = 0;
+  for (std::size_t i = b.n_fluid(); i < b.size(); ++i) {
+    const bool moved = a.z[i] != b.z[i];
+    if (static_cast<double>(b.id[i]) >= upper_first) {
+      ++upper;
+      moved_upper += moved;
+    } else {
+      moved_lower += moved;
+    }
+  }
+  ASSERT_GT(upper, 1000u);
+  EXPECT_GT(moved_upper, upper - upper / 100);
+  EXPECT_GT(moved_lower, b.size() - b.n_fluid() - upper - (b.size() - b.n_fluid() - upper) / 100);
+  const std::vector<double> built(b.rho_wall_base.begin(), b.rho_wall_base.end());
+  compute_wall_base_density(b, sb->neighbors.box, 1);
+  for (std::size_t i = b.n_fluid(); i < b.size(); ++i) ASSERT_EQ(built[i], b.rho_wall_base[i]) << "site " << i;
 }
