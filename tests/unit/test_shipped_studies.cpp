@@ -20,6 +20,7 @@ TEST(ShippedStudies, AllValidWithTheirJobCounts) {
                                                        {"wenzel.yaml", 16},
                                                        {"wall-jitter-sliding.yaml", 15},
                                                        {"wall-jitter-hysteresis.yaml", 12},
+                                                       {"wall-jitter-sliding-large.yaml", 2},
                                                        {"liquid-model-shear-wave-packing.yaml", 18},
                                                        {"sliding-viscosity.yaml", 4},
                                                        {"convergence-sliding-fixed-oh.yaml", 4},
