@@ -86,6 +86,21 @@ $d10 << EOD
 0.0010511667838871484 0.001113190783840938
 EOD
 $d11 << EOD
+0.0010038026125025236 0.0009921319950318276
+0.001998132860905747 0.0020503879698009105
+0.0039063104833800604 0.003969177213157941
+0.007671766133776829 0.00793917080560716
+0.015083126378576847 0.015611738877009961
+0.029915263132356287 0.030484237407847233
+EOD
+$d12 << EOD
+0.01508901158477922 0.015567647654710406
+0.007661415505240282 0.007931144554243173
+0.0038485031733218144 0.004022128423003562
+0.0019681604236798243 0.002095020629829867
+0.001009943246831308 0.0010735448673159737
+EOD
+$d13 << EOD
 0 0
 0.03032980288782866 0.03032980288782866
 EOD
@@ -99,4 +114,6 @@ plot $d1 using 1:2 with linespoints lw 2 pt 5 ps 1.2 lc rgb '#0072b2' title 'pla
      $d8 using 1:2 with points pt 9 ps 1.2 lc rgb '#cc79a7' title 'long-range-v6 (down)', \
      $d9 using 1:2 with linespoints lw 2 pt 11 ps 1.2 lc rgb '#e69f00' title 'long-range (up)', \
      $d10 using 1:2 with points pt 13 ps 1.2 lc rgb '#e69f00' title 'long-range (down)', \
-     $d11 using 1:2 with lines lw 2 dt 2 lc rgb '#444444' title 'τ = μ γ̇ (μ = 1)'
+     $d11 using 1:2 with linespoints lw 2 pt 5 ps 1.2 lc rgb '#56b4e9' title 'long-range-v11 (up)', \
+     $d12 using 1:2 with points pt 7 ps 1.2 lc rgb '#56b4e9' title 'long-range-v11 (down)', \
+     $d13 using 1:2 with lines lw 2 dt 2 lc rgb '#444444' title 'τ = μ γ̇ (μ = 1)'

@@ -85,6 +85,21 @@ $d10 << EOD
 0.001113190783840938 1.0590049085497437
 EOD
 $d11 << EOD
+0.0009921319950318276 0.9883735932489749
+0.0020503879698009105 1.0261519691295584
+0.003969177213157941 1.0160936336334134
+0.00793917080560716 1.0348556860529177
+0.015611738877009961 1.0350466133588805
+0.030484237407847233 1.0190195310324897
+EOD
+$d12 << EOD
+0.015567647654710406 1.0317208365333885
+0.007931144554243173 1.035206163772008
+0.004022128423003562 1.0451150075399012
+0.002095020629829867 1.064456232644316
+0.0010735448673159737 1.062975440139053
+EOD
+$d13 << EOD
 0.0009360394624033279 1
 0.03287759727675326 1
 EOD
@@ -98,4 +113,6 @@ plot $d1 using 1:2 with linespoints lw 2 pt 5 ps 1.2 lc rgb '#0072b2' title 'pla
      $d8 using 1:2 with points pt 9 ps 1.2 lc rgb '#cc79a7' title 'long-range-v6 (down)', \
      $d9 using 1:2 with linespoints lw 2 pt 11 ps 1.2 lc rgb '#e69f00' title 'long-range (up)', \
      $d10 using 1:2 with points pt 13 ps 1.2 lc rgb '#e69f00' title 'long-range (down)', \
-     $d11 using 1:2 with lines lw 2 dt 2 lc rgb '#444444' title 'Newtonian: τ / (μ γ̇) = 1'
+     $d11 using 1:2 with linespoints lw 2 pt 5 ps 1.2 lc rgb '#56b4e9' title 'long-range-v11 (up)', \
+     $d12 using 1:2 with points pt 7 ps 1.2 lc rgb '#56b4e9' title 'long-range-v11 (down)', \
+     $d13 using 1:2 with lines lw 2 dt 2 lc rgb '#444444' title 'Newtonian: τ / (μ γ̇) = 1'

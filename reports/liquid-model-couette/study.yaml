@@ -18,8 +18,8 @@ study: liquid-model-couette
 scene: couette_flow
 threads: 1
 gap_h: 3.0
-fluid: {viscosity: 1.0}
-wall: {velocity_model: extrapolated}
+fluid: {viscosity: 1.0, number_density: 39.2, eos: van_der_waals}  # physics versions 1-10: particle mass 1, the vdW EOS
+wall: {velocity_model: extrapolated, layers: 5}
 wall_speed: 0.0883
 ramp: {levels: 6, min_speed: 0.002944, level_time: 100, window: 0.5}
 stop: {end_time: 1100}
@@ -32,3 +32,6 @@ cases:
      fluid.far_repulsion_wall_weight: 1, wall.s_fs: 0.05}
   - {name: long-range, fluid.cohesion: long_range, fluid.far_attraction: 0.0022, fluid.far_repulsion: 10,
      fluid.far_repulsion_wall_weight: 1, wall.s_fs: 0.05}
+  # physics version 11's liquid: 20 particles per h^3 of mass 1.96, its K, 4 wall layers (1.1 h)
+  - {name: long-range-v11, fluid.cohesion: long_range, fluid.eos: linear, fluid.number_density: 20.0, wall.layers: 4,
+     fluid.far_attraction: 0.0079282, fluid.far_repulsion: 10, fluid.far_repulsion_wall_weight: 1, wall.s_fs: 0.05}
