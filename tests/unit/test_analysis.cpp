@@ -1170,6 +1170,24 @@ TEST(Convergence, RichardsonRecoversOrderAndLimitOfAKnownSeries) {
   fs::remove_all(dir);
 }
 
+namespace {
+// A campaign of STUDY_YAML in DIR whose every job is given the result RESULT_OF(its parameters)
+// and a wall time of 1 s, as a worker would store it.
+template <class F>
+void synthetic_campaign(const fs::path& dir, const std::string& study_yaml, F&& result_of) {
+  std::ofstream(dir / "study.yaml") << study_yaml;
+  const auto study = campaign::load_study((dir / "study.yaml").string());
+  campaign::Store store((dir / "campaign.db").string());
+  store.add_study_version(study);
+  store.insert_jobs(study);
+  while (auto claim = store.claim_next(60)) {
+    const auto job = store.job(claim->id);
+    EXPECT_TRUE(store.ingest(claim->id,
+                             {{"token", claim->token}, {"result", result_of(job->params)}, {"wall_seconds", 1.0}}, 1));
+  }
+}
+}  // namespace
+
 // A convergence axis beside another grid axis (studies/wall-jitter-sliding.yaml: the drop's
 // radius over three walls) gives one series per value of the other: q = A - 0.4 (1/R)^2 with
 // A = 0.25 and 0.5 for fluid.s_ff 0.04 and 0.05, each series recovering order 2 and its own limit
@@ -1177,25 +1195,15 @@ TEST(Convergence, RichardsonRecoversOrderAndLimitOfAKnownSeries) {
 // and tabulates both.
 TEST(Convergence, OneSeriesPerValueOfTheStudysOtherAxes) {
   const auto dir = fracsph::testing::scratch_dir("fracsph_analysis", "conv-groups");
-  {
-    std::ofstream(dir / "study.yaml")
-        << "study: conv\nscene: zero_gravity_droplet\n"
-           "grid:\n  fluid.s_ff: [0.04, 0.05]\n  droplet_radius_h: [2, 3, 4.5]\n"
-           "convergence: {quantity: surface_tension, axis: droplet_radius_h, finest: max}\n";
-  }
-  const auto study = campaign::load_study((dir / "study.yaml").string());
-  campaign::Store store((dir / "campaign.db").string());
-  store.add_study_version(study);
-  store.insert_jobs(study);
-  while (auto claim = store.claim_next(60)) {
-    const auto job = store.job(claim->id);
-    const double r = job->params.at("droplet_radius_h").get<double>();
-    const double limit = job->params.at("fluid.s_ff").get<double>() == 0.04 ? 0.25 : 0.5;
-    nlohmann::json file = {{"token", claim->token},
-                           {"result", {{"status", "ok"}, {"surface_tension", limit - 0.4 / (r * r)}}},
-                           {"wall_seconds", r * r * r}};
-    ASSERT_TRUE(store.ingest(claim->id, file, 1));
-  }
+  const std::string yaml =
+      "study: conv\nscene: zero_gravity_droplet\n"
+      "grid:\n  fluid.s_ff: [0.04, 0.05]\n  droplet_radius_h: [2, 3, 4.5]\n"
+      "convergence: {quantity: surface_tension, axis: droplet_radius_h, finest: max}\n";
+  synthetic_campaign(dir, yaml, [](const auto& params) {
+    const double r = params.at("droplet_radius_h").template get<double>();
+    const double limit = params.at("fluid.s_ff").template get<double>() == 0.04 ? 0.25 : 0.5;
+    return nlohmann::json{{"status", "ok"}, {"surface_tension", limit - 0.4 / (r * r)}};
+  });
   const auto series = convergence_series(load_campaign(dir.string()));
   ASSERT_EQ(series.size(), 2u);
   for (const auto& cs : series) {
@@ -1218,24 +1226,6 @@ TEST(Convergence, OneSeriesPerValueOfTheStudysOtherAxes) {
   EXPECT_NE(md.find("| 0.05 | 2 | 0.4 | "), std::string::npos) << md;
   fs::remove_all(dir);
 }
-
-namespace {
-// A campaign of STUDY_YAML in DIR whose every job is given the result RESULT_OF(its parameters)
-// and a wall time of 1 s, as a worker would store it.
-template <class F>
-void synthetic_campaign(const fs::path& dir, const std::string& study_yaml, F&& result_of) {
-  std::ofstream(dir / "study.yaml") << study_yaml;
-  const auto study = campaign::load_study((dir / "study.yaml").string());
-  campaign::Store store((dir / "campaign.db").string());
-  store.add_study_version(study);
-  store.insert_jobs(study);
-  while (auto claim = store.claim_next(60)) {
-    const auto job = store.job(claim->id);
-    EXPECT_TRUE(store.ingest(claim->id,
-                             {{"token", claim->token}, {"result", result_of(job->params)}, {"wall_seconds", 1.0}}, 1));
-  }
-}
-}  // namespace
 
 TEST(Report, FilmSurfaceTensionSectionFitsSigmaProportionalToKAndGivesTheKOfThePapersSigma) {
   // σ = 100 K + 0.01 on two films and a third film failed: the least squares through the origin over
